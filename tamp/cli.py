@@ -1,0 +1,110 @@
+"""The `tamp` command line.
+
+    tamp plan DOMAIN PROBLEM [--planner python|fd] [--search NAME] [--timeout S]
+                             [--plan-file F] [--json] [--strict]
+
+Exit status: 0 solved, 1 no plan (unsolvable or timed out, with the reason), 2 bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from collections.abc import Sequence
+from pathlib import Path
+
+from tamp.errors import BackendUnavailableError, PddlError, PlannerError
+from tamp.language import load_task
+from tamp.search import HEURISTICS, PlannerConfig, plan
+
+EXIT_SOLVED = 0
+EXIT_NO_PLAN = 1
+EXIT_BAD_INPUT = 2
+
+
+def _parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(prog="tamp", description="Task and motion planning.")
+    commands = parser.add_subparsers(dest="command", required=True)
+
+    plan_parser = commands.add_parser("plan", help="solve a PDDL domain and problem")
+    plan_parser.add_argument("domain", type=Path)
+    plan_parser.add_argument("problem", type=Path)
+    plan_parser.add_argument("--planner", choices=("python", "fd"), default="python")
+    plan_parser.add_argument(
+        "--search",
+        default="lazy-gbfs",
+        help="python: lazy-gbfs (default), gbfs, astar, wastar; fd: an alias or search string",
+    )
+    plan_parser.add_argument("--heuristic", choices=HEURISTICS, default=None)
+    plan_parser.add_argument("--weight", type=float, default=5.0, help="weighted A* weight")
+    plan_parser.add_argument(
+        "--cost-type", choices=("auto", "unit", "action"), default="auto",
+        help="search on action costs or plan length (auto: costs when the problem has a metric)",
+    )
+    plan_parser.add_argument("--timeout", type=float, default=None, help="seconds")
+    plan_parser.add_argument("--plan-file", type=Path, default=None, help="also write the plan here")
+    plan_parser.add_argument("--json", action="store_true", help="print one JSON object")
+    plan_parser.add_argument(
+        "--strict", action="store_true", help="undeclared requirements and type clashes are errors"
+    )
+    return parser
+
+
+def _plan(args: argparse.Namespace) -> int:
+    start = time.perf_counter()
+    try:
+        config = PlannerConfig(
+            planner=args.planner,
+            search=args.search,
+            heuristic=args.heuristic,
+            weight=args.weight,
+            cost_type=args.cost_type,
+            timeout=args.timeout,
+        )
+    except ValueError as error:
+        print(f"tamp plan: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        task = load_task(args.domain, args.problem, strict=args.strict)
+    except PddlError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    parse_seconds = time.perf_counter() - start
+    for warning in task.warnings:
+        print(warning, file=sys.stderr)
+    try:
+        result = plan(task, config)
+    except BackendUnavailableError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except PddlError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    except PlannerError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_NO_PLAN
+    if result.solved and args.plan_file is not None:
+        args.plan_file.write_text(result.ipc())
+    if args.json:
+        payload = result.to_json()
+        payload["statistics"]["seconds"]["parse"] = round(parse_seconds, 6)
+        print(json.dumps(payload, indent=2))
+    elif result.solved:
+        sys.stdout.write(result.ipc())
+    if not result.solved:
+        print(f"no plan ({result.status.value}): {result.reason}", file=sys.stderr)
+        return EXIT_NO_PLAN
+    return EXIT_SOLVED
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = _parser().parse_args(argv)
+    if args.command == "plan":
+        return _plan(args)
+    raise AssertionError(args.command)
+
+
+if __name__ == "__main__":
+    sys.exit(main())

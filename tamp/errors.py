@@ -1,0 +1,98 @@
+"""The errors every stage of the stack raises, and where in a user's input they point.
+
+Every error a user can cause by what they wrote carries a `SourceLocation`, so that the message
+names the file, line and column. The hierarchy lets callers catch a whole stage at once:
+
+    TampError
+    ├── PddlError
+    │   ├── ParseError             (a file could not be read into a domain, problem or stream set)
+    │   │   ├── PddlSyntaxError    (the text is not well-formed: parentheses, keywords, shapes)
+    │   │   ├── UndeclaredNameError
+    │   │   ├── DuplicateNameError
+    │   │   ├── ArityError
+    │   │   ├── TypeMismatchError
+    │   │   ├── RequirementError   (a feature used but not declared, under strict checking)
+    │   │   └── UnsupportedFeatureError
+    │   └── GroundingError         (the parsed task cannot be compiled for search)
+    ├── PlannerError
+    │   └── BackendUnavailableError
+    └── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True, slots=True)
+class SourceLocation:
+    """A position in a text file: 1-based line and column."""
+
+    file: str
+    """The file's path as the user gave it, or a pseudo-name such as ``<string>``."""
+    line: int
+    column: int
+
+    def __str__(self) -> str:
+        return f"{self.file}:{self.line}:{self.column}"
+
+
+class TampError(Exception):
+    """Base class of every error raised by this stack."""
+
+
+class PddlError(TampError):
+    """An error in PDDL input (domain, problem or stream files), with its location if known."""
+
+    def __init__(self, message: str, location: SourceLocation | None = None) -> None:
+        self.message = message
+        self.location = location
+        super().__init__(f"{location}: {message}" if location is not None else message)
+
+
+class ParseError(PddlError):
+    """A file could not be read into well-formed, consistent objects."""
+
+
+class PddlSyntaxError(ParseError):
+    """The text is not well-formed PDDL: unbalanced parentheses, a wrong keyword or shape."""
+
+
+class UndeclaredNameError(ParseError):
+    """A predicate, type, constant, object, function or variable used without a declaration."""
+
+
+class DuplicateNameError(ParseError):
+    """A name declared twice where PDDL requires it to be unique."""
+
+
+class ArityError(ParseError):
+    """A predicate or function applied to the wrong number of arguments."""
+
+
+class TypeMismatchError(ParseError):
+    """An argument whose type can never match the declared parameter type."""
+
+
+class RequirementError(ParseError):
+    """A feature used without its ``:requirements`` flag (an error only under strict checking)."""
+
+
+class UnsupportedFeatureError(ParseError):
+    """Valid PDDL that this stack does not implement (durative actions, numeric conditions)."""
+
+
+class GroundingError(PddlError):
+    """The parsed task cannot be compiled for search (e.g. derived predicates not stratifiable)."""
+
+
+class PlannerError(TampError):
+    """A planner failed for a reason other than the task having no plan."""
+
+
+class BackendUnavailableError(PlannerError):
+    """An optional planner backend (e.g. Fast Downward) is not installed."""
+
+
+class DeadlineExceeded(TampError):
+    """A time limit ran out. Planners catch it and report a timeout status."""

@@ -1,0 +1,144 @@
+"""The grounded task the searches work on: facts as bit positions, states as Python ints.
+
+A state is an ``int`` whose bit ``i`` says whether fact ``i`` holds. Facts ``0 .. num_fluents-1``
+are the state variables; the remaining ones are derived facts, computed from a state by the
+axioms (`AxiomEvaluator`). Preconditions, goals and axiom bodies may mention both; effects touch
+fluent facts only. Static facts are compiled away: they no longer appear anywhere.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass, field
+
+
+def bits(mask: int) -> Iterator[int]:
+    """The positions of the set bits of `mask`, lowest first."""
+    while mask:
+        low = mask & -mask
+        yield low.bit_length() - 1
+        mask ^= low
+
+
+@dataclass(frozen=True)
+class GroundConditionalEffect:
+    condition_pos: int
+    condition_neg: int
+    add: int
+    delete: int
+
+
+@dataclass(frozen=True)
+class GroundAction:
+    name: str
+    args: tuple[str, ...]
+    pre_pos: int
+    pre_neg: int
+    add: int
+    delete: int
+    conditional: tuple[GroundConditionalEffect, ...]
+    cost: float
+
+    def __str__(self) -> str:
+        return f"({' '.join((self.name, *self.args))})"
+
+    def applicable(self, extended_state: int) -> bool:
+        """Whether the precondition holds in a state whose derived facts are already set."""
+        return extended_state & self.pre_pos == self.pre_pos and not extended_state & self.pre_neg
+
+    def apply(self, state: int, extended_state: int) -> int:
+        """The successor of `state`; conditions are read from `extended_state` (derived facts
+        set), and deletes come before adds as PDDL specifies."""
+        add, delete = self.add, self.delete
+        for effect in self.conditional:
+            if (
+                extended_state & effect.condition_pos == effect.condition_pos
+                and not extended_state & effect.condition_neg
+            ):
+                add |= effect.add
+                delete |= effect.delete
+        return (state & ~delete) | add
+
+
+@dataclass(frozen=True)
+class GroundAxiom:
+    """``head :- body``: the derived fact `head` holds if every `body_pos` fact and no
+    `body_neg` fact does."""
+
+    head: int
+    body_pos: int
+    body_neg: int
+
+
+@dataclass(frozen=True)
+class GroundingStatistics:
+    reachable_atoms: int
+    """Atoms found by relaxed reachability, static ones included."""
+    fluent_facts: int
+    derived_facts: int
+    actions: int
+    axioms: int
+    static_predicates: int
+    seconds: float
+
+
+@dataclass(frozen=True)
+class GroundTask:
+    facts: tuple[str, ...]
+    """Each fact printed as an atom, e.g. ``(on a b)``; the index is its bit position."""
+    atoms: tuple[tuple[str, ...], ...]
+    """Each fact as ``(predicate, arg, ...)``."""
+    num_fluents: int
+    initial_state: int
+    goal_pos: int
+    goal_neg: int
+    actions: tuple[GroundAction, ...]
+    axiom_layers: tuple[tuple[GroundAxiom, ...], ...]
+    """Ground axioms by stratum, to be evaluated in order."""
+    action_costs: bool
+    """Whether `GroundAction.cost` is the cost to minimise (else every action costs 1)."""
+    relaxed_unsolvable: bool
+    """The goal is unreachable even ignoring deletes: no plan exists."""
+    statistics: GroundingStatistics = field(compare=False)
+
+    @property
+    def axioms(self) -> tuple[GroundAxiom, ...]:
+        return tuple(a for layer in self.axiom_layers for a in layer)
+
+    def is_goal(self, extended_state: int) -> bool:
+        return extended_state & self.goal_pos == self.goal_pos and not extended_state & self.goal_neg
+
+    def describe(self, state: int) -> list[str]:
+        return [self.facts[i] for i in bits(state)]
+
+    def cost_of(self, action: GroundAction) -> float:
+        return action.cost if self.action_costs else 1.0
+
+
+class AxiomEvaluator:
+    """Computes the derived facts of a state, stratum by stratum (a least fixpoint in each)."""
+
+    def __init__(self, task: GroundTask) -> None:
+        self._layers = [
+            [(1 << a.head, a.body_pos, a.body_neg) for a in layer] for layer in task.axiom_layers
+        ]
+        self.trivial = not self._layers
+
+    def __call__(self, state: int) -> int:
+        """`state` with its derived facts set."""
+        for layer in self._layers:
+            pending = layer
+            changed = True
+            while changed and pending:
+                changed = False
+                remaining = []
+                for head, body_pos, body_neg in pending:
+                    if state & head:
+                        continue
+                    if state & body_pos == body_pos and not state & body_neg:
+                        state |= head
+                        changed = True
+                    else:
+                        remaining.append((head, body_pos, body_neg))
+                pending = remaining
+        return state
