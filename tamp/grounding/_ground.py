@@ -204,6 +204,8 @@ class _Join:
                 yield dict(current)
             return
         pools = [sorted(self.domains[v]) for v in unbound]
+        if not all(pools):
+            return
         for values in itertools.product(*pools):
             current.update(zip(unbound, values))
             if self._filters_hold(current):

@@ -10,6 +10,9 @@ from tamp.errors import PddlSyntaxError, SourceLocation
 
 # One alternation, one pass: comments are skipped, parentheses and runs of other characters become
 # tokens. Linear in the text, so no input can make the reader hang.
+_MAX_DEPTH = 200
+"""Deeper nesting is rejected: no real PDDL file comes close, and later stages recurse."""
+
 _TOKEN = re.compile(r";[^\n]*|(\()|(\))|([^\s();]+)")
 
 
@@ -46,6 +49,10 @@ def read_sexprs(text: str, file: str = "<string>") -> list[SExpr]:
     stack: list[tuple[int, list[SExpr]]] = [(-1, [])]
     for match in _TOKEN.finditer(text):
         if match.group(1) is not None:
+            if len(stack) > _MAX_DEPTH:
+                raise PddlSyntaxError(
+                    f"parentheses nested more than {_MAX_DEPTH} deep", locate(match.start())
+                )
             stack.append((match.start(), []))
         elif match.group(2) is not None:
             if len(stack) == 1:

@@ -1,0 +1,7 @@
+(define (problem circuit-1)
+  (:domain circuit)
+  (:objects gen a b lamp1 lamp2 - node s1 s2 s3 s4 - switch)
+  (:init (source gen) (wire gen a s1) (wire a b s2) (wire b lamp1 s3) (wire a lamp2 s4)
+         (closed s1) (closed s2) (closed s3)
+         (lamp lamp1) (lamp lamp2) (broken lamp1) (broken lamp2))
+  (:goal (and (lit lamp1) (lit lamp2))))
