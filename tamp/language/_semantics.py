@@ -73,6 +73,8 @@ class Semantics:
             [a for a in axioms if strata[a.head.name] == level]
             for level in sorted(set(strata.values()))
         ]
+        self._derived: tuple[State, State] | None = None
+        """The last state derived and its result: `step` is often asked about one state."""
 
     def initial_state(self) -> State:
         return frozenset((a.predicate, *a.args) for a in self.task.problem.init)
@@ -84,6 +86,8 @@ class Semantics:
 
     def derive(self, state: State) -> State:
         """`state` with every derived atom that holds in it."""
+        if self._derived is not None and self._derived[0] == state:
+            return self._derived[1]
         current = set(state)
         for layer in self._layers:
             changed = True
@@ -95,7 +99,9 @@ class Semantics:
                         if atom not in current and self.holds(axiom.body, current, binding):
                             current.add(atom)
                             changed = True
-        return frozenset(current)
+        result = frozenset(current)
+        self._derived = (state, result)
+        return result
 
     def holds(self, formula: Formula, state: set[GroundAtom] | State, binding: Mapping[str, str]) -> bool:
         if isinstance(formula, Atom):
