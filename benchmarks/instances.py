@@ -7,6 +7,7 @@ Each generator returns problem text for the matching domain in examples/pddl/.
 
 from __future__ import annotations
 
+import itertools
 import random
 import sys
 from pathlib import Path
@@ -31,11 +32,11 @@ def blocksworld(n: int, seed: int) -> str:
     init = ["(handempty)"]
     for tower in _towers(blocks, rng):
         init.append(f"(ontable {tower[0]})")
-        init += [f"(on {upper} {lower})" for lower, upper in zip(tower, tower[1:])]
+        init += [f"(on {upper} {lower})" for lower, upper in itertools.pairwise(tower)]
         init.append(f"(clear {tower[-1]})")
     goal = []
     for tower in _towers(blocks, rng):
-        goal += [f"(on {upper} {lower})" for lower, upper in zip(tower, tower[1:])]
+        goal += [f"(on {upper} {lower})" for lower, upper in itertools.pairwise(tower)]
     return (
         f"(define (problem bw-{n}-{seed}) (:domain blocksworld)\n"
         f"  (:objects {' '.join(blocks)})\n"
@@ -47,8 +48,15 @@ def blocksworld(n: int, seed: int) -> str:
 def gripper(n: int, seed: int) -> str:
     del seed  # the standard instances are fixed: every ball starts in room a
     balls = [f"ball{i}" for i in range(1, n + 1)]
-    init = ["(room rooma)", "(room roomb)", "(gripper left)", "(gripper right)",
-            "(at-robby rooma)", "(free left)", "(free right)"]
+    init = [
+        "(room rooma)",
+        "(room roomb)",
+        "(gripper left)",
+        "(gripper right)",
+        "(at-robby rooma)",
+        "(free left)",
+        "(free right)",
+    ]
     init += [f"(ball {b})" for b in balls] + [f"(at {b} rooma)" for b in balls]
     goal = [f"(at {b} roomb)" for b in balls]
     return (
@@ -59,7 +67,9 @@ def gripper(n: int, seed: int) -> str:
     )
 
 
-def logistics(cities: int, packages: int, seed: int, locations_per_city: int = 3, airplanes: int = 2) -> str:
+def logistics(
+    cities: int, packages: int, seed: int, locations_per_city: int = 3, airplanes: int = 2
+) -> str:
     rng = random.Random(seed)
     city_names = [f"c{i}" for i in range(1, cities + 1)]
     locations = {c: [f"{c}-l{j}" for j in range(1, locations_per_city + 1)] for c in city_names}
@@ -71,7 +81,7 @@ def logistics(cities: int, packages: int, seed: int, locations_per_city: int = 3
     init = []
     for c in city_names:
         init += [f"(in-city {loc} {c})" for loc in locations[c]]
-    for truck, c in zip(trucks, city_names):
+    for truck, c in zip(trucks, city_names, strict=True):
         init.append(f"(at {truck} {rng.choice(locations[c])})")
     for plane in planes:
         init.append(f"(at {plane} {airports[rng.choice(city_names)]})")
@@ -96,7 +106,9 @@ SUITE: dict[str, list[tuple[str, str]]] = {
     "blocksworld": [(f"bw-{n}-s{s}", blocksworld(n, s)) for n in (8, 12, 16) for s in (1, 2, 3)],
     "gripper": [(f"gripper-{n}", gripper(n, 0)) for n in (8, 12, 16)],
     "logistics": [
-        (f"logistics-{c}-{p}-s{s}", logistics(c, p, s)) for c, p in ((2, 4), (3, 5), (4, 6)) for s in (1, 2, 3)
+        (f"logistics-{c}-{p}-s{s}", logistics(c, p, s))
+        for c, p in ((2, 4), (3, 5), (4, 6))
+        for s in (1, 2, 3)
     ],
 }
 

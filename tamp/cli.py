@@ -40,11 +40,15 @@ def _parser() -> argparse.ArgumentParser:
     plan_parser.add_argument("--heuristic", choices=HEURISTICS, default=None)
     plan_parser.add_argument("--weight", type=float, default=5.0, help="weighted A* weight")
     plan_parser.add_argument(
-        "--cost-type", choices=("auto", "unit", "action"), default="auto",
+        "--cost-type",
+        choices=("auto", "unit", "action"),
+        default="auto",
         help="search on action costs or plan length (auto: costs when the problem has a metric)",
     )
     plan_parser.add_argument("--timeout", type=float, default=None, help="seconds")
-    plan_parser.add_argument("--plan-file", type=Path, default=None, help="also write the plan here")
+    plan_parser.add_argument(
+        "--plan-file", type=Path, default=None, help="also write the plan here"
+    )
     plan_parser.add_argument("--json", action="store_true", help="print one JSON object")
     plan_parser.add_argument(
         "--strict", action="store_true", help="undeclared requirements and type clashes are errors"

@@ -173,7 +173,7 @@ class _Join:
                 check_bound = False
             for args in candidates:
                 if check_bound and any(
-                    args[p] != current.get(k, k) for p, k in zip(step.bound, step.key)
+                    args[p] != current.get(k, k) for p, k in zip(step.bound, step.key, strict=True)
                 ):
                     continue
                 added = []
@@ -207,7 +207,7 @@ class _Join:
         if not all(pools):
             return
         for values in itertools.product(*pools):
-            current.update(zip(unbound, values))
+            current.update(zip(unbound, values, strict=True))
             if self._filters_hold(current):
                 yield dict(current)
         for variable in unbound:
@@ -288,7 +288,9 @@ class _Grounder:
         rules = []
         for action in self.normal.actions:
             simple = tuple(
-                e.literal for e in action.effects if e.literal.positive and not e.parameters and not e.condition
+                e.literal
+                for e in action.effects
+                if e.literal.positive and not e.parameters and not e.condition
             )
             rules.append(_Rule(self.join(action.parameters, action.precondition), simple))
             for effect in action.effects:
@@ -341,10 +343,14 @@ class _Grounder:
         database = self.database
         fact_atoms: list[tuple[str, Args]] = []
         for predicate in sorted(self.fluent - self.derived):
-            fact_atoms.extend((predicate, args) for args in sorted(database.atoms.get(predicate, ())))
+            fact_atoms.extend(
+                (predicate, args) for args in sorted(database.atoms.get(predicate, ()))
+            )
         num_fluents = len(fact_atoms)
         for predicate in sorted(self.derived):
-            fact_atoms.extend((predicate, args) for args in sorted(database.atoms.get(predicate, ())))
+            fact_atoms.extend(
+                (predicate, args) for args in sorted(database.atoms.get(predicate, ()))
+            )
         self.fact_index = {atom: i for i, atom in enumerate(fact_atoms)}
 
         initial = 0
@@ -356,8 +362,16 @@ class _Grounder:
         actions: dict[tuple[object, ...], GroundAction] = {}
         for action in self.normal.actions:
             for ground in self._instantiate_action(action):
-                key = (ground.name, ground.args, ground.pre_pos, ground.pre_neg, ground.add,
-                       ground.delete, ground.conditional, ground.cost)
+                key = (
+                    ground.name,
+                    ground.args,
+                    ground.pre_pos,
+                    ground.pre_neg,
+                    ground.add,
+                    ground.delete,
+                    ground.conditional,
+                    ground.cost,
+                )
                 actions.setdefault(key, ground)
 
         layers: dict[int, dict[tuple[int, int, int], GroundAxiom]] = defaultdict(dict)
@@ -402,7 +416,9 @@ class _Grounder:
             statistics=statistics,
         )
 
-    def _ground_literals(self, literals: Sequence[Literal], binding: Binding) -> tuple[int, int] | None:
+    def _ground_literals(
+        self, literals: Sequence[Literal], binding: Binding
+    ) -> tuple[int, int] | None:
         """Positive and negative fact masks of a conjunction, or None if it can never hold."""
         pos = neg = 0
         for literal in literals:
@@ -431,7 +447,9 @@ class _Grounder:
         join = self.join(action.parameters, action.precondition)
         arity = len(action.action.parameters)
         effect_joins = [
-            self.join(e.parameters, e.condition, prebound=action.parameters) if e.parameters else None
+            self.join(e.parameters, e.condition, prebound=action.parameters)
+            if e.parameters
+            else None
             for e in action.effects
         ]
         for binding in join.bindings(self.database):
@@ -443,7 +461,7 @@ class _Grounder:
                 continue  # an undefined function value makes the action inapplicable
             add = delete = 0
             conditional: list[GroundConditionalEffect] = []
-            for effect, effect_join in zip(action.effects, effect_joins):
+            for effect, effect_join in zip(action.effects, effect_joins, strict=True):
                 for effect_binding in self._effect_bindings(effect, effect_join, binding):
                     ground = self._ground_effect(effect, effect_binding)
                     if ground is None:
@@ -462,18 +480,28 @@ class _Grounder:
                             delete |= bit
                     else:
                         conditional.append(
-                            GroundConditionalEffect(cond_pos, cond_neg, bit if positive else 0, 0 if positive else bit)
+                            GroundConditionalEffect(
+                                cond_pos, cond_neg, bit if positive else 0, 0 if positive else bit
+                            )
                         )
             delete &= ~add  # an atom both added and deleted ends up true
             if not add & ~precondition[0] and not delete and not conditional:
                 continue  # changes nothing
             args = tuple(binding[p.name] for p in action.action.parameters[:arity])
             yield GroundAction(
-                action.action.name, args, precondition[0], precondition[1], add, delete,
-                tuple(conditional), cost,
+                action.action.name,
+                args,
+                precondition[0],
+                precondition[1],
+                add,
+                delete,
+                tuple(conditional),
+                cost,
             )
 
-    def _effect_bindings(self, effect: NormalEffect, join: _Join | None, binding: Binding) -> Iterator[Binding]:
+    def _effect_bindings(
+        self, effect: NormalEffect, join: _Join | None, binding: Binding
+    ) -> Iterator[Binding]:
         if join is None:
             yield binding
         else:
@@ -490,7 +518,9 @@ class _Grounder:
             return None  # deleting an atom that is never true
         return condition, fact, effect.literal.positive
 
-    def _evaluate(self, expression: NumericExpression, binding: Binding, action: NormalAction) -> float | None:
+    def _evaluate(
+        self, expression: NumericExpression, binding: Binding, action: NormalAction
+    ) -> float | None:
         value = _numeric(expression, binding, self.task.problem.function_values)
         if value is not None and value < 0:
             raise GroundingError(

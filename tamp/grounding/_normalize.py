@@ -14,7 +14,8 @@
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Mapping
+import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 from tamp.errors import GroundingError
@@ -105,7 +106,26 @@ class NormalTask:
 
 # --- Negation normal form with fresh quantified variables -------------------------------------
 
-Nnf = Literal | tuple  # ("and" | "or", parts) or ("exists" | "forall", params, body)
+
+@dataclass(frozen=True)
+class Junction:
+    """A conjunction (``all_of``) or disjunction of formulas in negation normal form."""
+
+    all_of: bool
+    parts: tuple[Nnf, ...]
+
+
+@dataclass(frozen=True)
+class Quantified:
+    """``exists`` (``universal=False``) or ``forall`` over fresh variables."""
+
+    universal: bool
+    variables: tuple[Parameter, ...]
+    body: Nnf
+
+
+Nnf = Literal | Junction | Quantified
+"""A formula in negation normal form: negations only on literals, no `imply`."""
 
 
 @dataclass
@@ -130,33 +150,33 @@ def nnf(formula: Formula, positive: bool, renaming: Mapping[str, str], context: 
     if isinstance(formula, Not):
         return nnf(formula.operand, not positive, renaming, context)
     if isinstance(formula, And | Or):
-        connective = "and" if isinstance(formula, And) == positive else "or"
-        return (connective, tuple(nnf(f, positive, renaming, context) for f in formula.operands))
+        parts = tuple(nnf(f, positive, renaming, context) for f in formula.operands)
+        return Junction(isinstance(formula, And) == positive, parts)
     if isinstance(formula, Imply):
         antecedent = nnf(formula.antecedent, not positive, renaming, context)
         consequent = nnf(formula.consequent, positive, renaming, context)
-        return ("or" if positive else "and", (antecedent, consequent))
+        return Junction(not positive, (antecedent, consequent))
     assert isinstance(formula, Exists | ForAll)
     fresh = tuple(context.fresh_variable(v) for v in formula.variables)
-    inner = {**renaming, **{v.name: f.name for v, f in zip(formula.variables, fresh)}}
-    quantifier = "exists" if isinstance(formula, Exists) == positive else "forall"
-    return (quantifier, fresh, nnf(formula.body, positive, inner, context))
+    inner = {**renaming, **{v.name: f.name for v, f in zip(formula.variables, fresh, strict=True)}}
+    universal = isinstance(formula, ForAll) == positive
+    return Quantified(universal, fresh, nnf(formula.body, positive, inner, context))
 
 
 def free_variables(node: Nnf) -> set[str]:
     if isinstance(node, Literal):
         return {a for a in node.args if is_variable(a)}
-    if node[0] in ("and", "or"):
-        return set().union(*(free_variables(p) for p in node[1]))
-    return free_variables(node[2]) - {v.name for v in node[1]}
+    if isinstance(node, Junction):
+        return set().union(*(free_variables(p) for p in node.parts))
+    return free_variables(node.body) - {v.name for v in node.variables}
 
 
 def _negate(node: Nnf) -> Nnf:
     if isinstance(node, Literal):
         return node.negate()
-    if node[0] in ("and", "or"):
-        return ("or" if node[0] == "and" else "and", tuple(_negate(p) for p in node[1]))
-    return ("forall" if node[0] == "exists" else "exists", node[1], _negate(node[2]))
+    if isinstance(node, Junction):
+        return Junction(not node.all_of, tuple(_negate(p) for p in node.parts))
+    return Quantified(not node.universal, node.variables, _negate(node.body))
 
 
 # --- Disjunctive normal form --------------------------------------------------------------------
@@ -169,19 +189,19 @@ def dnf(node: Nnf, types: Mapping[str, tuple[str, ...]], context: _Context) -> l
     """`types` gives the type of every variable free in `node`."""
     if isinstance(node, Literal):
         return [((), (node,))]
-    kind = node[0]
-    if kind == "exists":
-        inner_types = {**types, **{v.name: v.types for v in node[1]}}
-        return [(node[1] + vs, ls) for vs, ls in dnf(node[2], inner_types, context)]
-    if kind == "forall":
-        # forall x. f  ==  not (exists x. not f): a derived predicate over the free variables.
-        return [((), (_derived(("exists", node[1], _negate(node[2])), types, "forall", context).negate(),))]
-    if kind == "or":
-        return [c for part in node[1] for c in dnf(part, types, context)]
-    parts = [dnf(part, types, context) for part in node[1]]
-    while _product(len(p) for p in parts) > _SPLIT_LIMIT:
+    if isinstance(node, Quantified):
+        if node.universal:
+            # forall x. f  ==  not (exists x. not f): a derived predicate over the free variables.
+            witness = Quantified(False, node.variables, _negate(node.body))
+            return [((), (_derived(witness, types, "forall", context).negate(),))]
+        inner_types = {**types, **{v.name: v.types for v in node.variables}}
+        return [(node.variables + vs, ls) for vs, ls in dnf(node.body, inner_types, context)]
+    if not node.all_of:
+        return [c for part in node.parts for c in dnf(part, types, context)]
+    parts = [dnf(part, types, context) for part in node.parts]
+    while math.prod(len(p) for p in parts) > _SPLIT_LIMIT:
         widest = max(range(len(parts)), key=lambda i: len(parts[i]))
-        parts[widest] = [((), (_derived(node[1][widest], types, "or", context),))]
+        parts[widest] = [((), (_derived(node.parts[widest], types, "or", context),))]
     result: list[Conjunction] = []
     for combination in itertools.product(*parts):
         variables = tuple(v for vs, _ in combination for v in vs)
@@ -190,14 +210,9 @@ def dnf(node: Nnf, types: Mapping[str, tuple[str, ...]], context: _Context) -> l
     return result
 
 
-def _product(sizes: Iterable[int]) -> int:
-    total = 1
-    for size in sizes:
-        total *= size
-    return total
-
-
-def _derived(node: Nnf, types: Mapping[str, tuple[str, ...]], kind: str, context: _Context) -> Literal:
+def _derived(
+    node: Nnf, types: Mapping[str, tuple[str, ...]], kind: str, context: _Context
+) -> Literal:
     """A new derived predicate equivalent to `node` over its free variables."""
     free = sorted(free_variables(node))
     head = Literal(context.fresh_predicate(kind), tuple(free))
@@ -285,15 +300,27 @@ def _flatten_effect(
             _flatten_effect(part, variables, condition, renaming, types, out, costs, context)
     elif isinstance(effect, UniversalEffect):
         fresh = tuple(context.fresh_variable(v) for v in effect.variables)
-        inner = {**renaming, **{v.name: f.name for v, f in zip(effect.variables, fresh)}}
+        inner = {
+            **renaming,
+            **{v.name: f.name for v, f in zip(effect.variables, fresh, strict=True)},
+        }
         inner_types = {**types, **{f.name: f.types for f in fresh}}
-        _flatten_effect(effect.effect, variables + fresh, condition, inner, inner_types, out, costs, context)
+        _flatten_effect(
+            effect.effect, variables + fresh, condition, inner, inner_types, out, costs, context
+        )
     elif isinstance(effect, ConditionalEffect):
         node = nnf(effect.condition, True, renaming, context)
         for extra, literals in dnf(node, types, context):
             inner_types = {**types, **{v.name: v.types for v in extra}}
             _flatten_effect(
-                effect.effect, variables + extra, condition + literals, renaming, inner_types, out, costs, context
+                effect.effect,
+                variables + extra,
+                condition + literals,
+                renaming,
+                inner_types,
+                out,
+                costs,
+                context,
             )
     elif isinstance(effect, AddEffect | DeleteEffect):
         args = tuple(renaming.get(a, a) for a in effect.atom.args)
@@ -302,4 +329,3 @@ def _flatten_effect(
     else:
         assert isinstance(effect, CostEffect)
         costs.append(effect.amount)  # the reader allows costs only outside forall and when
-

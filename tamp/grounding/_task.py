@@ -106,7 +106,9 @@ class GroundTask:
         return tuple(a for layer in self.axiom_layers for a in layer)
 
     def is_goal(self, extended_state: int) -> bool:
-        return extended_state & self.goal_pos == self.goal_pos and not extended_state & self.goal_neg
+        return (
+            extended_state & self.goal_pos == self.goal_pos and not extended_state & self.goal_neg
+        )
 
     def describe(self, state: int) -> list[str]:
         return [self.facts[i] for i in bits(state)]

@@ -59,7 +59,9 @@ def formula_to_pddl(formula: Formula) -> str:
             f"({keyword} )", f"({keyword})"
         )
     if isinstance(formula, Imply):
-        return f"(imply {formula_to_pddl(formula.antecedent)} {formula_to_pddl(formula.consequent)})"
+        return (
+            f"(imply {formula_to_pddl(formula.antecedent)} {formula_to_pddl(formula.consequent)})"
+        )
     keyword = "exists" if isinstance(formula, Exists) else "forall"
     assert isinstance(formula, Exists | ForAll)
     return f"({keyword} ({_parameters(formula.variables)}) {formula_to_pddl(formula.body)})"
@@ -80,7 +82,9 @@ def effect_to_pddl(effect: Effect) -> str:
     if isinstance(effect, DeleteEffect):
         return f"(not {effect.atom})"
     if isinstance(effect, ConjunctiveEffect):
-        return f"(and {' '.join(effect_to_pddl(e) for e in effect.effects)})".replace("(and )", "(and)")
+        return f"(and {' '.join(effect_to_pddl(e) for e in effect.effects)})".replace(
+            "(and )", "(and)"
+        )
     if isinstance(effect, UniversalEffect):
         return f"(forall ({_parameters(effect.variables)}) {effect_to_pddl(effect.effect)})"
     if isinstance(effect, ConditionalEffect):
@@ -107,7 +111,11 @@ def domain_to_pddl(domain: Domain) -> str:
         lines.append(f"  (:constants {_objects(domain.constants)})")
     lines.append("  (:predicates")
     for predicate in domain.predicates:
-        lines.append(f"    ({' '.join((predicate.name, _parameters(predicate.parameters)))})".replace(" )", ")"))
+        lines.append(
+            f"    ({' '.join((predicate.name, _parameters(predicate.parameters)))})".replace(
+                " )", ")"
+            )
+        )
     lines.append("  )")
     lines.append("  (:functions")
     for function in domain.functions:
@@ -155,4 +163,3 @@ def _uses_costs(domain: Domain) -> bool:
         return False
 
     return any(walk(a.effect) for a in domain.actions)
-

@@ -26,8 +26,8 @@ from tamp.errors import (
     UnsupportedFeatureError,
 )
 from tamp.language import _requirements
-from tamp.language._strata import StratificationFailure, literals, stratify
 from tamp.language._sexpr import SExpr, SList, Symbol, describe, read_sexprs
+from tamp.language._strata import StratificationFailure, literals, stratify
 from tamp.language._syntax import (
     EQUALITY,
     OBJECT,
@@ -59,8 +59,8 @@ from tamp.language._syntax import (
     Parameter,
     Predicate,
     Problem,
-    TypedObject,
     TypeDefinition,
+    TypedObject,
     TypeHierarchy,
     UniversalEffect,
     is_variable,
@@ -76,7 +76,9 @@ _ARITHMETIC = frozenset({"+", "-", "*", "/"})
 _NUMERIC_UPDATES = frozenset({"assign", "decrease", "scale-up", "scale-down"})
 
 
-def fail(message: str, at: SExpr | SourceLocation | None, kind: type[ParseError] = PddlSyntaxError) -> NoReturn:
+def fail(
+    message: str, at: SExpr | SourceLocation | None, kind: type[ParseError] = PddlSyntaxError
+) -> NoReturn:
     location = at.location if isinstance(at, Symbol | SList) else at
     raise kind(message, location)
 
@@ -214,7 +216,10 @@ def sections(items: _Items, allowed: Sequence[str], what: str) -> dict[str, SLis
     repeated = {":action", ":derived", ":stream", ":function", ":predicate", ":rule"}
     for item in items.rest():
         if not isinstance(item, SList) or not item.items or not isinstance(item.items[0], Symbol):
-            fail(f"expected a section such as '({allowed[0]} ...)' in {what}, found {describe(item)}", item)
+            fail(
+                f"expected a section such as '({allowed[0]} ...)' in {what}, found {describe(item)}",
+                item,
+            )
         keyword = item.items[0].text
         if keyword not in allowed:
             fail(
@@ -238,7 +243,9 @@ class TypedName:
     type_symbol: SExpr | None
 
 
-def typed_list(exprs: Sequence[SExpr], what: str, checks: _Checks, *, variables: bool) -> list[TypedName]:
+def typed_list(
+    exprs: Sequence[SExpr], what: str, checks: _Checks, *, variables: bool
+) -> list[TypedName]:
     """Read ``a b - t c - (either u v) d`` into names with their types (``object`` by default)."""
     result: list[TypedName] = []
     pending: list[Symbol] = []
@@ -258,7 +265,10 @@ def typed_list(exprs: Sequence[SExpr], what: str, checks: _Checks, *, variables:
             index += 2
             continue
         if not isinstance(expr, Symbol):
-            fail(f"expected a {'variable' if variables else 'name'} in {what}, found {describe(expr)}", expr)
+            fail(
+                f"expected a {'variable' if variables else 'name'} in {what}, found {describe(expr)}",
+                expr,
+            )
         if variables and not is_variable(expr.text):
             fail(f"expected a variable (starting with '?') in {what}, found '{expr.text}'", expr)
         if not variables:
@@ -278,7 +288,9 @@ def type_names(expr: SExpr) -> tuple[str, ...]:
     head = items.symbol("'either'")
     if head.text != "either":
         fail(f"expected a type name or '(either ...)', found {describe(expr)}", expr)
-    names = tuple(name_of(items.symbol("a type name"), "a type name") for _ in range(len(expr.items) - 1))
+    names = tuple(
+        name_of(items.symbol("a type name"), "a type name") for _ in range(len(expr.items) - 1)
+    )
     if not names:
         fail("'(either)' names no types", expr)
     return names
@@ -317,12 +329,19 @@ class _Vocabulary:
 
     def parameters(self, expr: SExpr, what: str) -> tuple[Parameter, ...]:
         if not isinstance(expr, SList):
-            fail(f"expected a parenthesised list of parameters for {what}, found {describe(expr)}", expr)
+            fail(
+                f"expected a parenthesised list of parameters for {what}, found {describe(expr)}",
+                expr,
+            )
         seen: set[str] = set()
         result = []
         for typed in typed_list(expr.items, what, self.checks, variables=True):
             if typed.name in seen:
-                fail(f"parameter '{typed.name}' appears twice in {what}", typed.symbol, DuplicateNameError)
+                fail(
+                    f"parameter '{typed.name}' appears twice in {what}",
+                    typed.symbol,
+                    DuplicateNameError,
+                )
             seen.add(typed.name)
             self.check_types(typed.types, typed.type_symbol or typed.symbol)
             result.append(Parameter(typed.name, typed.types, typed.symbol.location))
@@ -408,7 +427,9 @@ class _Vocabulary:
                 expr,
                 ArityError,
             )
-        for (term, types), parameter, symbol in zip(terms, predicate.parameters, expr.items[1:]):
+        for (term, types), parameter, symbol in zip(
+            terms, predicate.parameters, expr.items[1:], strict=True
+        ):
             if not self.types.compatible(types, parameter.types):
                 self.checks.warn(
                     f"'{term}' of type {' or '.join(types)} can never be a "
@@ -527,7 +548,9 @@ class _Vocabulary:
                 fail(f"wrong number of operands for '{head.text}'", expr, ArityError)
             return Arithmetic(head.text, operands, expr.location)
         name = name_of(head, "a function name")
-        args = tuple(self.term(items.symbol("a term"), scope)[0] for _ in range(len(expr.items) - 1))
+        args = tuple(
+            self.term(items.symbol("a term"), scope)[0] for _ in range(len(expr.items) - 1)
+        )
         function = self.functions.get(name)
         if function is None:
             fail(
@@ -536,7 +559,11 @@ class _Vocabulary:
                 UndeclaredNameError,
             )
         if len(args) != function.arity:
-            fail(f"function '{name}' takes {function.arity} argument(s), found {len(args)}", expr, ArityError)
+            fail(
+                f"function '{name}' takes {function.arity} argument(s), found {len(args)}",
+                expr,
+                ArityError,
+            )
         return FunctionTerm(name, args, expr.location)
 
 
@@ -592,8 +619,12 @@ def parse_domain(text: str, file: str = "<string>", *, strict: bool = False) -> 
         frozenset(head.name for head, _ in axiom_heads),
     )
     axioms = tuple(
-        Axiom(head, vocabulary.formula(body, {p.name: p.types for p in head.parameters}, "axiom"), section.location)
-        for (head, body), section in zip(axiom_heads, derived_sections)
+        Axiom(
+            head,
+            vocabulary.formula(body, {p.name: p.types for p in head.parameters}, "axiom"),
+            section.location,
+        )
+        for (head, body), section in zip(axiom_heads, derived_sections, strict=True)
     )
     check_stratified(axioms)
     actions: list[Action] = []
@@ -659,7 +690,11 @@ def read_types(section: SList | None, checks: _Checks) -> TypeHierarchy:
     entries = typed_list(section.items[1:], "the :types section", checks, variables=False)
     for entry in entries:
         if len(entry.types) > 1:
-            fail("a type's parent cannot be an '(either ...)' type", entry.type_symbol or entry.symbol, UnsupportedFeatureError)
+            fail(
+                "a type's parent cannot be an '(either ...)' type",
+                entry.type_symbol or entry.symbol,
+                UnsupportedFeatureError,
+            )
         parent = entry.types[0]
         if entry.name == OBJECT:
             if parent != OBJECT:
@@ -679,12 +714,12 @@ def read_types(section: SList | None, checks: _Checks) -> TypeHierarchy:
     hierarchy = TypeHierarchy(tuple(definitions.values()))
     for definition in hierarchy.definitions:
         seen = {definition.name}
-        parent = definition.parent
-        while parent is not None:
-            if parent in seen:
+        ancestor = definition.parent
+        while ancestor is not None:
+            if ancestor in seen:
                 fail(f"type '{definition.name}' is its own ancestor", definition.location)
-            seen.add(parent)
-            parent = hierarchy.parents.get(parent)
+            seen.add(ancestor)
+            ancestor = hierarchy.parents.get(ancestor)
     return hierarchy
 
 
@@ -699,7 +734,10 @@ def read_objects(
     result: dict[str, TypedObject] = {}
     for entry in typed_list(section.items[1:], f"the {what}s", vocabulary.checks, variables=False):
         if len(entry.types) > 1:
-            fail(f"a {what} must have a single type, not '(either ...)'", entry.type_symbol or entry.symbol)
+            fail(
+                f"a {what} must have a single type, not '(either ...)'",
+                entry.type_symbol or entry.symbol,
+            )
         vocabulary.check_types(entry.types, entry.type_symbol or entry.symbol)
         obj = TypedObject(entry.name, entry.types[0], entry.symbol.location)
         earlier = result.get(entry.name) or existing.get(entry.name)
@@ -710,7 +748,9 @@ def read_objects(
                     entry.symbol,
                     DuplicateNameError,
                 )
-            vocabulary.checks.warn(f"{what} '{entry.name}' is declared twice", entry.symbol, DuplicateNameError)
+            vocabulary.checks.warn(
+                f"{what} '{entry.name}' is declared twice", entry.symbol, DuplicateNameError
+            )
             continue
         result[entry.name] = obj
     return list(result.values())
@@ -770,9 +810,15 @@ def read_axiom_head(
             head.items[0],
             UndeclaredNameError,
         )
-    parameters = vocabulary.parameters(SList(head.items[1:], head.location), f"derived predicate '{name}'")
+    parameters = vocabulary.parameters(
+        SList(head.items[1:], head.location), f"derived predicate '{name}'"
+    )
     if len(parameters) != declared.arity:
-        fail(f"predicate '{name}' takes {declared.arity} argument(s), found {len(parameters)}", head, ArityError)
+        fail(
+            f"predicate '{name}' takes {declared.arity} argument(s), found {len(parameters)}",
+            head,
+            ArityError,
+        )
     return Predicate(name, parameters, head.location), body
 
 
@@ -792,16 +838,16 @@ def read_action(section: SList, vocabulary: _Vocabulary) -> Action:
         if key.text in parts:
             fail(f"'{key.text}' appears twice in {what}", key, DuplicateNameError)
         parts[key.text] = items.next(f"the value of '{key.text}' in {what}")
-    parameters = (
-        vocabulary.parameters(parts[":parameters"], what) if ":parameters" in parts else ()
-    )
+    parameters = vocabulary.parameters(parts[":parameters"], what) if ":parameters" in parts else ()
     scope = {p.name: p.types for p in parameters}
     precondition = (
         vocabulary.formula(parts[":precondition"], scope, "precondition")
         if ":precondition" in parts
         else And(())
     )
-    effect = vocabulary.effect(parts[":effect"], scope) if ":effect" in parts else ConjunctiveEffect(())
+    effect = (
+        vocabulary.effect(parts[":effect"], scope) if ":effect" in parts else ConjunctiveEffect(())
+    )
     return Action(name, parameters, precondition, effect, section.location)
 
 
@@ -810,7 +856,9 @@ def read_action(section: SList, vocabulary: _Vocabulary) -> Action:
 _PROBLEM_SECTIONS = (":domain", ":requirements", ":objects", ":init", ":goal", ":metric")
 
 
-def parse_problem(text: str, domain: Domain, file: str = "<string>", *, strict: bool = False) -> Problem:
+def parse_problem(
+    text: str, domain: Domain, file: str = "<string>", *, strict: bool = False
+) -> Problem:
     """Read a PDDL problem for `domain`. Raises a `ParseError` subclass with the location."""
     checks = _Checks(file, strict)
     name, items = read_top_level(text, file, "problem")
@@ -882,7 +930,10 @@ def read_init(
                 fail("expected '(= (function args) number)' in :init", item)
             value = vocabulary.numeric(item.items[2], {})
             if not isinstance(value, NumericConstant):
-                fail(f"expected a number as the value of {term}, found {describe(item.items[2])}", item.items[2])
+                fail(
+                    f"expected a number as the value of {term}, found {describe(item.items[2])}",
+                    item.items[2],
+                )
             key = (term.function, term.args)
             if key in values and values[key] != value.value:
                 fail(f"{term} is given two values in :init", item, DuplicateNameError)
@@ -911,10 +962,16 @@ def read_metric(section: SList | None, vocabulary: _Vocabulary) -> Metric | None
     items.next("':metric'")
     direction = items.symbol("'minimize'")
     if direction.text != "minimize":
-        fail(f"only 'minimize' metrics are supported, found '{direction.text}'", direction, UnsupportedFeatureError)
+        fail(
+            f"only 'minimize' metrics are supported, found '{direction.text}'",
+            direction,
+            UnsupportedFeatureError,
+        )
     expression = vocabulary.numeric(items.next("the metric expression"), {})
     items.finish()
     if not (isinstance(expression, FunctionTerm) and expression.function == TOTAL_COST):
-        fail("only '(:metric minimize (total-cost))' is supported", section, UnsupportedFeatureError)
+        fail(
+            "only '(:metric minimize (total-cost))' is supported", section, UnsupportedFeatureError
+        )
     vocabulary.checks.use(":action-costs", section.items[0])
     return Metric(expression, section.location)

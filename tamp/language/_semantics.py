@@ -73,6 +73,11 @@ class Semantics:
             [a for a in axioms if strata[a.head.name] == level]
             for level in sorted(set(strata.values()))
         ]
+        self._recursive = [
+            any(p in {a.head.name for a in layer} for a in layer for p, _ in literals(a.body))
+            for layer in self._layers
+        ]
+        """Whether a layer's axioms use its own predicates (else one pass computes it)."""
         self._derived: tuple[State, State] | None = None
         """The last state derived and its result: `step` is often asked about one state."""
 
@@ -82,28 +87,31 @@ class Semantics:
     def _bindings(self, parameters: Sequence[Parameter]) -> Iterable[dict[str, str]]:
         pools = [self.task.objects_of(p.types) for p in parameters]
         for values in itertools.product(*pools):
-            yield {p.name: v for p, v in zip(parameters, values)}
+            yield {p.name: v for p, v in zip(parameters, values, strict=True)}
 
     def derive(self, state: State) -> State:
         """`state` with every derived atom that holds in it."""
         if self._derived is not None and self._derived[0] == state:
             return self._derived[1]
         current = set(state)
-        for layer in self._layers:
-            changed = True
-            while changed:
-                changed = False
+        for layer, recursive in zip(self._layers, self._recursive, strict=True):
+            while True:
+                added = False
                 for axiom in layer:
                     for binding in self._bindings(axiom.head.parameters):
                         atom = (axiom.head.name, *(binding[p.name] for p in axiom.head.parameters))
                         if atom not in current and self.holds(axiom.body, current, binding):
                             current.add(atom)
-                            changed = True
+                            added = True
+                if not (added and recursive):
+                    break
         result = frozenset(current)
         self._derived = (state, result)
         return result
 
-    def holds(self, formula: Formula, state: set[GroundAtom] | State, binding: Mapping[str, str]) -> bool:
+    def holds(
+        self, formula: Formula, state: set[GroundAtom] | State, binding: Mapping[str, str]
+    ) -> bool:
         if isinstance(formula, Atom):
             args = tuple(binding.get(a, a) for a in formula.args)
             if formula.predicate == EQUALITY:
@@ -120,6 +128,12 @@ class Semantics:
                 formula.consequent, state, binding
             )
         assert isinstance(formula, Exists | ForAll)
+        if isinstance(formula, Exists) and isinstance(formula.body, And):
+            # Conjuncts that ignore the quantified variables are checked once, not per binding.
+            names = {v.name for v in formula.variables}
+            outer = [f for f in formula.body.operands if not _mentions(f, names)]
+            if outer and not all(self.holds(f, state, binding) for f in outer):
+                return False
         inner = (
             self.holds(formula.body, state, {**binding, **extra})
             for extra in self._bindings(formula.variables)
@@ -177,12 +191,12 @@ class Semantics:
         if len(args) != len(action.parameters):
             return f"'{name}' takes {len(action.parameters)} arguments, got {len(args)}"
         types = self.task.object_types
-        for parameter, arg in zip(action.parameters, args):
+        for parameter, arg in zip(action.parameters, args, strict=True):
             if arg not in types:
                 return f"'{arg}' is not an object"
             if not any(self.task.domain.types.is_subtype(types[arg], t) for t in parameter.types):
                 return f"'{arg}' is not of type {' or '.join(parameter.types)}"
-        binding = {p.name: a for p, a in zip(action.parameters, args)}
+        binding = {p.name: a for p, a in zip(action.parameters, args, strict=True)}
         extended = self.derive(state)
         if not self.holds(action.precondition, extended, binding):
             return "its precondition does not hold"
@@ -194,6 +208,19 @@ class Semantics:
             return "its cost is undefined (a function value is missing)"
         cost = sum(c for c in costs if c is not None) if self.task.uses_action_costs else 1.0
         return (state - deletes) | adds, cost
+
+
+def _mentions(formula: Formula, names: set[str]) -> bool:
+    if isinstance(formula, Atom):
+        return any(a in names for a in formula.args)
+    if isinstance(formula, Not):
+        return _mentions(formula.operand, names)
+    if isinstance(formula, And | Or):
+        return any(_mentions(f, names) for f in formula.operands)
+    if isinstance(formula, Imply):
+        return _mentions(formula.antecedent, names) or _mentions(formula.consequent, names)
+    assert isinstance(formula, Exists | ForAll)
+    return _mentions(formula.body, names - {v.name for v in formula.variables})
 
 
 def validate_plan(task: Task, plan: Sequence[Step]) -> ValidationResult:

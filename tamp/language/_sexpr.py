@@ -62,9 +62,7 @@ def read_sexprs(text: str, file: str = "<string>") -> list[SExpr]:
         elif match.group(3) is not None:
             stack[-1][1].append(Symbol(match.group(3).lower(), locate(match.start())))
     if len(stack) > 1:
-        raise PddlSyntaxError(
-            "'(' is never closed (the file ends first)", locate(stack[-1][0])
-        )
+        raise PddlSyntaxError("'(' is never closed (the file ends first)", locate(stack[-1][0]))
     return stack[0][1]
 
 

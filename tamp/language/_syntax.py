@@ -27,10 +27,6 @@ def is_variable(term: str) -> bool:
     return term.startswith("?")
 
 
-def _loc() -> SourceLocation | None:
-    return field(default=None, compare=False, repr=False)  # type: ignore[return-value]
-
-
 # --- Typed names ------------------------------------------------------------------------------
 
 
@@ -40,7 +36,7 @@ class Parameter:
 
     name: str
     types: tuple[str, ...] = (OBJECT,)
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -49,7 +45,7 @@ class TypedObject:
 
     name: str
     type: str = OBJECT
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -57,14 +53,14 @@ class TypeDefinition:
     name: str
     parent: str | None
     """None only for the root type ``object``."""
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class Predicate:
     name: str
     parameters: tuple[Parameter, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
     @property
     def arity(self) -> int:
@@ -77,7 +73,7 @@ class Function:
 
     name: str
     parameters: tuple[Parameter, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
     @property
     def arity(self) -> int:
@@ -93,7 +89,7 @@ class Atom:
 
     predicate: str
     args: tuple[str, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
     def __str__(self) -> str:
         return f"({' '.join((self.predicate, *self.args))})"
@@ -102,7 +98,7 @@ class Atom:
 @dataclass(frozen=True)
 class Not:
     operand: Formula
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -110,7 +106,7 @@ class And:
     """A conjunction; ``And(())`` is true."""
 
     operands: tuple[Formula, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -118,28 +114,28 @@ class Or:
     """A disjunction; ``Or(())`` is false."""
 
     operands: tuple[Formula, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class Imply:
     antecedent: Formula
     consequent: Formula
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class Exists:
     variables: tuple[Parameter, ...]
     body: Formula
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class ForAll:
     variables: tuple[Parameter, ...]
     body: Formula
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 Formula = Atom | Not | And | Or | Imply | Exists | ForAll
@@ -153,7 +149,7 @@ TRUE = And(())
 @dataclass(frozen=True)
 class NumericConstant:
     value: float
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -162,7 +158,7 @@ class FunctionTerm:
 
     function: str
     args: tuple[str, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
     def __str__(self) -> str:
         return f"({' '.join((self.function, *self.args))})"
@@ -174,7 +170,7 @@ class Arithmetic:
 
     operator: str
     operands: tuple[NumericExpression, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 NumericExpression = NumericConstant | FunctionTerm | Arithmetic
@@ -186,19 +182,19 @@ NumericExpression = NumericConstant | FunctionTerm | Arithmetic
 @dataclass(frozen=True)
 class AddEffect:
     atom: Atom
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class DeleteEffect:
     atom: Atom
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
 class ConjunctiveEffect:
     effects: tuple[Effect, ...]
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -207,7 +203,7 @@ class UniversalEffect:
 
     variables: tuple[Parameter, ...]
     effect: Effect
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -216,7 +212,7 @@ class ConditionalEffect:
 
     condition: Formula
     effect: Effect
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -224,7 +220,7 @@ class CostEffect:
     """``(increase (total-cost) amount)``."""
 
     amount: NumericExpression
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 Effect = (
@@ -243,7 +239,7 @@ class Action:
     parameters: tuple[Parameter, ...]
     precondition: Formula = TRUE
     effect: Effect = NO_EFFECT
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -252,7 +248,7 @@ class Axiom:
 
     head: Predicate
     body: Formula
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -297,9 +293,7 @@ class TypeHierarchy:
 
     def compatible(self, types_a: tuple[str, ...], types_b: tuple[str, ...]) -> bool:
         """Whether an object could have one of `types_a` and one of `types_b` at once."""
-        return any(
-            self.is_subtype(a, b) or self.is_subtype(b, a) for a in types_a for b in types_b
-        )
+        return any(self.is_subtype(a, b) or self.is_subtype(b, a) for a in types_a for b in types_b)
 
 
 @dataclass(frozen=True)
@@ -338,7 +332,7 @@ class Metric:
     """``(:metric minimize expression)``; only minimisation of total cost is supported."""
 
     expression: NumericExpression
-    location: SourceLocation | None = _loc()
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
 
 
 @dataclass(frozen=True)

@@ -14,6 +14,7 @@ import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any, Generic, TypeVar
 
 from tamp.deadline import Deadline
 from tamp.grounding import AxiomEvaluator, GroundTask
@@ -38,20 +39,23 @@ class SearchOutcome:
     generated: int = 0
 
 
-class _Alternation:
-    """A regular and a preferred open list, taken from in turn (the preferred one more often
-    after progress)."""
+Entry = TypeVar("Entry", bound=tuple[Any, ...])
+
+
+class _Alternation(Generic[Entry]):
+    """A regular and a preferred open list (heaps of `Entry` tuples), taken from in turn, the
+    preferred one more often after progress."""
 
     def __init__(self) -> None:
-        self.lists: list[list[tuple[object, ...]]] = [[], []]
+        self.lists: tuple[list[Entry], list[Entry]] = ([], [])
         self.turns = [0, 0]
 
-    def push(self, entry: tuple[object, ...], preferred: bool) -> None:
+    def push(self, entry: Entry, preferred: bool) -> None:
         heapq.heappush(self.lists[0], entry)
         if preferred:
             heapq.heappush(self.lists[1], entry)
 
-    def pop(self) -> tuple[object, ...] | None:
+    def pop(self) -> Entry | None:
         regular, preferred = self.lists
         if not preferred:
             choice = 0
@@ -107,15 +111,18 @@ def eager_search(
     best_g: dict[int, float] = {initial: 0.0}
     closed: set[int] = set()
     counter = itertools.count()
+    # (priority, h, tie-break, g, state, extended state, preferred operators of the state)
+    open_lists: _Alternation[tuple[float, float, int, float, int, int, Sequence[int]]]
     open_lists = _Alternation()
-    open_lists.push((h_weight * h, h, next(counter), 0.0, initial, initial_extended, preferred), False)
+    open_lists.push(
+        (h_weight * h, h, next(counter), 0.0, initial, initial_extended, preferred), False
+    )
     best_h = h
     while True:
         entry = open_lists.pop()
         if entry is None:
             return outcome
-        _, _, _, g, state, extended, preferred = entry  # type: ignore[misc]
-        assert isinstance(state, int) and isinstance(extended, int) and isinstance(g, float)
+        _, _, _, g, state, extended, preferred = entry
         if g > best_g[state] or (greedy and state in closed):
             continue
         if not greedy and task.is_goal(extended):
@@ -127,7 +134,7 @@ def eager_search(
         if outcome.expansions % _CHECK_EVERY == 0 and deadline.expired():
             outcome.status = PlanStatus.TIMEOUT
             return outcome
-        preferred_set = set(preferred) if preferred_operators else ()  # type: ignore[arg-type]
+        preferred_set = set(preferred) if preferred_operators else set()
         for index in successors(extended):
             successor = actions[index].apply(state, extended)
             new_g = g + costs[index]
@@ -178,17 +185,16 @@ def lazy_greedy_search(
     outcome = SearchOutcome(PlanStatus.UNSOLVABLE, [])
     parents: dict[int, tuple[int, int]] = {}
     counter = itertools.count()
-    open_lists = _Alternation()
     # An entry is (parent's h, tie-break, parent state, parent's extended state, action); the
     # initial state enters as the successor of no parent through no action.
+    open_lists: _Alternation[tuple[float, int, int, int, int]] = _Alternation()
     open_lists.push((0.0, next(counter), -1, -1, -1), False)
     best_h = math.inf
     while True:
         entry = open_lists.pop()
         if entry is None:
             return outcome
-        _, _, parent, parent_extended, index = entry  # type: ignore[misc]
-        assert isinstance(parent, int) and isinstance(parent_extended, int) and isinstance(index, int)
+        _, _, parent, parent_extended, index = entry
         state = task.initial_state if index < 0 else actions[index].apply(parent, parent_extended)
         if state in parents:
             continue

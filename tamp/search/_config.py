@@ -34,11 +34,17 @@ class PlannerConfig:
 
     def __post_init__(self) -> None:
         if self.planner not in PLANNERS:
-            raise ValueError(f"unknown planner {self.planner!r}; expected one of {', '.join(PLANNERS)}")
+            raise ValueError(
+                f"unknown planner {self.planner!r}; expected one of {', '.join(PLANNERS)}"
+            )
         if self.planner == "python" and self.search not in SEARCHES:
-            raise ValueError(f"unknown search {self.search!r}; expected one of {', '.join(SEARCHES)}")
+            raise ValueError(
+                f"unknown search {self.search!r}; expected one of {', '.join(SEARCHES)}"
+            )
         if self.cost_type not in COST_TYPES:
-            raise ValueError(f"unknown cost type {self.cost_type!r}; expected one of {', '.join(COST_TYPES)}")
+            raise ValueError(
+                f"unknown cost type {self.cost_type!r}; expected one of {', '.join(COST_TYPES)}"
+            )
         if self.timeout is not None and self.timeout <= 0:
             raise ValueError("the timeout must be positive")
         if self.weight < 1:

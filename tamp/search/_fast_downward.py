@@ -24,8 +24,12 @@ from tamp.search._result import PlanResult, PlanStatistics, PlanStatus, PlanStep
 
 _ALIASES = {"lazy-gbfs": "lama-first"}
 
-_UNSOLVABLE = {10: "the translator proved the task unsolvable", 11: "the search proved the task unsolvable",
-               12: "the (incomplete) search found no plan", 13: "no plan within the cost bound"}
+_UNSOLVABLE = {
+    10: "the translator proved the task unsolvable",
+    11: "the search proved the task unsolvable",
+    12: "the (incomplete) search found no plan",
+    13: "no plan within the cost bound",
+}
 _OUT_OF_TIME = {21, 23, 24}
 
 
@@ -80,7 +84,11 @@ def solve_fast_downward(task: Task, config: PlannerConfig) -> PlanResult:
         except subprocess.TimeoutExpired:
             seconds = {"total": time.perf_counter() - start}
             return PlanResult(
-                PlanStatus.TIMEOUT, (), None, PlanStatistics(seconds=seconds), label,
+                PlanStatus.TIMEOUT,
+                (),
+                None,
+                PlanStatistics(seconds=seconds),
+                label,
                 f"Fast Downward did not finish within {config.timeout:g} s",
             )
         output = completed.stdout
@@ -111,14 +119,22 @@ def solve_fast_downward(task: Task, config: PlannerConfig) -> PlanResult:
         )
         validation = validate_plan(task, plan)
         if not validation.valid:
-            raise PlannerError(f"Fast Downward returned a plan that does not validate: {validation.message}")
+            raise PlannerError(
+                f"Fast Downward returned a plan that does not validate: {validation.message}"
+            )
         return PlanResult(PlanStatus.SOLVED, plan, validation.cost, statistics, label)
     if code in _UNSOLVABLE:
         return PlanResult(PlanStatus.UNSOLVABLE, (), None, statistics, label, _UNSOLVABLE[code])
     if code in _OUT_OF_TIME:
         return PlanResult(
-            PlanStatus.TIMEOUT, (), None, statistics, label,
-            f"Fast Downward reached the time limit of {config.timeout:g} s" if config.timeout else "out of time",
+            PlanStatus.TIMEOUT,
+            (),
+            None,
+            statistics,
+            label,
+            f"Fast Downward reached the time limit of {config.timeout:g} s"
+            if config.timeout
+            else "out of time",
         )
     tail = "\n".join((completed.stderr or output).strip().splitlines()[-5:])
     raise PlannerError(f"Fast Downward failed with exit code {code}:\n{tail}")

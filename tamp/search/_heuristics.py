@@ -53,7 +53,9 @@ class GoalCountHeuristic:
         self._neg = task.goal_neg
 
     def __call__(self, extended_state: int) -> Evaluation:
-        missing = (self._pos & ~extended_state).bit_count() + (self._neg & extended_state).bit_count()
+        missing = (self._pos & ~extended_state).bit_count() + (
+            self._neg & extended_state
+        ).bit_count()
         return float(missing), ()
 
 
@@ -79,7 +81,9 @@ class RelaxationHeuristic:
                 owner.append(index)
             for effect in action.conditional:
                 for fact in bits(effect.add):
-                    preconditions.append(pre + [f for f in bits(effect.condition_pos) if f not in pre])
+                    preconditions.append(
+                        pre + [f for f in bits(effect.condition_pos) if f not in pre]
+                    )
                     effects.append(fact)
                     base.append(costs[index])
                     owner.append(index)

@@ -14,9 +14,13 @@ from tamp.search._heuristics import make_heuristic
 from tamp.search._result import PlanResult, PlanStatistics, PlanStatus, PlanStep
 
 
-def search_ground_task(ground_task: GroundTask, config: PlannerConfig, deadline: Deadline) -> SearchOutcome:
+def search_ground_task(
+    ground_task: GroundTask, config: PlannerConfig, deadline: Deadline
+) -> SearchOutcome:
     """Run the configured search on an already grounded task."""
-    unit = config.cost_type == "unit" or (config.cost_type == "auto" and not ground_task.action_costs)
+    unit = config.cost_type == "unit" or (
+        config.cost_type == "auto" and not ground_task.action_costs
+    )
     costs = [1.0 if unit else a.cost for a in ground_task.actions]
     heuristic = make_heuristic(config.heuristic_name, ground_task, costs)
     if config.search == "lazy-gbfs":
@@ -45,7 +49,11 @@ def solve_python(task: Task, config: PlannerConfig) -> PlanResult:
     except DeadlineExceeded:
         seconds["ground"] = seconds["total"] = time.perf_counter() - start
         return PlanResult(
-            PlanStatus.TIMEOUT, (), None, PlanStatistics(seconds=seconds), config.label,
+            PlanStatus.TIMEOUT,
+            (),
+            None,
+            PlanStatistics(seconds=seconds),
+            config.label,
             f"the time limit of {config.timeout:g} s was reached while grounding",
         )
     seconds["ground"] = time.perf_counter() - start
@@ -58,7 +66,11 @@ def solve_python(task: Task, config: PlannerConfig) -> PlanResult:
         seconds["search"] = 0.0
         seconds["total"] = time.perf_counter() - start
         return PlanResult(
-            PlanStatus.UNSOLVABLE, (), None, PlanStatistics(**grounded, seconds=seconds), config.label,
+            PlanStatus.UNSOLVABLE,
+            (),
+            None,
+            PlanStatistics(**grounded, seconds=seconds),
+            config.label,
             "the goal is unreachable even when delete effects are ignored",
         )
     search_start = time.perf_counter()
@@ -74,7 +86,11 @@ def solve_python(task: Task, config: PlannerConfig) -> PlanResult:
     )
     if outcome.status is PlanStatus.TIMEOUT:
         return PlanResult(
-            PlanStatus.TIMEOUT, (), None, statistics, config.label,
+            PlanStatus.TIMEOUT,
+            (),
+            None,
+            statistics,
+            config.label,
             f"the time limit of {config.timeout:g} s was reached while searching",
         )
     if outcome.status is PlanStatus.UNSOLVABLE:

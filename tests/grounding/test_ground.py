@@ -21,7 +21,14 @@ def test_static_facts_are_compiled_away() -> None:
 def test_only_reachable_actions_are_instantiated() -> None:
     task = ground(example("logistics"))
     names = {a.name for a in task.actions}
-    assert names == {"load-truck", "unload-truck", "load-airplane", "unload-airplane", "drive-truck", "fly-airplane"}
+    assert names == {
+        "load-truck",
+        "unload-truck",
+        "load-airplane",
+        "unload-airplane",
+        "drive-truck",
+        "fly-airplane",
+    }
     # Airplanes only load at airports, trucks only drive within their city.
     for action in task.actions:
         if action.name == "load-airplane":
@@ -31,7 +38,8 @@ def test_only_reachable_actions_are_instantiated() -> None:
     # Far fewer than the typed cross product of parameters.
     objects = example("logistics")
     product = sum(
-        _product(len(objects.objects_of(p.types)) for p in a.parameters) for a in objects.domain.actions
+        _product(len(objects.objects_of(p.types)) for p in a.parameters)
+        for a in objects.domain.actions
     )
     assert len(task.actions) < product / 2
 
@@ -76,14 +84,16 @@ def test_disjunctive_and_universal_preconditions_compile() -> None:
     evaluator = AxiomEvaluator(solvable)
     assert any(a.applicable(evaluator(solvable.initial_state)) for a in solvable.actions)
     evaluator = AxiomEvaluator(unsolvable_now)
-    assert not any(a.applicable(evaluator(unsolvable_now.initial_state)) for a in unsolvable_now.actions)
+    assert not any(
+        a.applicable(evaluator(unsolvable_now.initial_state)) for a in unsolvable_now.actions
+    )
 
 
 def test_many_disjunctions_do_not_explode() -> None:
     n = 12
-    domain = f"""(define (domain d) (:requirements :adl) (:constants {' '.join(f'o{i}' for i in range(n))})
+    domain = f"""(define (domain d) (:requirements :adl) (:constants {" ".join(f"o{i}" for i in range(n))})
       (:predicates (p ?x) (q ?x) (done))
-      (:action finish :parameters () :precondition (and {' '.join(f'(or (p o{i}) (q o{i}))' for i in range(n))})
+      (:action finish :parameters () :precondition (and {" ".join(f"(or (p o{i}) (q o{i}))" for i in range(n))})
         :effect (done)))"""
     problem = f"(define (problem x) (:domain d) (:init {' '.join(f'(q o{i})' for i in range(n))}) (:goal (done)))"
     task = ground(task_from(domain, problem))
@@ -109,7 +119,9 @@ def _is_fluent(ground_task: GroundTask, predicate: str) -> bool:
     return any(atom[0] == predicate for atom in ground_task.atoms[: ground_task.num_fluents])
 
 
-def _lifted_successors(task: Task, semantics: Semantics, state: State) -> dict[tuple[str, tuple[str, ...]], State]:
+def _lifted_successors(
+    task: Task, semantics: Semantics, state: State
+) -> dict[tuple[str, tuple[str, ...]], State]:
     result = {}
     for action in task.domain.actions:
         pools = [task.objects_of(p.types) for p in action.parameters]
@@ -120,10 +132,14 @@ def _lifted_successors(task: Task, semantics: Semantics, state: State) -> dict[t
     return result
 
 
-@pytest.mark.parametrize("name", ["briefcase", "circuit", "kitchen", "logistics-costs", "blocksworld", "gripper"])
+@pytest.mark.parametrize(
+    "name", ["briefcase", "circuit", "kitchen", "logistics-costs", "blocksworld", "gripper"]
+)
 def test_ground_successors_match_the_lifted_semantics(name: str) -> None:
     if name == "blocksworld":
-        task = load_task(EXAMPLES / "blocksworld" / "domain.pddl", EXAMPLES / "blocksworld" / "p04.pddl")
+        task = load_task(
+            EXAMPLES / "blocksworld" / "domain.pddl", EXAMPLES / "blocksworld" / "p04.pddl"
+        )
     else:
         task = example(name)
     ground_task = ground(task)
@@ -138,7 +154,9 @@ def test_ground_successors_match_the_lifted_semantics(name: str) -> None:
         derived = semantics.derive(lifted_state) - lifted_state
         # Generated derived facts (``@forall.N`` and the like) exist only in the grounded task.
         assert {
-            ground_task.atoms[i] for i in bits(extended & ~state) if not ground_task.atoms[i][0].startswith("@")
+            ground_task.atoms[i]
+            for i in bits(extended & ~state)
+            if not ground_task.atoms[i][0].startswith("@")
         } == derived
         lifted = _lifted_successors(task, semantics, lifted_state)
         grounded = {}

@@ -17,9 +17,40 @@ TRIALS = 1000
 
 _TOKENS = re.compile(r"\(|\)|[^\s()]+")
 _VOCABULARY = [
-    "(", ")", "and", "or", "not", "forall", "exists", "when", "imply", "=", "-", "?x", "?y", "either",
-    ":action", ":parameters", ":effect", ":precondition", ":derived", ":types", ":objects", "object",
-    "increase", "(total-cost)", "3", "-1", "1e400", "nan", ";", "\u00e9", "\x00", "()", "((", "))",
+    "(",
+    ")",
+    "and",
+    "or",
+    "not",
+    "forall",
+    "exists",
+    "when",
+    "imply",
+    "=",
+    "-",
+    "?x",
+    "?y",
+    "either",
+    ":action",
+    ":parameters",
+    ":effect",
+    ":precondition",
+    ":derived",
+    ":types",
+    ":objects",
+    "object",
+    "increase",
+    "(total-cost)",
+    "3",
+    "-1",
+    "1e400",
+    "nan",
+    ";",
+    "\u00e9",
+    "\x00",
+    "()",
+    "((",
+    "))",
 ]
 
 
@@ -83,7 +114,13 @@ def test_mangled_files_fail_with_a_location_or_plan(name: str) -> None:
 
 
 def test_deep_nesting_is_an_error_not_a_crash() -> None:
-    text = "(define (domain d) (:predicates (p)) (:action a :precondition " + "(and " * 5000 + "(p)" + ")" * 5000 + "))"
+    text = (
+        "(define (domain d) (:predicates (p)) (:action a :precondition "
+        + "(and " * 5000
+        + "(p)"
+        + ")" * 5000
+        + "))"
+    )
     with pytest.raises(ParseError) as caught:
         parse_domain(text)
     assert caught.value.location is not None

@@ -35,8 +35,15 @@ from tests.helpers import EXAMPLE_TASKS, EXAMPLES, example
 BLOCKS = (EXAMPLES / "blocksworld" / "domain.pddl").read_text()
 
 
-def error_at(kind: type[ParseError], text: str, line: int, column: int, *, problem: str | None = None,
-             strict: bool = False) -> ParseError:
+def error_at(
+    kind: type[ParseError],
+    text: str,
+    line: int,
+    column: int,
+    *,
+    problem: str | None = None,
+    strict: bool = False,
+) -> ParseError:
     """Parse (domain `text`, or `problem` for it) and check the error's kind and location."""
     with pytest.raises(kind) as caught:
         if problem is None:
@@ -115,7 +122,10 @@ def test_names_compare_case_insensitively() -> None:
     domain = parse_domain("""(DEFINE (DOMAIN Mixed) (:Requirements :STRIPS)
       (:PREDICATES (On ?X ?y)) (:action Go :parameters (?A ?b) :precondition (on ?a ?B)
       :effect (NOT (ON ?a ?b))))""")
-    problem = parse_problem("(define (problem P) (:domain mixed) (:objects A b) (:init (ON a B)) (:goal (not (on A b))))", domain)
+    problem = parse_problem(
+        "(define (problem P) (:domain mixed) (:objects A b) (:init (ON a B)) (:goal (not (on A b))))",
+        domain,
+    )
     assert domain.name == "mixed"
     assert domain.actions[0].precondition == Atom("on", ("?a", "?b"))
     assert problem.init == frozenset({Atom("on", ("a", "b"))})
@@ -125,8 +135,13 @@ def test_undeclared_requirements_are_warnings_with_locations() -> None:
     domain = load_domain(EXAMPLES / "kitchen" / "domain.pddl")
     messages = {w.message.split()[0]: w.location for w in domain.warnings}
     assert set(messages) == {
-        ":action-costs", ":negative-preconditions", ":universal-preconditions",
-        ":disjunctive-preconditions", ":derived-predicates", ":existential-preconditions", ":equality",
+        ":action-costs",
+        ":negative-preconditions",
+        ":universal-preconditions",
+        ":disjunctive-preconditions",
+        ":derived-predicates",
+        ":existential-preconditions",
+        ":equality",
     }
     location = messages[":universal-preconditions"]
     assert location is not None and location.line == 26
@@ -158,34 +173,83 @@ def test_empty_and_wrong_frame() -> None:
 
 
 def test_undeclared_predicate_in_an_action_with_a_suggestion() -> None:
-    text = BLOCKS.replace("(holding ?x)\n    :effect (and (not (holding ?x)) (clear ?x)", "(holdin ?x)\n    :effect (and (not (holding ?x)) (clear ?x)")
+    text = BLOCKS.replace(
+        "(holding ?x)\n    :effect (and (not (holding ?x)) (clear ?x)",
+        "(holdin ?x)\n    :effect (and (not (holding ?x)) (clear ?x)",
+    )
     error = error_at(UndeclaredNameError, text, 8, 20)
     assert "'holdin'" in error.message and "did you mean 'holding'" in error.message
 
 
 def test_undeclared_type_constant_and_variable() -> None:
-    error_at(UndeclaredNameError, "(define (domain d) (:requirements :typing) (:types a)\n (:predicates (p ?x - b)))", 2, 23)
-    error_at(UndeclaredNameError, "(define (domain d) (:predicates (p ?x))\n (:action a :precondition (p c)))", 2, 30)
-    error = error_at(UndeclaredNameError, "(define (domain d) (:predicates (p ?x))\n (:action a :parameters (?x) :effect (p ?y)))", 2, 41)
+    error_at(
+        UndeclaredNameError,
+        "(define (domain d) (:requirements :typing) (:types a)\n (:predicates (p ?x - b)))",
+        2,
+        23,
+    )
+    error_at(
+        UndeclaredNameError,
+        "(define (domain d) (:predicates (p ?x))\n (:action a :precondition (p c)))",
+        2,
+        30,
+    )
+    error = error_at(
+        UndeclaredNameError,
+        "(define (domain d) (:predicates (p ?x))\n (:action a :parameters (?x) :effect (p ?y)))",
+        2,
+        41,
+    )
     assert "?y" in error.message and "?x" in error.message
 
 
 def test_wrong_arity() -> None:
-    error_at(ArityError, "(define (domain d) (:predicates (p ?x))\n (:action a :parameters (?x) :effect (p ?x ?x)))", 2, 38)
+    error_at(
+        ArityError,
+        "(define (domain d) (:predicates (p ?x))\n (:action a :parameters (?x) :effect (p ?x ?x)))",
+        2,
+        38,
+    )
 
 
 def test_problem_errors() -> None:
-    error_at(UndeclaredNameError, BLOCKS, 1, 70, problem="(define (problem p) (:domain blocksworld) (:objects a) (:init (clear b)) (:goal (clear a)))")
-    error = error_at(UndeclaredNameError, BLOCKS, 2, 18, problem="(define (problem p) (:domain blocksworld) (:objects a)\n (:init) (:goal (stacked a)))")
+    error_at(
+        UndeclaredNameError,
+        BLOCKS,
+        1,
+        70,
+        problem="(define (problem p) (:domain blocksworld) (:objects a) (:init (clear b)) (:goal (clear a)))",
+    )
+    error = error_at(
+        UndeclaredNameError,
+        BLOCKS,
+        2,
+        18,
+        problem="(define (problem p) (:domain blocksworld) (:objects a)\n (:init) (:goal (stacked a)))",
+    )
     assert "goal" in error.message
-    error_at(ArityError, BLOCKS, 1, 63, problem="(define (problem p) (:domain blocksworld) (:objects a) (:init (on a)) (:goal (clear a)))")
-    error_at(PddlSyntaxError, BLOCKS, 1, 1, problem="(define (problem p) (:domain blocksworld) (:objects a) (:init))")
+    error_at(
+        ArityError,
+        BLOCKS,
+        1,
+        63,
+        problem="(define (problem p) (:domain blocksworld) (:objects a) (:init (on a)) (:goal (clear a)))",
+    )
+    error_at(
+        PddlSyntaxError,
+        BLOCKS,
+        1,
+        1,
+        problem="(define (problem p) (:domain blocksworld) (:objects a) (:init))",
+    )
 
 
 def test_duplicates() -> None:
     error_at(DuplicateNameError, "(define (domain d) (:predicates (p) (p ?x)))", 1, 38)
     error_at(DuplicateNameError, "(define (domain d) (:predicates (p ?x ?x)))", 1, 39)
-    error_at(DuplicateNameError, "(define (domain d) (:predicates (p))\n (:action a) (:action a))", 2, 14)
+    error_at(
+        DuplicateNameError, "(define (domain d) (:predicates (p))\n (:action a) (:action a))", 2, 14
+    )
     error_at(DuplicateNameError, "(define (domain d) (:predicates (p)) (:predicates (q)))", 1, 39)
 
 
@@ -193,14 +257,31 @@ def test_structure_errors() -> None:
     error_at(PddlSyntaxError, "(define (domain d) (:predicates (p))\n (:action a :pre (p)))", 2, 13)
     error_at(PddlSyntaxError, "(define (domain d) (:predikates (p)))", 1, 21)
     error_at(PddlSyntaxError, "(define (domain d) (:requirements :strips :typin))", 1, 43)
-    error_at(PddlSyntaxError, "(define (domain d) (:predicates (p))\n (:action a :precondition p))", 2, 27)
+    error_at(
+        PddlSyntaxError,
+        "(define (domain d) (:predicates (p))\n (:action a :precondition p))",
+        2,
+        27,
+    )
     error_at(PddlSyntaxError, "(define (domain d) (:predicates (p ?x -)))", 1, 39)
 
 
 def test_unsupported_features_are_named() -> None:
-    error_at(UnsupportedFeatureError, "(define (domain d) (:requirements :durative-actions))", 1, 35)
-    error_at(UnsupportedFeatureError, "(define (domain d) (:predicates (p)) (:functions (f))\n (:action a :precondition (> (f) 1)))", 2, 27)
-    error_at(UnsupportedFeatureError, "(define (domain d) (:predicates (p)) (:functions (f))\n (:action a :effect (assign (f) 1)))", 2, 21)
+    error_at(
+        UnsupportedFeatureError, "(define (domain d) (:requirements :durative-actions))", 1, 35
+    )
+    error_at(
+        UnsupportedFeatureError,
+        "(define (domain d) (:predicates (p)) (:functions (f))\n (:action a :precondition (> (f) 1)))",
+        2,
+        27,
+    )
+    error_at(
+        UnsupportedFeatureError,
+        "(define (domain d) (:predicates (p)) (:functions (f))\n (:action a :effect (assign (f) 1)))",
+        2,
+        21,
+    )
 
 
 def test_type_mismatch_is_a_warning_or_an_error_under_strict() -> None:
@@ -225,8 +306,10 @@ def test_derived_predicates_cannot_be_effects_or_init() -> None:
     circuit = (EXAMPLES / "circuit" / "domain.pddl").read_text()
     error_at(ParseError, circuit.replace("(not (broken ?n))))", "(powered ?n)))"), 26, 13)
     with pytest.raises(ParseError, match="cannot be stated"):
-        parse_problem("(define (problem p) (:domain circuit) (:objects n - node) (:init (powered n)) (:goal (lit n)))",
-                      parse_domain(circuit))
+        parse_problem(
+            "(define (problem p) (:domain circuit) (:objects n - node) (:init (powered n)) (:goal (lit n)))",
+            parse_domain(circuit),
+        )
 
 
 def test_unreadable_files(tmp_path) -> None:  # type: ignore[no-untyped-def]

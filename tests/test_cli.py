@@ -1,0 +1,126 @@
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from tamp.cli import main
+from tests.helpers import EXAMPLES
+from tests.search.test_planners import HAVE_FD, UNSOLVABLE
+
+BW = EXAMPLES / "blocksworld"
+
+
+def run(capsys: pytest.CaptureFixture[str], *args: object) -> tuple[int, str, str]:
+    code = main([str(a) for a in args])
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def test_plan_prints_the_ipc_format(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    plan_file = tmp_path / "plan.txt"
+    code, out, _ = run(
+        capsys, "plan", BW / "domain.pddl", BW / "p04.pddl", "--plan-file", plan_file
+    )
+    assert code == 0
+    lines = out.strip().splitlines()
+    assert all(line.startswith("(") and line.endswith(")") for line in lines[:-1])
+    assert lines[-1] == f"; cost = {len(lines) - 1}"
+    assert plan_file.read_text() == out
+
+
+def test_plan_json(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(
+        capsys,
+        "plan",
+        EXAMPLES / "logistics-costs" / "domain.pddl",
+        EXAMPLES / "logistics-costs" / "p01.pddl",
+        "--search",
+        "astar",
+        "--json",
+    )
+    assert code == 0
+    payload = json.loads(out)
+    assert payload["status"] == "solved" and payload["cost"] == 35
+    assert payload["planner"] == "python:astar(max)"
+    stats = payload["statistics"]
+    assert {"grounded_actions", "grounded_facts", "expansions", "evaluations", "seconds"} <= set(
+        stats
+    )
+    assert {"parse", "ground", "search", "total"} <= set(stats["seconds"])
+
+
+def test_no_plan_exits_1_with_the_reason(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    problem = tmp_path / "cycle.pddl"
+    problem.write_text(UNSOLVABLE["blocksworld"])
+    code, out, err = run(capsys, "plan", BW / "domain.pddl", problem)
+    assert code == 1 and out == ""
+    assert "no plan (unsolvable)" in err
+    code, out, _ = run(capsys, "plan", BW / "domain.pddl", problem, "--json")
+    assert code == 1 and json.loads(out)["status"] == "unsolvable"
+
+
+def test_timeout_exits_1(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = run(
+        capsys,
+        "plan",
+        BW / "domain.pddl",
+        BW / "p10.pddl",
+        "--search",
+        "astar",
+        "--heuristic",
+        "blind",
+        "--timeout",
+        "0.2",
+    )
+    assert code == 1 and "no plan (timeout)" in err
+
+
+def test_bad_input_exits_2_with_the_location(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    broken = tmp_path / "domain.pddl"
+    broken.write_text(
+        (BW / "domain.pddl").read_text().replace("(clear ?y))\n", "(clear ?y ?x))\n", 1)
+    )
+    code, _, err = run(capsys, "plan", broken, BW / "p04.pddl")
+    assert code == 2
+    assert f"{broken}:11:37: predicate 'clear' takes 1 argument(s), found 2" in err
+    code, _, err = run(capsys, "plan", tmp_path / "missing.pddl", BW / "p04.pddl")
+    assert code == 2 and "cannot read" in err
+    code, _, err = run(capsys, "plan", BW / "domain.pddl", BW / "p04.pddl", "--search", "dfs")
+    assert code == 2 and "unknown search" in err
+
+
+def test_warnings_go_to_stderr_and_strict_turns_them_into_errors(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    kitchen = EXAMPLES / "kitchen"
+    code, _, err = run(capsys, "plan", kitchen / "domain.pddl", kitchen / "p01.pddl")
+    assert code == 0 and "warning: :derived-predicates is used but not declared" in err
+    code, _, err = run(capsys, "plan", kitchen / "domain.pddl", kitchen / "p01.pddl", "--strict")
+    assert code == 2 and "domain.pddl:17:19:" in err
+
+
+@pytest.mark.skipif(not HAVE_FD, reason="Fast Downward is not installed")
+def test_fast_downward_from_the_command_line(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(
+        capsys, "plan", BW / "domain.pddl", BW / "p04.pddl", "--planner", "fd", "--json"
+    )
+    assert code == 0 and json.loads(out)["planner"] == "fd:lama-first"
+
+
+def test_console_script_is_installed() -> None:
+    tamp = Path(sys.executable).parent / "tamp"
+    completed = subprocess.run(
+        [str(tamp), "plan", BW / "domain.pddl", BW / "p04.pddl"],
+        capture_output=True,
+        text=True,
+        check=False,
+    )
+    assert completed.returncode == 0 and "; cost =" in completed.stdout
