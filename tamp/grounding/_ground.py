@@ -48,14 +48,16 @@ class _Database:
     """The atoms known so far, by predicate, with hash indexes for the joins."""
 
     def __init__(self) -> None:
-        self.atoms: dict[str, set[Args]] = defaultdict(set)
+        # Dicts, not sets: iteration follows insertion, so grounding is the same in every process
+        # whatever the string hash seed.
+        self.atoms: dict[str, dict[Args, None]] = defaultdict(dict)
         self._indexes: dict[tuple[str, tuple[int, ...]], dict[Args, list[Args]]] = {}
 
     def __contains__(self, atom: tuple[str, Args]) -> bool:
         return atom[1] in self.atoms.get(atom[0], ())
 
     def add(self, predicate: str, args: Args) -> None:
-        self.atoms[predicate].add(args)
+        self.atoms[predicate][args] = None
         for (indexed, positions), index in self._indexes.items():
             if indexed == predicate:
                 index.setdefault(tuple(args[p] for p in positions), []).append(args)
@@ -244,7 +246,7 @@ class _Grounder:
         self.derived = {r.head.predicate for r in normal.rules}
         self.static: dict[str, set[Args]] = defaultdict(set)
         self.database = _Database()
-        for atom in task.problem.init:
+        for atom in sorted(task.problem.init, key=lambda a: (a.predicate, a.args)):
             if atom.predicate not in self.fluent:
                 self.static[atom.predicate].add(atom.args)
             self.database.add(atom.predicate, atom.args)
@@ -309,7 +311,7 @@ class _Grounder:
         database = self.database
         delta: dict[str, list[Args]] | None = None
         while True:
-            new: dict[str, set[Args]] = defaultdict(set)
+            new: dict[str, dict[Args, None]] = defaultdict(dict)
             for rule in rules:
                 self.deadline.check()
                 if not rule.heads:
@@ -318,7 +320,7 @@ class _Grounder:
                     for head in rule.heads:
                         args = _substitute(head, binding)
                         if (head.predicate, args) not in database:
-                            new[head.predicate].add(args)
+                            new[head.predicate][args] = None
             if not new:
                 return
             for predicate, atoms in new.items():

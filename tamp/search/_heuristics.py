@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import heapq
 import math
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from typing import Protocol
 
 from tamp.grounding import GroundTask, bits
@@ -60,7 +60,12 @@ class GoalCountHeuristic:
 
 
 class RelaxationHeuristic:
-    """h_add (``kind="add"``), h_max (``"max"``) or h_FF (``"ff"``)."""
+    """h_add (``kind="add"``), h_max (``"max"``) or h_FF (``"ff"``).
+
+    Relaxed operators keep all the adds of an action (or of one conditional effect, or an axiom's
+    head) behind one precondition counter, so that an action with three adds costs one counter,
+    not three. Integer costs (unit costs, most action costs) use a bucket queue, others a heap.
+    """
 
     def __init__(self, task: GroundTask, costs: Sequence[float], kind: str) -> None:
         if kind not in ("add", "max", "ff"):
@@ -69,29 +74,29 @@ class RelaxationHeuristic:
         self._kind = kind
         self._task = task
         preconditions: list[list[int]] = []
-        effects: list[int] = []
+        effects: list[list[int]] = []
         base: list[float] = []
         owner: list[int] = []
+
+        def add(pre: list[int], adds: int, cost: float, action: int) -> None:
+            if adds:
+                preconditions.append(pre)
+                effects.append(list(bits(adds)))
+                base.append(cost)
+                owner.append(action)
+
         for index, action in enumerate(task.actions):
             pre = list(bits(action.pre_pos))
-            for fact in bits(action.add):
-                preconditions.append(pre)
-                effects.append(fact)
-                base.append(costs[index])
-                owner.append(index)
+            add(pre, action.add, costs[index], index)
             for effect in action.conditional:
-                for fact in bits(effect.add):
-                    preconditions.append(
-                        pre + [f for f in bits(effect.condition_pos) if f not in pre]
-                    )
-                    effects.append(fact)
-                    base.append(costs[index])
-                    owner.append(index)
+                add(
+                    list(bits(action.pre_pos | effect.condition_pos)),
+                    effect.add,
+                    costs[index],
+                    index,
+                )
         for axiom in task.axioms:
-            preconditions.append(list(bits(axiom.body_pos)))
-            effects.append(axiom.head)
-            base.append(0.0)
-            owner.append(-1)
+            add(list(bits(axiom.body_pos)), 1 << axiom.head, 0.0, -1)
         num_facts = len(task.facts)
         users: list[list[int]] = [[] for _ in range(num_facts)]
         for operator, pre in enumerate(preconditions):
@@ -99,21 +104,24 @@ class RelaxationHeuristic:
                 users[fact].append(operator)
         self._preconditions = preconditions
         self._effects = effects
-        self._base = base
         self._owner = owner
         self._users = users
         self._counts = [len(p) for p in preconditions]
         self._free = [u for u, p in enumerate(preconditions) if not p]
         self._goals = list(bits(task.goal_pos))
-        self._infinite = [INFINITY] * num_facts
         self._is_goal = [False] * num_facts
         for fact in self._goals:
             self._is_goal[fact] = True
-        self._zeros = [0.0] * len(preconditions)
+        self._integral = all(float(c).is_integer() for c in base)
+        # Integer costs stay ints: exact sums, and bucket indices without conversion.
+        self._base: list[float] = [int(c) for c in base] if self._integral else base
+        infinity = INFINITY
+        self._infinite = [infinity] * num_facts
+        self._zeros: list[float] = [0] * len(preconditions)
 
     def explore(self, extended_state: int) -> tuple[list[float], list[int]]:
-        """Each fact's cost from `extended_state` and its best supporter (a unary operator),
-        explored until every goal fact is final."""
+        """Each fact's cost from `extended_state` and its best supporter (an operator index),
+        explored in order of cost until every goal fact is final."""
         cost = self._infinite[:]
         supporter = [-1] * len(cost) if self._kind == "ff" else []
         unsatisfied = self._counts[:]
@@ -122,26 +130,25 @@ class RelaxationHeuristic:
         additive = self._kind != "max"
         track = self._kind == "ff"
         is_goal = self._is_goal
-        heap: list[tuple[float, int]] = []
-        push, pop = heapq.heappush, heapq.heappop
-        for fact in bits(extended_state):
-            cost[fact] = 0.0
-            heap.append((0.0, fact))
-        for operator in self._free:
-            fact = effects[operator]
-            value = base[operator]
-            if value < cost[fact]:
-                cost[fact] = value
-                if track:
-                    supporter[fact] = operator
-                push(heap, (value, fact))
         goals_left = len(self._goals)
+        queue = _BucketQueue() if self._integral else _HeapQueue()
+        for fact in bits(extended_state):
+            cost[fact] = 0
+            queue.push(0, fact)
+        for operator in self._free:
+            value = base[operator]
+            for fact in effects[operator]:
+                if value < cost[fact]:
+                    cost[fact] = value
+                    if track:
+                        supporter[fact] = operator
+                    queue.push(value, fact)
         if not goals_left:
             return cost, supporter
-        while heap:
-            value, fact = pop(heap)
-            if value > cost[fact]:
-                continue
+        push = queue.push
+        for value, fact in queue:
+            if value != cost[fact]:
+                continue  # superseded by a cheaper entry
             if is_goal[fact]:
                 goals_left -= 1
                 if not goals_left:
@@ -152,21 +159,21 @@ class RelaxationHeuristic:
                 if additive:
                     accumulated[operator] += value
                 if remaining == 0:
-                    target = effects[operator]
                     new = base[operator] + (accumulated[operator] if additive else value)
-                    if new < cost[target]:
-                        cost[target] = new
-                        if track:
-                            supporter[target] = operator
-                        push(heap, (new, target))
+                    for target in effects[operator]:
+                        if new < cost[target]:
+                            cost[target] = new
+                            if track:
+                                supporter[target] = operator
+                            push(new, target)
         return cost, supporter
 
     def __call__(self, extended_state: int) -> Evaluation:
         cost, supporter = self.explore(extended_state)
         goals = self._goals
         if self._kind == "max":
-            value = max((cost[g] for g in goals), default=0.0)
-            return value, ()
+            value = max((cost[g] for g in goals), default=0)
+            return float(value), ()
         total = 0.0
         for goal in goals:
             total += cost[goal]
@@ -198,6 +205,45 @@ class RelaxationHeuristic:
         actions = self._task.actions
         preferred = [a for a in chosen if actions[a].applicable(extended_state)]
         return value, preferred
+
+
+class _BucketQueue:
+    """A monotone priority queue for integer priorities: one list per cost value. Iterating
+    yields ``(priority, item)`` in order, including items pushed while iterating."""
+
+    def __init__(self) -> None:
+        self._buckets: list[list[int]] = [[]]
+
+    def push(self, priority: float, item: int) -> None:
+        buckets = self._buckets
+        index = int(priority)
+        while len(buckets) <= index:
+            buckets.append([])
+        buckets[index].append(item)
+
+    def __iter__(self) -> Iterator[tuple[float, int]]:
+        buckets = self._buckets
+        current = 0
+        while current < len(buckets):
+            bucket = buckets[current]
+            position = 0
+            while position < len(bucket):  # zero-cost operators append to the current bucket
+                yield current, bucket[position]
+                position += 1
+            current += 1
+
+
+class _HeapQueue:
+    def __init__(self) -> None:
+        self._heap: list[tuple[float, int]] = []
+
+    def push(self, priority: float, item: int) -> None:
+        heapq.heappush(self._heap, (priority, item))
+
+    def __iter__(self) -> Iterator[tuple[float, int]]:
+        heap = self._heap
+        while heap:
+            yield heapq.heappop(heap)
 
 
 HEURISTICS = ("ff", "add", "max", "goal-count", "blind")
