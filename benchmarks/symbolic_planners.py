@@ -94,7 +94,12 @@ def _measure_pyperplan(domain: str, problem: str) -> dict[str, Any]:
     }
 
 
-def _subprocess(mode: str, domain: Path, problem: Path, timeout: float) -> dict[str, Any]:
+def _subprocess(
+    mode: str, domain: Path, problem: Path, timeout: float, hash_seed: int
+) -> dict[str, Any]:
+    # pyperplan's search order follows set iteration, which follows the string hash seed: each
+    # repetition gets its own seed, and the median is reported (ours is seed-independent).
+    environment = {**os.environ, "PYTHONHASHSEED": str(hash_seed)}
     start = time.perf_counter()
     try:
         completed = subprocess.run(
@@ -103,9 +108,11 @@ def _subprocess(mode: str, domain: Path, problem: Path, timeout: float) -> dict[
             text=True,
             timeout=timeout,
             check=True,
+            env=environment,
         )
     except subprocess.TimeoutExpired:
-        return {"status": "timeout", "wall_seconds": timeout}
+        # The limit is a lower bound on the time it would have taken.
+        return {"status": "timeout", "wall_seconds": timeout, "seconds": timeout}
     wall = time.perf_counter() - start
     result: dict[str, Any] = json.loads(completed.stdout.strip().splitlines()[-1])
     result["wall_seconds"] = wall
@@ -164,6 +171,11 @@ def _median(runs: list[dict[str, Any]], key: str) -> float:
 
 def _summarise(runs: list[dict[str, Any]]) -> dict[str, Any]:
     summary = dict(runs[0])
+    summary["status"] = (
+        "solved"
+        if all(r["status"] == "solved" for r in runs)
+        else "/".join(sorted({r["status"] for r in runs}))
+    )
     for key in (
         "seconds",
         "wall_seconds",
@@ -185,7 +197,7 @@ def main() -> None:
         "--out", type=Path, default=ROOT / "benchmarks" / "results" / "symbolic_planners.json"
     )
     parser.add_argument("--repeat", type=int, default=3)
-    parser.add_argument("--timeout", type=float, default=300.0, help="seconds per planner run")
+    parser.add_argument("--timeout", type=float, default=120.0, help="seconds per planner run")
     parser.add_argument(
         "--quick", action="store_true", help="only the goal instances, one run each"
     )
@@ -210,10 +222,10 @@ def main() -> None:
                 problem.write_text(text)
                 domain = DOMAINS[domain_name]
                 ours, fd, pyperplan = [], [], []
-                for _ in range(repeat):
-                    ours.append(_subprocess("ours", domain, problem, args.timeout))
+                for seed in range(repeat):
+                    ours.append(_subprocess("ours", domain, problem, args.timeout, seed))
                     fd.append(_fast_downward(domain, problem, args.timeout))
-                    pyperplan.append(_subprocess("pyperplan", domain, problem, args.timeout))
+                    pyperplan.append(_subprocess("pyperplan", domain, problem, args.timeout, seed))
                     if pyperplan[-1].get("wall_seconds", 0) > 10:
                         break  # slow runs vary little relative to their length
                 row = {
