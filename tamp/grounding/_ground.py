@@ -11,7 +11,6 @@
 
 from __future__ import annotations
 
-import itertools
 import math
 import time
 from collections import defaultdict
@@ -20,6 +19,7 @@ from dataclasses import dataclass
 
 from tamp.deadline import Deadline
 from tamp.errors import GroundingError
+from tamp.grounding._join import Args, Binding, Database, Join, substitute
 from tamp.grounding._normalize import Literal, NormalAction, NormalEffect, NormalTask, normalize
 from tamp.grounding._task import (
     GroundAction,
@@ -37,203 +37,12 @@ from tamp.language import (
     NumericExpression,
     Parameter,
     Task,
-    is_variable,
 )
-
-Args = tuple[str, ...]
-Binding = dict[str, str]
-
-
-class _Database:
-    """The atoms known so far, by predicate, with hash indexes for the joins."""
-
-    def __init__(self) -> None:
-        # Dicts, not sets: iteration follows insertion, so grounding is the same in every process
-        # whatever the string hash seed.
-        self.atoms: dict[str, dict[Args, None]] = defaultdict(dict)
-        self._indexes: dict[tuple[str, tuple[int, ...]], dict[Args, list[Args]]] = {}
-
-    def __contains__(self, atom: tuple[str, Args]) -> bool:
-        return atom[1] in self.atoms.get(atom[0], ())
-
-    def add(self, predicate: str, args: Args) -> None:
-        self.atoms[predicate][args] = None
-        for (indexed, positions), index in self._indexes.items():
-            if indexed == predicate:
-                index.setdefault(tuple(args[p] for p in positions), []).append(args)
-
-    def lookup(self, predicate: str, positions: tuple[int, ...], key: Args) -> Sequence[Args]:
-        if not positions:
-            return tuple(self.atoms.get(predicate, ()))
-        index = self._indexes.get((predicate, positions))
-        if index is None:
-            index = {}
-            for args in self.atoms.get(predicate, ()):
-                index.setdefault(tuple(args[p] for p in positions), []).append(args)
-            self._indexes[(predicate, positions)] = index
-        return index.get(key, ())
-
-
-@dataclass(frozen=True)
-class _Step:
-    """One literal of a join, with what is already bound when it is reached."""
-
-    predicate: str
-    bound: tuple[int, ...]
-    key: tuple[str, ...]
-    """For each bound position, the constant or the (already bound) variable."""
-    free: tuple[tuple[int, str], ...]
-
-
-class _Join:
-    """The bindings of `variables` under which every positive literal holds in a database,
-    every filter holds, and each variable ranges over the objects of its type."""
-
-    def __init__(
-        self,
-        variables: Sequence[Parameter],
-        positive: Sequence[Literal],
-        filters: Sequence[Literal],
-        domains: Mapping[str, frozenset[str]],
-        static: Mapping[str, set[Args]],
-        prebound: frozenset[str] = frozenset(),
-    ) -> None:
-        self.variables = [v.name for v in variables]
-        self.positive = list(positive)
-        self.filters = list(filters)
-        self.domains = domains
-        self.static = static
-        self.prebound = prebound
-        self._plans: dict[int | None, tuple[list[_Step], list[str]]] = {}
-
-    def _plan(self, first: int | None) -> tuple[list[_Step], list[str]]:
-        plan = self._plans.get(first)
-        if plan is not None:
-            return plan
-        bound = set(self.prebound)
-        remaining = list(range(len(self.positive)))
-        order: list[int] = []
-        if first is not None:
-            order.append(first)
-            remaining.remove(first)
-            bound.update(a for a in self.positive[first].args if is_variable(a))
-        while remaining:
-            # Most bound arguments first, static predicates (small, fixed) breaking ties.
-            def score(i: int) -> tuple[int, int, int]:
-                literal = self.positive[i]
-                known = sum(1 for a in literal.args if not is_variable(a) or a in bound)
-                return (known - len(literal.args), int(literal.predicate in self.static), -i)
-
-            best = max(remaining, key=score)
-            remaining.remove(best)
-            order.append(best)
-            bound.update(a for a in self.positive[best].args if is_variable(a))
-        steps = []
-        bound = set(self.prebound)
-        for i in order:
-            literal = self.positive[i]
-            positions, key, free = [], [], []
-            seen_here: set[str] = set()
-            for position, arg in enumerate(literal.args):
-                if not is_variable(arg) or arg in bound:
-                    positions.append(position)
-                    key.append(arg)
-                elif arg in seen_here:
-                    free.append((position, arg))  # repeated: checked against the first
-                else:
-                    seen_here.add(arg)
-                    free.append((position, arg))
-            bound.update(seen_here)
-            steps.append(_Step(literal.predicate, tuple(positions), tuple(key), tuple(free)))
-        unbound = [v for v in self.variables if v not in bound]
-        plan = (steps, unbound)
-        self._plans[first] = plan
-        return plan
-
-    def bindings(
-        self,
-        database: _Database,
-        binding: Binding | None = None,
-        first: tuple[int, Sequence[Args]] | None = None,
-    ) -> Iterator[Binding]:
-        """Every complete binding; `first` restricts literal ``first[0]`` to the atoms given."""
-        steps, unbound = self._plan(None if first is None else first[0])
-        start = dict(binding or {})
-        domains = self.domains
-
-        def extend(depth: int, current: Binding) -> Iterator[Binding]:
-            if depth == len(steps):
-                yield from self._finish(current, unbound)
-                return
-            step = steps[depth]
-            if depth == 0 and first is not None:
-                candidates: Sequence[Args] = first[1]
-                check_bound = True
-            else:
-                key = tuple(current.get(k, k) for k in step.key)
-                candidates = database.lookup(step.predicate, step.bound, key)
-                check_bound = False
-            for args in candidates:
-                if check_bound and any(
-                    args[p] != current.get(k, k) for p, k in zip(step.bound, step.key, strict=True)
-                ):
-                    continue
-                added = []
-                ok = True
-                for position, variable in step.free:
-                    value = args[position]
-                    known = current.get(variable)
-                    if known is not None:
-                        if known != value:
-                            ok = False
-                            break
-                    elif value in domains[variable]:
-                        current[variable] = value
-                        added.append(variable)
-                    else:
-                        ok = False
-                        break
-                if ok:
-                    yield from extend(depth + 1, current)
-                for variable in added:
-                    del current[variable]
-
-        yield from extend(0, start)
-
-    def _finish(self, current: Binding, unbound: list[str]) -> Iterator[Binding]:
-        if not unbound:
-            if self._filters_hold(current):
-                yield dict(current)
-            return
-        pools = [sorted(self.domains[v]) for v in unbound]
-        if not all(pools):
-            return
-        for values in itertools.product(*pools):
-            current.update(zip(unbound, values, strict=True))
-            if self._filters_hold(current):
-                yield dict(current)
-        for variable in unbound:
-            del current[variable]
-
-    def _filters_hold(self, binding: Binding) -> bool:
-        for literal in self.filters:
-            args = tuple(binding.get(a, a) for a in literal.args)
-            if literal.predicate == EQUALITY:
-                holds = args[0] == args[1]
-            else:
-                holds = args in self.static.get(literal.predicate, ())
-            if holds != literal.positive:
-                return False
-        return True
-
-
-def _substitute(literal: Literal, binding: Binding) -> Args:
-    return tuple(binding.get(a, a) for a in literal.args)
 
 
 @dataclass
 class _Rule:
-    join: _Join
+    join: Join
     heads: tuple[Literal, ...]
 
 
@@ -245,7 +54,7 @@ class _Grounder:
         self.fluent = {e.literal.predicate for a in normal.actions for e in a.effects}
         self.derived = {r.head.predicate for r in normal.rules}
         self.static: dict[str, set[Args]] = defaultdict(set)
-        self.database = _Database()
+        self.database = Database()
         for atom in sorted(task.problem.init, key=lambda a: (a.predicate, a.args)):
             if atom.predicate not in self.fluent:
                 self.static[atom.predicate].add(atom.args)
@@ -267,7 +76,7 @@ class _Grounder:
         variables: Sequence[Parameter],
         literals: Sequence[Literal],
         prebound: Sequence[Parameter] = (),
-    ) -> _Join:
+    ) -> Join:
         positive = [lit for lit in literals if lit.positive and lit.predicate != EQUALITY]
         filters = [
             lit
@@ -275,7 +84,7 @@ class _Grounder:
             if lit.predicate == EQUALITY or (not lit.positive and self.is_static(lit.predicate))
         ]
         domains = {v.name: self.domain(v.types) for v in (*prebound, *variables)}
-        return _Join(
+        return Join(
             variables,
             positive,
             filters,
@@ -318,7 +127,7 @@ class _Grounder:
                     continue
                 for binding in self._rule_bindings(rule, delta):
                     for head in rule.heads:
-                        args = _substitute(head, binding)
+                        args = substitute(head, binding)
                         if (head.predicate, args) not in database:
                             new[head.predicate][args] = None
             if not new:
@@ -384,7 +193,7 @@ class _Grounder:
                 body = self._ground_literals(rule.body, binding)
                 if body is None:
                     continue
-                head = self.fact_index[(rule.head.predicate, _substitute(rule.head, binding))]
+                head = self.fact_index[(rule.head.predicate, substitute(rule.head, binding))]
                 axiom = GroundAxiom(head, body[0], body[1])
                 layers[self.normal.strata[rule.head.predicate]][(head, body[0], body[1])] = axiom
 
@@ -424,7 +233,7 @@ class _Grounder:
         """Positive and negative fact masks of a conjunction, or None if it can never hold."""
         pos = neg = 0
         for literal in literals:
-            args = _substitute(literal, binding)
+            args = substitute(literal, binding)
             if literal.predicate == EQUALITY:
                 if (args[0] == args[1]) != literal.positive:
                     return None
@@ -502,7 +311,7 @@ class _Grounder:
             )
 
     def _effect_bindings(
-        self, effect: NormalEffect, join: _Join | None, binding: Binding
+        self, effect: NormalEffect, join: Join | None, binding: Binding
     ) -> Iterator[Binding]:
         if join is None:
             yield binding
@@ -515,7 +324,7 @@ class _Grounder:
         condition = self._ground_literals(effect.condition, binding)
         if condition is None:
             return None
-        fact = self.fact_index.get((effect.literal.predicate, _substitute(effect.literal, binding)))
+        fact = self.fact_index.get((effect.literal.predicate, substitute(effect.literal, binding)))
         if fact is None:
             return None  # deleting an atom that is never true
         return condition, fact, effect.literal.positive

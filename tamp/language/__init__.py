@@ -5,7 +5,9 @@
 Every error in a user's file is a `tamp.errors.ParseError` that names the file, line and column.
 """
 
+from tamp.language._printer import domain_to_pddl, problem_to_pddl
 from tamp.language._reader import parse_domain, parse_problem
+from tamp.language._semantics import Semantics, ValidationResult, validate_plan
 from tamp.language._syntax import (
     EQUALITY,
     OBJECT,
@@ -78,11 +80,14 @@ __all__ = [
     "Parameter",
     "Predicate",
     "Problem",
+    "Semantics",
     "Task",
     "TypeDefinition",
     "TypeHierarchy",
     "TypedObject",
     "UniversalEffect",
+    "ValidationResult",
+    "domain_to_pddl",
     "is_variable",
     "load_domain",
     "load_problem",
@@ -90,4 +95,6 @@ __all__ = [
     "parse_domain",
     "parse_problem",
     "parse_task",
+    "problem_to_pddl",
+    "validate_plan",
 ]
