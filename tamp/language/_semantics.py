@@ -1,16 +1,22 @@
 """What a plan does on a task, computed straight from the parsed formulas.
 
 This interpreter shares no code with grounding or search: quantifiers range over the objects,
-derived predicates are evaluated by a stratified fixpoint over the lifted axioms. It is slow and
-simple on purpose, so that it can check the planners (every plan in the tests goes through it).
+derived predicates are evaluated by a stratified fixpoint over the lifted axioms. It checks the
+planners (every plan in the tests goes through it) and it explains plans: with a set of *tracked*
+atoms (a stream planner's optimistic facts) it reports which of them a plan relies on, and which
+atoms of *external* predicates it relies on being false.
+
+Quantifiers over a conjunction (``exists``) or an implication (``forall``) whose anchor is a
+positive atom of an ordinary predicate only visit the bindings that make the anchor true: the
+other bindings are decided by the anchor alone, and its falsity needs no support.
 """
 
 from __future__ import annotations
 
 import itertools
 import math
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
+from collections.abc import Collection, Iterable, Iterator, Mapping, Sequence
+from dataclasses import dataclass, field
 from typing import Protocol
 
 from tamp.language._strata import literals, stratify
@@ -35,6 +41,7 @@ from tamp.language._syntax import (
     NumericExpression,
     Or,
     Parameter,
+    is_variable,
 )
 from tamp.language._task import Task
 
@@ -42,6 +49,12 @@ GroundAtom = tuple[str, ...]
 """``(predicate, arg, ...)``."""
 
 State = frozenset[GroundAtom]
+
+Support = frozenset[tuple[bool, GroundAtom]]
+"""``(True, atom)``: a tracked atom relied on being true; ``(False, atom)``: an atom of an
+external predicate relied on being false."""
+
+NO_SUPPORT: Support = frozenset()
 
 
 class Step(Protocol):
@@ -64,9 +77,64 @@ class ValidationResult:
     """The 0-based index of the first inapplicable step; -1 if none failed."""
 
 
+@dataclass
+class StateView:
+    """A state with its derived atoms and an index by predicate, built once per state."""
+
+    atoms: State
+    derived: dict[GroundAtom, Support]
+    """Every derived atom that holds, with the support of its first derivation."""
+    by_predicate: dict[str, list[GroundAtom]] = field(default_factory=dict)
+    false_support: dict[GroundAtom, Support] = field(default_factory=dict)
+    complete_layers: int = 0
+    """Strata whose derived atoms are final: a derived atom absent from a complete stratum is
+    false; one from a stratum still being computed may yet become true."""
+
+    def __contains__(self, atom: GroundAtom) -> bool:
+        return atom in self.atoms or atom in self.derived
+
+    def of(self, predicate: str) -> list[GroundAtom]:
+        atoms = self.by_predicate.get(predicate)
+        if atoms is None:
+            atoms = [a for a in itertools.chain(self.atoms, self.derived) if a[0] == predicate]
+            self.by_predicate[predicate] = atoms
+        return atoms
+
+
+@dataclass(frozen=True)
+class PlanExplanation:
+    """What a plan relies on, from `Semantics.explain`."""
+
+    valid: bool
+    message: str
+    support: Support
+    """Tracked atoms relied on being true, external atoms relied on being false."""
+    functions: frozenset[tuple[str, tuple[str, ...]]]
+    """The function terms the plan's cost reads, as ``(name, args)``."""
+    step_support: tuple[Support, ...]
+    """The support of each step's precondition and effects (the goal's is not included)."""
+
+
 class Semantics:
-    def __init__(self, task: Task) -> None:
+    """Evaluates formulas, actions and plans of one task.
+
+    `tracked` atoms are those whose use `support` reports (a stream planner's optimistic facts);
+    `external` predicates are tested on demand and assumed false until then.
+    """
+
+    def __init__(
+        self,
+        task: Task,
+        tracked: Collection[GroundAtom] = (),
+        external: Collection[str] = (),
+        function_values: Mapping[tuple[str, tuple[str, ...]], float] | None = None,
+    ) -> None:
         self.task = task
+        self.tracked = tracked
+        self.external = frozenset(external)
+        self.function_values = (
+            task.problem.function_values if function_values is None else function_values
+        )
         axioms = task.domain.axioms
         strata = stratify((a.head.name, literals(a.body)) for a in axioms)
         self._layers = [
@@ -78,113 +146,267 @@ class Semantics:
             for layer in self._layers
         ]
         """Whether a layer's axioms use its own predicates (else one pass computes it)."""
-        self._derived: tuple[State, State] | None = None
-        """The last state derived and its result: `step` is often asked about one state."""
+        self._stratum = {
+            name: index
+            for index, layer in enumerate(self._layers)
+            for name in {a.head.name for a in layer}
+        }
+        self._derived_predicates = frozenset(strata)
+        self._last: StateView | None = None
+
+    # -- states --
 
     def initial_state(self) -> State:
         return frozenset((a.predicate, *a.args) for a in self.task.problem.init)
 
-    def _bindings(self, parameters: Sequence[Parameter]) -> Iterable[dict[str, str]]:
-        pools = [self.task.objects_of(p.types) for p in parameters]
-        for values in itertools.product(*pools):
-            yield {p.name: v for p, v in zip(parameters, values, strict=True)}
-
-    def derive(self, state: State) -> State:
-        """`state` with every derived atom that holds in it."""
-        if self._derived is not None and self._derived[0] == state:
-            return self._derived[1]
-        current = set(state)
+    def view(self, state: State) -> StateView:
+        """`state` with its derived atoms (cached for the last state asked about)."""
+        if self._last is not None and self._last.atoms == state:
+            return self._last
+        view = StateView(state, {})
         for layer, recursive in zip(self._layers, self._recursive, strict=True):
+            view.false_support.clear()  # explanations from an unfinished stratum are provisional
             while True:
                 added = False
                 for axiom in layer:
                     for binding in self._bindings(axiom.head.parameters):
                         atom = (axiom.head.name, *(binding[p.name] for p in axiom.head.parameters))
-                        if atom not in current and self.holds(axiom.body, current, binding):
-                            current.add(atom)
+                        if atom in view.derived:
+                            continue
+                        value, support = self.support(axiom.body, view, binding)
+                        if value:
+                            view.derived[atom] = support
+                            view.by_predicate.pop(axiom.head.name, None)
                             added = True
                 if not (added and recursive):
                     break
-        result = frozenset(current)
-        self._derived = (state, result)
+            view.complete_layers += 1
+        view.false_support.clear()
+        self._last = view
+        return view
+
+    def derive(self, state: State) -> State:
+        """`state` with every derived atom that holds in it."""
+        return state | frozenset(self.view(state).derived)
+
+    def _bindings(self, parameters: Sequence[Parameter]) -> Iterator[dict[str, str]]:
+        pools = [self.task.objects_of(p.types) for p in parameters]
+        for values in itertools.product(*pools):
+            yield {p.name: v for p, v in zip(parameters, values, strict=True)}
+
+    # -- formulas --
+
+    def holds(self, formula: Formula, state: StateView | State, binding: Mapping[str, str]) -> bool:
+        view = state if isinstance(state, StateView) else self.view(state)
+        return self.support(formula, view, binding)[0]
+
+    def support(
+        self, formula: Formula, view: StateView, binding: Mapping[str, str]
+    ) -> tuple[bool, Support]:
+        """Whether `formula` holds, and the tracked and external atoms that decide it."""
+        if isinstance(formula, Atom):
+            return self._atom(formula, view, binding)
+        if isinstance(formula, Not):
+            value, support = self.support(formula.operand, view, binding)
+            return not value, support
+        if isinstance(formula, And):
+            return self._all(self.support(f, view, binding) for f in formula.operands)
+        if isinstance(formula, Or):
+            return self._any(self.support(f, view, binding) for f in formula.operands)
+        if isinstance(formula, Imply):
+            antecedent = self.support(formula.antecedent, view, binding)
+            if not antecedent[0]:
+                return True, antecedent[1]
+            return self.support(formula.consequent, view, binding)
+        assert isinstance(formula, Exists | ForAll)
+        return self._quantified(formula, view, binding)
+
+    @staticmethod
+    def _all(parts: Iterable[tuple[bool, Support]]) -> tuple[bool, Support]:
+        supports = []
+        for value, support in parts:
+            if not value:
+                return False, support
+            if support:
+                supports.append(support)
+        return True, frozenset().union(*supports) if supports else NO_SUPPORT
+
+    @staticmethod
+    def _any(parts: Iterable[tuple[bool, Support]]) -> tuple[bool, Support]:
+        supports = []
+        for value, support in parts:
+            if value:
+                return True, support
+            if support:
+                supports.append(support)
+        return False, frozenset().union(*supports) if supports else NO_SUPPORT
+
+    def _atom(
+        self, atom: Atom, view: StateView, binding: Mapping[str, str]
+    ) -> tuple[bool, Support]:
+        args = tuple(binding.get(a, a) for a in atom.args)
+        if atom.predicate == EQUALITY:
+            return args[0] == args[1], NO_SUPPORT
+        ground = (atom.predicate, *args)
+        if atom.predicate in self._derived_predicates:
+            if ground in view.derived:
+                return True, view.derived[ground]
+            if self._stratum[atom.predicate] >= view.complete_layers:
+                return False, NO_SUPPORT  # not derived yet: only positive uses reach here
+            return False, self._false_support(ground, view, set())
+        if ground in view.atoms:
+            return True, frozenset({(True, ground)}) if ground in self.tracked else NO_SUPPORT
+        if atom.predicate in self.external:
+            return False, frozenset({(False, ground)})
+        return False, NO_SUPPORT
+
+    def _false_support(self, atom: GroundAtom, view: StateView, stack: set[GroundAtom]) -> Support:
+        """Why a derived atom does not hold: the support of every rule body's falsity."""
+        known = view.false_support.get(atom)
+        if known is not None:
+            return known
+        if atom in stack:
+            return NO_SUPPORT  # an atom on a cycle has no support from outside: false
+        stack.add(atom)
+        supports = []
+        for axiom in self.task.domain.axioms:
+            if axiom.head.name != atom[0]:
+                continue
+            binding = {p.name: a for p, a in zip(axiom.head.parameters, atom[1:], strict=True)}
+            value, support = self.support(axiom.body, view, binding)
+            assert not value, f"{atom} is derivable but was not derived"
+            if support:
+                supports.append(support)
+        stack.discard(atom)
+        result = frozenset().union(*supports) if supports else NO_SUPPORT
+        view.false_support[atom] = result
         return result
 
-    def holds(
-        self, formula: Formula, state: set[GroundAtom] | State, binding: Mapping[str, str]
-    ) -> bool:
-        if isinstance(formula, Atom):
-            args = tuple(binding.get(a, a) for a in formula.args)
-            if formula.predicate == EQUALITY:
-                return args[0] == args[1]
-            return (formula.predicate, *args) in state
-        if isinstance(formula, Not):
-            return not self.holds(formula.operand, state, binding)
-        if isinstance(formula, And):
-            return all(self.holds(f, state, binding) for f in formula.operands)
-        if isinstance(formula, Or):
-            return any(self.holds(f, state, binding) for f in formula.operands)
-        if isinstance(formula, Imply):
-            return not self.holds(formula.antecedent, state, binding) or self.holds(
-                formula.consequent, state, binding
+    def _quantified(
+        self, formula: Exists | ForAll, view: StateView, binding: Mapping[str, str]
+    ) -> tuple[bool, Support]:
+        names = {v.name for v in formula.variables}
+        exists = isinstance(formula, Exists)
+        body = formula.body
+        # The anchor: for exists, a positive conjunct; for forall, the antecedent of an implication.
+        anchor: Atom | None = None
+        if exists:
+            conjuncts = body.operands if isinstance(body, And) else (body,)
+            outer = [f for f in conjuncts if not _mentions(f, names)]
+            if outer:
+                value, support = self._all(self.support(f, view, binding) for f in outer)
+                if not value:
+                    return False, support
+            anchor = self._anchor(conjuncts, names)
+        elif isinstance(body, Imply):
+            antecedents = (
+                body.antecedent.operands if isinstance(body.antecedent, And) else (body.antecedent,)
             )
-        assert isinstance(formula, Exists | ForAll)
-        if isinstance(formula, Exists) and isinstance(formula.body, And):
-            # Conjuncts that ignore the quantified variables are checked once, not per binding.
-            names = {v.name for v in formula.variables}
-            outer = [f for f in formula.body.operands if not _mentions(f, names)]
-            if outer and not all(self.holds(f, state, binding) for f in outer):
-                return False
-        inner = (
-            self.holds(formula.body, state, {**binding, **extra})
-            for extra in self._bindings(formula.variables)
-        )
-        return any(inner) if isinstance(formula, Exists) else all(inner)
+            anchor = self._anchor(antecedents, names)
+        candidates = self._candidates(formula.variables, anchor, view, binding)
+        evaluations = (self.support(body, view, {**binding, **extra}) for extra in candidates)
+        return self._any(evaluations) if exists else self._all(evaluations)
+
+    def _anchor(self, formulas: Iterable[Formula], names: set[str]) -> Atom | None:
+        """A positive atom of an ordinary predicate over some of the quantified `names`."""
+        for formula in formulas:
+            if (
+                isinstance(formula, Atom)
+                and formula.predicate != EQUALITY
+                and formula.predicate not in self._derived_predicates
+                and formula.predicate not in self.external
+                and any(a in names for a in formula.args)
+            ):
+                return formula
+        return None
+
+    def _candidates(
+        self,
+        variables: tuple[Parameter, ...],
+        anchor: Atom | None,
+        view: StateView,
+        binding: Mapping[str, str],
+    ) -> Iterator[dict[str, str]]:
+        if anchor is None:
+            yield from self._bindings(variables)
+            return
+        types = {v.name: v for v in variables}
+        object_types = self.task.object_types
+        hierarchy = self.task.domain.types
+        for atom in view.of(anchor.predicate):
+            extra: dict[str, str] = {}
+            for term, value in zip(anchor.args, atom[1:], strict=True):
+                if term in types:
+                    if extra.get(term, value) != value:
+                        break
+                    extra[term] = value
+                elif binding.get(term, term) != value:
+                    break
+            else:
+                if all(
+                    any(
+                        hierarchy.is_subtype(object_types.get(value, ""), t)
+                        for t in types[name].types
+                    )
+                    for name, value in extra.items()
+                ):
+                    rest = [v for v in variables if v.name not in extra]
+                    for more in self._bindings(rest):
+                        yield {**extra, **more}
+
+    # -- actions and plans --
 
     def _effects(
         self,
         effect: Effect,
-        state: State,
+        view: StateView,
         binding: Mapping[str, str],
         adds: set[GroundAtom],
         deletes: set[GroundAtom],
-        costs: list[float | None],
+        costs: list[NumericExpression],
+        supports: list[Support],
     ) -> None:
         if isinstance(effect, AddEffect | DeleteEffect):
             atom = (effect.atom.predicate, *(binding.get(a, a) for a in effect.atom.args))
             (adds if isinstance(effect, AddEffect) else deletes).add(atom)
         elif isinstance(effect, ConjunctiveEffect):
             for part in effect.effects:
-                self._effects(part, state, binding, adds, deletes, costs)
+                self._effects(part, view, binding, adds, deletes, costs, supports)
         elif isinstance(effect, ConditionalEffect):
-            if self.holds(effect.condition, state, binding):
-                self._effects(effect.effect, state, binding, adds, deletes, costs)
+            value, support = self.support(effect.condition, view, binding)
+            supports.append(support)  # the outcome depends on it either way
+            if value:
+                self._effects(effect.effect, view, binding, adds, deletes, costs, supports)
         elif isinstance(effect, CostEffect):
-            costs.append(self._number(effect.amount, binding))
+            costs.append(_substitute_numeric(effect.amount, binding))
         else:
             for extra in self._bindings(effect.variables):
-                self._effects(effect.effect, state, {**binding, **extra}, adds, deletes, costs)
+                self._effects(
+                    effect.effect, view, {**binding, **extra}, adds, deletes, costs, supports
+                )
 
-    def _number(self, expression: NumericExpression, binding: Mapping[str, str]) -> float | None:
+    def number(self, expression: NumericExpression) -> float | None:
+        """The value of a ground numeric expression (None if a function value is missing)."""
         if isinstance(expression, NumericConstant):
             return expression.value
         if isinstance(expression, FunctionTerm):
-            key = (expression.function, tuple(binding.get(a, a) for a in expression.args))
-            return self.task.problem.function_values.get(key)
-        assert isinstance(expression, Arithmetic)
-        values = [self._number(o, binding) for o in expression.operands]
+            return self.function_values.get((expression.function, expression.args))
+        values = [self.number(o) for o in expression.operands]
         if any(v is None for v in values):
             return None
         numbers = [v for v in values if v is not None]
         if expression.operator == "+":
-            return sum(numbers)
+            return math.fsum(numbers)
         if expression.operator == "*":
             return math.prod(numbers)
         if expression.operator == "-":
-            return -numbers[0] if len(numbers) == 1 else numbers[0] - sum(numbers[1:])
+            return -numbers[0] if len(numbers) == 1 else numbers[0] - math.fsum(numbers[1:])
         return numbers[0] / numbers[1] if numbers[1] else None
 
-    def step(self, state: State, name: str, args: Sequence[str]) -> tuple[State, float] | str:
-        """The successor of `state` and the action's cost, or why the action cannot apply."""
+    def transition(
+        self, state: State, name: str, args: Sequence[str]
+    ) -> tuple[State, list[NumericExpression], Support] | str:
+        """The successor, the ground cost terms and the support, or why the action cannot apply."""
         action = self.task.domain.actions_by_name.get(name)
         if action is None:
             return f"there is no action '{name}'"
@@ -197,22 +419,81 @@ class Semantics:
             if not any(self.task.domain.types.is_subtype(types[arg], t) for t in parameter.types):
                 return f"'{arg}' is not of type {' or '.join(parameter.types)}"
         binding = {p.name: a for p, a in zip(action.parameters, args, strict=True)}
-        extended = self.derive(state)
-        if not self.holds(action.precondition, extended, binding):
+        view = self.view(state)
+        value, support = self.support(action.precondition, view, binding)
+        if not value:
             return "its precondition does not hold"
         adds: set[GroundAtom] = set()
         deletes: set[GroundAtom] = set()
-        costs: list[float | None] = []
-        self._effects(action.effect, extended, binding, adds, deletes, costs)
-        if any(c is None for c in costs):
+        costs: list[NumericExpression] = []
+        supports = [support]
+        self._effects(action.effect, view, binding, adds, deletes, costs, supports)
+        return (state - deletes) | adds, costs, frozenset().union(*supports)
+
+    def step(self, state: State, name: str, args: Sequence[str]) -> tuple[State, float] | str:
+        """The successor of `state` and the action's cost, or why the action cannot apply."""
+        outcome = self.transition(state, name, args)
+        if isinstance(outcome, str):
+            return outcome
+        successor, costs, _ = outcome
+        values = [self.number(c) for c in costs]
+        if any(v is None for v in values):
             return "its cost is undefined (a function value is missing)"
-        cost = sum(c for c in costs if c is not None) if self.task.uses_action_costs else 1.0
-        return (state - deletes) | adds, cost
+        cost = math.fsum(v for v in values if v is not None) if self.task.uses_action_costs else 1.0
+        return successor, cost
+
+    def explain(self, plan: Sequence[Step], state: State | None = None) -> PlanExplanation:
+        """Simulate `plan` and collect what it relies on (see `PlanExplanation`)."""
+        state = self.initial_state() if state is None else state
+        supports: list[Support] = []
+        functions: set[tuple[str, tuple[str, ...]]] = set()
+        for index, step in enumerate(plan):
+            outcome = self.transition(state, step.name, step.args)
+            if isinstance(outcome, str):
+                text = f"({' '.join((step.name, *step.args))})"
+                return PlanExplanation(
+                    False,
+                    f"step {index + 1} {text}: {outcome}",
+                    NO_SUPPORT,
+                    frozenset(),
+                    tuple(supports),
+                )
+            state, costs, support = outcome
+            supports.append(support)
+            for cost in costs:
+                functions.update(_function_terms(cost))
+        value, goal_support = self.support(self.task.problem.goal, self.view(state), {})
+        if not value:
+            return PlanExplanation(
+                False, "the plan does not reach the goal", NO_SUPPORT, frozenset(), tuple(supports)
+            )
+        everything = frozenset().union(goal_support, *supports)
+        return PlanExplanation(True, "", everything, frozenset(functions), tuple(supports))
+
+
+def _substitute_numeric(
+    expression: NumericExpression, binding: Mapping[str, str]
+) -> NumericExpression:
+    if isinstance(expression, NumericConstant):
+        return expression
+    if isinstance(expression, FunctionTerm):
+        return FunctionTerm(expression.function, tuple(binding.get(a, a) for a in expression.args))
+    return Arithmetic(
+        expression.operator, tuple(_substitute_numeric(o, binding) for o in expression.operands)
+    )
+
+
+def _function_terms(expression: NumericExpression) -> Iterator[tuple[str, tuple[str, ...]]]:
+    if isinstance(expression, FunctionTerm):
+        yield expression.function, expression.args
+    elif isinstance(expression, Arithmetic):
+        for operand in expression.operands:
+            yield from _function_terms(operand)
 
 
 def _mentions(formula: Formula, names: set[str]) -> bool:
     if isinstance(formula, Atom):
-        return any(a in names for a in formula.args)
+        return any(a in names for a in formula.args if is_variable(a))
     if isinstance(formula, Not):
         return _mentions(formula.operand, names)
     if isinstance(formula, And | Or):
@@ -235,6 +516,6 @@ def validate_plan(task: Task, plan: Sequence[Step]) -> ValidationResult:
             return ValidationResult(False, total, f"step {index + 1} {text}: {result}", index)
         state, cost = result
         total += cost
-    if not semantics.holds(task.problem.goal, semantics.derive(state), {}):
+    if not semantics.holds(task.problem.goal, state, {}):
         return ValidationResult(False, total, "the plan does not reach the goal")
     return ValidationResult(True, total, "")

@@ -1,0 +1,373 @@
+"""Reading PDDLStream's ``stream.pddl`` format: the symbolic contract of each sampler.
+
+    (define (stream NAME)
+      (:stream sample-pose
+        :inputs (?b ?r)            ; typed parameters (?b - block) are allowed too
+        :domain (Placeable ?b ?r)  ; facts the inputs must satisfy before the stream is called
+        :outputs (?p)              ; none for a test
+        :certified (and (Pose ?b ?p) (Contained ?b ?p ?r))
+        :fluents (AtPose))         ; optional: the stream also sees these facts of the state
+      (:function (Distance ?q1 ?q2) (and (Conf ?q1) (Conf ?q2)))
+      (:predicate (PoseCollision ?b1 ?p1 ?b2 ?p2) (and (Pose ?b1 ?p1) (Pose ?b2 ?p2))))
+
+Every name is checked against the domain, with the location of the offending token.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+
+from tamp.errors import (
+    ArityError,
+    DuplicateNameError,
+    ParseError,
+    SourceLocation,
+    UndeclaredNameError,
+)
+from tamp.language._reader import (
+    _Checks,
+    _Items,
+    _Vocabulary,
+    fail,
+    name_of,
+    read_top_level,
+    sections,
+    suggestion,
+)
+from tamp.language._sexpr import SExpr, SList, Symbol, describe
+from tamp.language._syntax import (
+    AddEffect,
+    And,
+    Atom,
+    ConditionalEffect,
+    ConjunctiveEffect,
+    DeleteEffect,
+    Diagnostic,
+    Domain,
+    Effect,
+    Parameter,
+    TypedObject,
+    UniversalEffect,
+)
+from tamp.language._task import read_text
+
+
+@dataclass(frozen=True)
+class StreamDeclaration:
+    name: str
+    inputs: tuple[Parameter, ...]
+    domain: tuple[Atom, ...]
+    outputs: tuple[Parameter, ...]
+    certified: tuple[Atom, ...]
+    fluents: tuple[str, ...] = ()
+    """Fluent predicates whose current facts the stream receives."""
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
+
+    @property
+    def is_test(self) -> bool:
+        return not self.outputs
+
+
+@dataclass(frozen=True)
+class FunctionDeclaration:
+    """A cost function: its value for inputs satisfying `domain` comes from a Python binding."""
+
+    name: str
+    inputs: tuple[Parameter, ...]
+    domain: tuple[Atom, ...]
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class PredicateDeclaration:
+    """An external predicate: a Boolean test of its inputs, assumed false until evaluated (so
+    that ``(not (Collision ...))`` holds optimistically)."""
+
+    name: str
+    inputs: tuple[Parameter, ...]
+    domain: tuple[Atom, ...]
+    location: SourceLocation | None = field(default=None, compare=False, repr=False)
+
+
+@dataclass(frozen=True)
+class StreamFile:
+    name: str
+    streams: tuple[StreamDeclaration, ...]
+    functions: tuple[FunctionDeclaration, ...]
+    predicates: tuple[PredicateDeclaration, ...]
+    source: str = "<string>"
+    warnings: tuple[Diagnostic, ...] = field(default=(), compare=False)
+
+    @property
+    def names(self) -> tuple[str, ...]:
+        return (
+            tuple(s.name for s in self.streams)
+            + tuple(f.name for f in self.functions)
+            + tuple(p.name for p in self.predicates)
+        )
+
+    @property
+    def certified_predicates(self) -> frozenset[str]:
+        return frozenset(a.predicate for s in self.streams for a in s.certified)
+
+
+def _effect_predicates(effect: Effect) -> set[str]:
+    if isinstance(effect, AddEffect | DeleteEffect):
+        return {effect.atom.predicate}
+    if isinstance(effect, ConjunctiveEffect):
+        return set().union(*(_effect_predicates(e) for e in effect.effects))
+    if isinstance(effect, UniversalEffect | ConditionalEffect):
+        return _effect_predicates(effect.effect)
+    return set()
+
+
+def fluent_predicates(domain: Domain) -> frozenset[str]:
+    """The predicates some action changes."""
+    return frozenset().union(*(_effect_predicates(a.effect) for a in domain.actions))
+
+
+class _StreamReader:
+    def __init__(self, domain: Domain, checks: _Checks) -> None:
+        self.domain = domain
+        self.checks = checks
+        self.fluent = fluent_predicates(domain)
+        constants: Mapping[str, TypedObject] = {c.name: c for c in domain.constants}
+        self.vocabulary = _Vocabulary(
+            checks,
+            domain.types,
+            domain.predicates_by_name,
+            domain.functions_by_name,
+            constants,
+            domain.derived_predicates,
+        )
+
+    def conjunction(
+        self, expr: SExpr, scope: dict[str, tuple[str, ...]], what: str
+    ) -> tuple[Atom, ...]:
+        formula = self.vocabulary.formula(expr, scope, what)
+        parts = formula.operands if isinstance(formula, And) else (formula,)
+        atoms = []
+        for part, source in zip(parts, _operands(expr), strict=True):
+            if not isinstance(part, Atom):
+                fail(f"the {what} must be a conjunction of atoms, found {describe(source)}", source)
+            atoms.append(part)
+        return tuple(atoms)
+
+    def check_static(self, atoms: tuple[Atom, ...], what: str, sources: tuple[SExpr, ...]) -> None:
+        for atom, source in zip(atoms, sources, strict=True):
+            if atom.predicate in self.fluent:
+                fail(
+                    f"the {what} mentions '{atom.predicate}', which actions change; streams can "
+                    "only certify facts no action changes",
+                    source,
+                )
+            if atom.predicate in self.domain.derived_predicates:
+                fail(f"the {what} mentions derived predicate '{atom.predicate}'", source)
+
+    def stream(self, section: SList) -> StreamDeclaration:
+        items = _Items(section, "the stream")
+        items.next("':stream'")
+        name = name_of(items.symbol("the stream name"), "the stream name")
+        what = f"stream '{name}'"
+        parts: dict[str, SExpr] = {}
+        allowed = (":inputs", ":domain", ":outputs", ":certified", ":fluents")
+        while not items.done():
+            key = items.symbol(f"one of {', '.join(allowed)} in {what}")
+            if key.text not in allowed:
+                fail(f"unknown key '{key.text}' in {what}; expected {', '.join(allowed)}", key)
+            if key.text in parts:
+                fail(f"'{key.text}' appears twice in {what}", key, DuplicateNameError)
+            parts[key.text] = items.next(f"the value of '{key.text}' in {what}")
+        if ":certified" not in parts:
+            fail(f"{what} has no ':certified' facts", section)
+        inputs = self.vocabulary.parameters(
+            parts.get(":inputs", SList((), section.location)), f"the inputs of {what}"
+        )
+        outputs = self.vocabulary.parameters(
+            parts.get(":outputs", SList((), section.location)), f"the outputs of {what}"
+        )
+        for output in outputs:
+            if any(output.name == i.name for i in inputs):
+                fail(
+                    f"'{output.name}' is both an input and an output of {what}",
+                    section,
+                    DuplicateNameError,
+                )
+        scope = {p.name: p.types for p in inputs}
+        domain_expr = parts.get(":domain", SList((), section.location))
+        domain_atoms = self.conjunction(domain_expr, scope, f"domain of {what}")
+        self._check_inputs_used(inputs, domain_atoms, domain_expr, what)
+        certified_expr = parts[":certified"]
+        certified = self.conjunction(
+            certified_expr,
+            {**scope, **{p.name: p.types for p in outputs}},
+            f"certified facts of {what}",
+        )
+        self.check_static(certified, f"certified facts of {what}", _operands(certified_expr))
+        fluents: tuple[str, ...] = ()
+        if ":fluents" in parts:
+            fluents = self._fluents(parts[":fluents"], what)
+        return StreamDeclaration(
+            name, inputs, domain_atoms, outputs, certified, fluents, section.location
+        )
+
+    def _check_inputs_used(
+        self, inputs: tuple[Parameter, ...], atoms: tuple[Atom, ...], expr: SExpr, what: str
+    ) -> None:
+        used = {a for atom in atoms for a in atom.args}
+        for parameter in inputs:
+            if parameter.name not in used:
+                fail(
+                    f"input '{parameter.name}' of {what} appears in no :domain fact, so no instance "
+                    "of it can ever be made",
+                    parameter.location or expr.location,
+                    UndeclaredNameError,
+                )
+
+    def _fluents(self, expr: SExpr, what: str) -> tuple[str, ...]:
+        if not isinstance(expr, SList):
+            fail(f"expected a list of predicate names after ':fluents' in {what}", expr)
+        names = []
+        for item in expr.items:
+            if not isinstance(item, Symbol):
+                fail(
+                    f"expected a predicate name in ':fluents' of {what}, found {describe(item)}",
+                    item,
+                )
+            if item.text not in self.domain.predicates_by_name:
+                fail(
+                    f"fluent '{item.text}' of {what} is not a declared predicate"
+                    f"{suggestion(item.text, self.domain.predicates_by_name)}",
+                    item,
+                    UndeclaredNameError,
+                )
+            names.append(item.text)
+        return tuple(names)
+
+    def head(self, section: SList, kind: str) -> tuple[Symbol, tuple[Parameter, ...], SExpr]:
+        items = _Items(section, f"the {kind} declaration")
+        items.next(f"':{kind}'")
+        head = items.slist(f"the {kind} '(name ?x ...)'")
+        domain = (
+            items.next(f"the domain of the {kind}")
+            if not items.done()
+            else SList((), section.location)
+        )
+        items.finish()
+        if not head.items or not isinstance(head.items[0], Symbol):
+            fail(f"expected the {kind} '(name ?x ...)'", head)
+        name = head.items[0]
+        name_of(name, f"a {kind} name")
+        parameters = self.vocabulary.parameters(
+            SList(head.items[1:], head.location), f"{kind} '{name.text}'"
+        )
+        return name, parameters, domain
+
+    def function(self, section: SList) -> FunctionDeclaration:
+        name, inputs, domain_expr = self.head(section, "function")
+        declared = self.domain.functions_by_name.get(name.text)
+        if declared is None:
+            fail(
+                f"function '{name.text}' is not declared in the domain's :functions"
+                f"{suggestion(name.text, self.domain.functions_by_name)}",
+                name,
+                UndeclaredNameError,
+            )
+        if declared.arity != len(inputs):
+            fail(
+                f"function '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
+                section,
+                ArityError,
+            )
+        scope = {p.name: p.types for p in inputs}
+        domain = self.conjunction(domain_expr, scope, f"domain of function '{name.text}'")
+        self._check_inputs_used(inputs, domain, domain_expr, f"function '{name.text}'")
+        return FunctionDeclaration(name.text, inputs, domain, section.location)
+
+    def predicate(self, section: SList) -> PredicateDeclaration:
+        name, inputs, domain_expr = self.head(section, "predicate")
+        declared = self.domain.predicates_by_name.get(name.text)
+        if declared is None:
+            fail(
+                f"predicate '{name.text}' is not declared in the domain's :predicates"
+                f"{suggestion(name.text, self.domain.predicates_by_name)}",
+                name,
+                UndeclaredNameError,
+            )
+        if declared.arity != len(inputs):
+            fail(
+                f"predicate '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
+                section,
+                ArityError,
+            )
+        self.check_static(
+            (Atom(name.text, tuple(p.name for p in inputs)),), f"predicate '{name.text}'", (name,)
+        )
+        scope = {p.name: p.types for p in inputs}
+        domain = self.conjunction(domain_expr, scope, f"domain of predicate '{name.text}'")
+        self._check_inputs_used(inputs, domain, domain_expr, f"predicate '{name.text}'")
+        return PredicateDeclaration(name.text, inputs, domain, section.location)
+
+
+def _operands(expr: SExpr) -> tuple[SExpr, ...]:
+    """The source of each conjunct of a formula as `_Vocabulary.formula` splits it."""
+    if (
+        isinstance(expr, SList)
+        and expr.items
+        and isinstance(expr.items[0], Symbol)
+        and expr.items[0].text == "and"
+    ):
+        return expr.items[1:]
+    if isinstance(expr, SList) and not expr.items:
+        return ()
+    return (expr,)
+
+
+_STREAM_SECTIONS = (":stream", ":function", ":predicate", ":rule")
+
+
+def parse_streams(
+    text: str, domain: Domain, file: str = "<string>", *, strict: bool = False
+) -> StreamFile:
+    """Read a stream file for `domain`. Raises a `ParseError` subclass naming the location."""
+    checks = _Checks(file, strict)
+    name, items = read_top_level(text, file, "stream")
+    found = sections(items, _STREAM_SECTIONS, "the stream file")
+    reader = _StreamReader(domain, checks)
+    streams: list[StreamDeclaration] = []
+    functions: list[FunctionDeclaration] = []
+    predicates: list[PredicateDeclaration] = []
+    seen: dict[str, SList] = {}
+    for key, section in found.items():
+        kind = key.split("#")[0]
+        if kind == ":rule":
+            fail(
+                "':rule' sections are not supported; write the rule as a :derived predicate",
+                section,
+                ParseError,
+            )
+        declaration: StreamDeclaration | FunctionDeclaration | PredicateDeclaration
+        if kind == ":stream":
+            declaration = reader.stream(section)
+            streams.append(declaration)
+        elif kind == ":function":
+            declaration = reader.function(section)
+            functions.append(declaration)
+        else:
+            declaration = reader.predicate(section)
+            predicates.append(declaration)
+        if declaration.name in seen:
+            fail(
+                f"'{declaration.name}' is declared twice in the stream file",
+                section,
+                DuplicateNameError,
+            )
+        seen[declaration.name] = section
+    return StreamFile(
+        name.text, tuple(streams), tuple(functions), tuple(predicates), file, tuple(checks.warnings)
+    )
+
+
+def load_streams(path: str, domain: Domain, *, strict: bool = False) -> StreamFile:
+    return parse_streams(read_text(path), domain, str(path), strict=strict)
