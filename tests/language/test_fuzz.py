@@ -124,3 +124,15 @@ def test_deep_nesting_is_an_error_not_a_crash() -> None:
     with pytest.raises(ParseError) as caught:
         parse_domain(text)
     assert caught.value.location is not None
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(3600)
+@pytest.mark.parametrize("name", sorted(EXAMPLE_TASKS))
+def test_many_more_mangled_files(name: str) -> None:
+    global TRIALS
+    saved, TRIALS = TRIALS, 20000
+    try:
+        test_mangled_files_fail_with_a_location_or_plan(name)
+    finally:
+        TRIALS = saved
