@@ -94,6 +94,7 @@ def eager_search(
     g_weight: float,
     h_weight: float,
     preferred_operators: bool = False,
+    cost_bound: float = math.inf,
 ) -> SearchOutcome:
     extend = AxiomEvaluator(task)
     successors = SuccessorGenerator(task)
@@ -139,6 +140,8 @@ def eager_search(
             successor = actions[index].apply(state, extended)
             new_g = g + costs[index]
             outcome.generated += 1
+            if new_g >= cost_bound:
+                continue
             known = best_g.get(successor)
             if known is not None and (greedy or known <= new_g):
                 continue
@@ -178,6 +181,7 @@ def lazy_greedy_search(
     deadline: Deadline,
     *,
     preferred_operators: bool = True,
+    cost_bound: float = math.inf,
 ) -> SearchOutcome:
     extend = AxiomEvaluator(task)
     successors = SuccessorGenerator(task)
@@ -185,16 +189,16 @@ def lazy_greedy_search(
     outcome = SearchOutcome(PlanStatus.UNSOLVABLE, [])
     parents: dict[int, tuple[int, int]] = {}
     counter = itertools.count()
-    # An entry is (parent's h, tie-break, parent state, parent's extended state, action); the
-    # initial state enters as the successor of no parent through no action.
-    open_lists: _Alternation[tuple[float, int, int, int, int]] = _Alternation()
-    open_lists.push((0.0, next(counter), -1, -1, -1), False)
+    # An entry is (parent's h, tie-break, parent state, parent's extended state, action, the cost
+    # of the path through it); the initial state enters as the successor of no parent.
+    open_lists: _Alternation[tuple[float, int, int, int, int, float]] = _Alternation()
+    open_lists.push((0.0, next(counter), -1, -1, -1, 0.0), False)
     best_h = math.inf
     while True:
         entry = open_lists.pop()
         if entry is None:
             return outcome
-        _, _, parent, parent_extended, index = entry
+        _, _, parent, parent_extended, index, g = entry
         state = task.initial_state if index < 0 else actions[index].apply(parent, parent_extended)
         if state in parents:
             continue
@@ -216,15 +220,10 @@ def lazy_greedy_search(
             best_h = h
             if preferred_operators and outcome.expansions > 1:
                 open_lists.boost()
-        applicable = successors(extended)
+        applicable = [i for i in successors(extended) if g + costs[i] < cost_bound]
         outcome.generated += len(applicable)
-        if preferred_operators and preferred:
-            preferred_set = set(preferred)
-            for successor_index in preferred:
-                open_lists.push((h, next(counter), state, extended, successor_index), True)
-            for successor_index in applicable:
-                if successor_index not in preferred_set:
-                    open_lists.push((h, next(counter), state, extended, successor_index), False)
-        else:
-            for successor_index in applicable:
-                open_lists.push((h, next(counter), state, extended, successor_index), False)
+        preferred_set = set(preferred) if preferred_operators else set()
+        # Preferred successors go first, into both open lists.
+        for successor_index in sorted(applicable, key=lambda i: i not in preferred_set):
+            entry = (h, next(counter), state, extended, successor_index, g + costs[successor_index])
+            open_lists.push(entry, successor_index in preferred_set)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 SEARCHES = ("lazy-gbfs", "gbfs", "astar", "wastar")
@@ -31,6 +32,9 @@ class PlannerConfig:
     when the problem has a ``:metric``. The reported cost always follows the task's metric."""
     timeout: float | None = None
     """Seconds for grounding plus search; None for no limit."""
+    cost_bound: float = math.inf
+    """Paths whose cost (under the searched cost type) reaches this are pruned: a plan found is
+    strictly cheaper. For anytime improvement by a caller."""
 
     def __post_init__(self) -> None:
         if self.planner not in PLANNERS:

@@ -25,7 +25,12 @@ def search_ground_task(
     heuristic = make_heuristic(config.heuristic_name, ground_task, costs)
     if config.search == "lazy-gbfs":
         return lazy_greedy_search(
-            ground_task, heuristic, costs, deadline, preferred_operators=config.preferred_operators
+            ground_task,
+            heuristic,
+            costs,
+            deadline,
+            preferred_operators=config.preferred_operators,
+            cost_bound=config.cost_bound,
         )
     weights = {"gbfs": (0.0, 1.0), "astar": (1.0, 1.0), "wastar": (1.0, config.weight)}
     g_weight, h_weight = weights[config.search]
@@ -37,6 +42,7 @@ def search_ground_task(
         g_weight=g_weight,
         h_weight=h_weight,
         preferred_operators=config.preferred_operators and config.search == "gbfs",
+        cost_bound=config.cost_bound,
     )
 
 

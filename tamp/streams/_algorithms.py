@@ -1,0 +1,356 @@
+"""The stream planning algorithms: adaptive (the default), focused and incremental.
+
+See `reference/stream-planning.md` for the ideas; in short:
+- incremental calls every stream instance once per round and plans on real values only;
+- focused plans on optimistic facts, binds the plan's streams once, and replans, failed instances
+  made more expensive;
+- adaptive keeps a queue of skeletons and their partial bindings, and alternates optimistic
+  search with sampling of the queue, `search_sample_ratio` seconds of sampling per second of
+  search, so that no skeleton starves and none hogs the time.
+"""
+
+from __future__ import annotations
+
+import heapq
+import itertools
+import math
+import time
+from dataclasses import dataclass, replace
+
+from tamp.deadline import Deadline
+from tamp.errors import PlannerError
+from tamp.grounding._join import Database
+from tamp.search import PlanResult, PlanStep, plan
+from tamp.streams._config import SolveConfig
+from tamp.streams._context import SolveContext
+from tamp.streams._optimistic import Optimistic, build_task, domain_join, instantiate, make_joins
+from tamp.streams._problem import StreamProblem
+from tamp.streams._skeleton import PartialBinding, Skeleton, advance, finish, retrace
+from tamp.streams._trace import IterationTrace, PlanAction, SolveResult, SolveStatus
+
+_MIN_SAMPLE_SECONDS = 0.002
+
+
+@dataclass
+class _Outcome:
+    status: SolveStatus
+    plan: list[PlanStep]
+    cost: float | None
+    reason: str = ""
+
+
+class _Search:
+    """Optimistic planning, shared by focused and adaptive."""
+
+    def __init__(self, context: SolveContext, config: SolveConfig) -> None:
+        self.context = context
+        self.config = config
+        self.joins = make_joins(context)
+        self.iteration = 0
+        self.cost_bound = math.inf
+
+    def plan(self, limit: int) -> tuple[Optimistic, PlanResult, float]:
+        context, trace = self.context, self.context.trace
+        self.iteration += 1
+        start = time.perf_counter()
+        optimistic = instantiate(context, limit, self.joins)
+        instantiated = time.perf_counter()
+        trace.add_time("instantiate", instantiated - start)
+        task = build_task(
+            context, {**context.facts, **optimistic.facts}, optimistic.function_values, "optimistic"
+        )
+        planner = replace(
+            self.config.planner,
+            cost_type="unit" if self.config.unit_costs else self.config.planner.cost_type,
+            timeout=max(context.deadline.remaining(), 0.001),
+            cost_bound=self.cost_bound,
+        )
+        result = plan(task, planner)
+        searched = time.perf_counter()
+        trace.add_time("search", searched - instantiated)
+        trace.iterations.append(
+            IterationTrace(
+                index=self.iteration,
+                complexity_limit=limit,
+                optimistic_facts=len(optimistic.facts),
+                optimistic_plan=tuple(str(s) for s in result.plan) if result.solved else None,
+                search_seconds=searched - start,
+            )
+        )
+        return optimistic, result, searched - start
+
+    def skeleton(self, optimistic: Optimistic, result: PlanResult) -> Skeleton:
+        start = time.perf_counter()
+        trace = self.context.trace
+        skeleton = retrace(
+            self.context,
+            optimistic,
+            result.plan,
+            result.cost or 0.0,
+            len(trace.skeletons),
+            self.iteration,
+        )
+        trace.skeletons.append(skeleton.trace)
+        trace.iterations[-1].skeleton = skeleton.trace.index
+        trace.add_time("retrace", time.perf_counter() - start)
+        return skeleton
+
+
+def _finish(context: SolveContext, binding: PartialBinding) -> tuple[list[PlanStep], float] | str:
+    start = time.perf_counter()
+    outcome = finish(context, binding)
+    context.trace.add_time("validate", time.perf_counter() - start)
+    binding.skeleton.trace.outcome = (
+        "solved" if not isinstance(outcome, str) else f"failed: {outcome}"
+    )
+    return outcome
+
+
+def _no_plan(
+    best: tuple[list[PlanStep], float] | None, status: SolveStatus, reason: str
+) -> _Outcome:
+    if best is not None:
+        return _Outcome(SolveStatus.SOLVED, best[0], best[1], f"best plan found; then: {reason}")
+    return _Outcome(status, [], None, reason)
+
+
+def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
+    search = _Search(context, config)
+    deadline = context.deadline
+    limit = config.initial_complexity
+    queue: list[tuple[int, int, int, PartialBinding]] = []
+    counter = itertools.count()
+    skeletons: dict[tuple[str, ...], Skeleton] = {}
+    order: list[Skeleton] = []
+    best: tuple[list[PlanStep], float] | None = None
+    stale_version: tuple[int, int] | None = None
+
+    def push(binding: PartialBinding) -> None:
+        heapq.heappush(
+            queue, (binding.skeleton.trace.attempts, -binding.index, next(counter), binding)
+        )
+
+    while not deadline.expired():
+        version = (len(context.trace.calls), limit)
+        search_seconds = _MIN_SAMPLE_SECONDS
+        if version != stale_version:
+            optimistic, result, search_seconds = search.plan(limit)
+            if result.solved:
+                skeleton = search.skeleton(optimistic, result)
+                existing = skeletons.get(skeleton.key)
+                if existing is None or existing.alive == 0:
+                    skeletons[skeleton.key] = skeleton
+                    order.append(skeleton)
+                    skeleton.alive = 1
+                    push(PartialBinding(skeleton))
+                    live = [s for s in order if s.alive > 0]
+                    if config.max_skeletons is not None and len(live) > config.max_skeletons:
+                        live[0].alive = 0
+                        live[0].trace.outcome = "dropped"
+                else:
+                    skeleton.trace.outcome = "duplicate"
+                stale_version = None
+            elif result.status.value == "timeout":
+                break
+            elif optimistic.cut and limit < config.max_complexity:
+                limit += 1
+                continue
+            elif not queue:
+                return _no_plan(
+                    best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config)
+                )
+            else:
+                stale_version = version
+        elif not queue:
+            return _no_plan(
+                best, SolveStatus.INFEASIBLE, "every skeleton failed and nothing new can be sampled"
+            )
+        sample_until = time.perf_counter() + max(
+            config.search_sample_ratio * search_seconds, _MIN_SAMPLE_SECONDS
+        )
+        sample_start = time.perf_counter()
+        processed = 0
+        while (
+            queue
+            and (processed == 0 or time.perf_counter() < sample_until)
+            and not deadline.expired()
+        ):
+            attempts, _, _, binding = heapq.heappop(queue)
+            skeleton = binding.skeleton
+            if skeleton.alive <= 0 and skeleton.trace.outcome == "dropped":
+                continue
+            if skeleton.optimistic_cost >= search.cost_bound:
+                skeleton.alive -= 1
+                skeleton.trace.outcome = "pruned: cannot beat the best plan"
+                continue
+            if attempts < skeleton.trace.attempts:
+                push(binding)  # its skeleton was served meanwhile: queue it at its current turn
+                continue
+            skeleton.trace.attempts += 1
+            processed += 1
+            child, alive = advance(context, binding)
+            if alive:
+                push(binding)
+            else:
+                skeleton.alive -= 1
+            if child is None:
+                if skeleton.alive <= 0 and skeleton.trace.outcome == "queued":
+                    skeleton.trace.outcome = "exhausted"
+                continue
+            if not child.complete:
+                skeleton.alive += 1
+                push(child)
+                continue
+            outcome = _finish(context, child)
+            if isinstance(outcome, str):
+                continue
+            if best is None or outcome[1] < best[1]:
+                best = outcome
+                search.cost_bound = outcome[1]
+            if outcome[1] <= config.success_cost:
+                context.trace.add_time("sample", time.perf_counter() - sample_start)
+                return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
+        context.trace.add_time("sample", time.perf_counter() - sample_start)
+    return _no_plan(
+        best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
+    )
+
+
+def _infeasible(optimistic: Optimistic, limit: int, config: SolveConfig) -> str:
+    if optimistic.cut:
+        return f"no optimistic plan up to complexity {limit} (max_complexity = {config.max_complexity})"
+    return "no plan exists even if every stream instance succeeded"
+
+
+def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
+    search = _Search(context, config)
+    limit = config.initial_complexity
+    best: tuple[list[PlanStep], float] | None = None
+    while not context.deadline.expired():
+        optimistic, result, _ = search.plan(limit)
+        if not result.solved:
+            if result.status.value == "timeout":
+                break
+            if optimistic.cut and limit < config.max_complexity:
+                limit += 1
+                continue
+            return _no_plan(best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config))
+        skeleton = search.skeleton(optimistic, result)
+        start = time.perf_counter()
+        binding: PartialBinding | None = PartialBinding(skeleton)
+        while binding is not None and not binding.complete and not context.deadline.expired():
+            skeleton.trace.attempts += 1
+            binding, _ = advance(context, binding)
+        context.trace.add_time("sample", time.perf_counter() - start)
+        if binding is None or not binding.complete:
+            skeleton.trace.outcome = "failed"
+            continue
+        outcome = _finish(context, binding)
+        if isinstance(outcome, str):
+            continue
+        if best is None or outcome[1] < best[1]:
+            best = outcome
+            search.cost_bound = outcome[1]
+        if outcome[1] <= config.success_cost:
+            return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
+    return _no_plan(
+        best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
+    )
+
+
+def _incremental(context: SolveContext, config: SolveConfig) -> _Outcome:
+    if any(s.fluents for s in context.problem.streams.streams):
+        raise PlannerError(
+            "the incremental algorithm does not support fluent streams; use adaptive or focused"
+        )
+    joins = make_joins(context)
+    files = context.problem.streams
+    iteration = 0
+    while not context.deadline.expired():
+        iteration += 1
+        database = Database()
+        for atom in context.facts:
+            database.add(atom[0], atom[1:])
+        start = time.perf_counter()
+        values: dict[tuple[str, tuple[str, ...]], float] = {}
+        for function in files.functions:
+            for binding in joins[function.name].bindings(database):
+                inputs = tuple(binding[p.name] for p in function.inputs)
+                value = context.evaluate_function(function.name, inputs)
+                if value is not None:
+                    values[(function.name, inputs)] = value
+        for predicate in files.predicates:
+            join = joins.get(predicate.name)
+            if join is None:
+                join = joins[predicate.name] = domain_join(
+                    context, predicate.inputs, predicate.domain
+                )
+            for binding in join.bindings(database):
+                context.evaluate_external(
+                    (predicate.name, *(binding[p.name] for p in predicate.inputs))
+                )
+        task = build_task(context, list(context.facts), values, "incremental")
+        planner = replace(
+            config.planner,
+            cost_type="unit" if config.unit_costs else config.planner.cost_type,
+            timeout=max(context.deadline.remaining(), 0.001),
+        )
+        result = plan(task, planner)
+        seconds = time.perf_counter() - start
+        context.trace.add_time("search", seconds)
+        context.trace.iterations.append(
+            IterationTrace(
+                iteration,
+                iteration - 1,
+                0,
+                tuple(str(s) for s in result.plan) if result.solved else None,
+                seconds,
+            )
+        )
+        if result.solved:
+            return _Outcome(SolveStatus.SOLVED, list(result.plan), result.cost)
+        if result.status.value == "timeout":
+            break
+        start = time.perf_counter()
+        called = 0
+        for stream in files.streams:
+            for binding in list(joins[stream.name].bindings(database)):
+                instance = context.instance(stream, tuple(binding[p.name] for p in stream.inputs))
+                if not instance.exhausted:
+                    context.call(instance, iteration)
+                    called += 1
+                if context.deadline.expired():
+                    break
+        context.trace.add_time("sample", time.perf_counter() - start)
+        if called == 0:
+            return _Outcome(
+                SolveStatus.INFEASIBLE,
+                [],
+                None,
+                "every stream instance is exhausted and no plan exists",
+            )
+    return _Outcome(
+        SolveStatus.TIMEOUT, [], None, f"the time limit of {config.max_time:g} s was reached"
+    )
+
+
+_ALGORITHMS = {"adaptive": _adaptive, "focused": _focused, "incremental": _incremental}
+
+
+def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveResult:
+    """Find a plan whose continuous arguments come from the problem's streams."""
+    config = config or SolveConfig()
+    start = time.perf_counter()
+    context = SolveContext(problem, config.seed, Deadline.after(config.max_time))
+    outcome = _ALGORITHMS[config.algorithm](context, config)
+    context.trace.seconds["total"] = time.perf_counter() - start
+    steps = tuple(PlanAction(s.name, s.args, context.describe_values(s.args)) for s in outcome.plan)
+    made = {a for s in outcome.plan for a in s.args if a in set(context.new_objects)}
+    return SolveResult(
+        outcome.status,
+        steps,
+        outcome.cost,
+        context.trace,
+        outcome.reason,
+        {name: context.values[name] for name in sorted(made)},
+    )

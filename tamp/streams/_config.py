@@ -1,0 +1,49 @@
+"""The options of one stream-planning solve, in one place."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from tamp.search import PlannerConfig
+
+ALGORITHMS = ("adaptive", "focused", "incremental")
+
+
+@dataclass(frozen=True)
+class SolveConfig:
+    algorithm: str = "adaptive"
+    """``adaptive`` (a queue of skeletons, search and sampling interleaved), ``focused`` (bind
+    each optimistic plan once, then replan) or ``incremental`` (sample everything level by level,
+    then plan on real values only)."""
+    max_time: float = 60.0
+    """Seconds for the whole solve."""
+    max_skeletons: int | None = None
+    """Most skeletons kept in the adaptive queue (the oldest are dropped); None for no limit."""
+    search_sample_ratio: float = 1.0
+    """Seconds of sampling queued skeletons per second of optimistic search (adaptive)."""
+    initial_complexity: int = 0
+    """The first complexity limit of optimistic instantiation."""
+    max_complexity: int = 64
+    """The limit is not raised past this: beyond it the problem is reported infeasible."""
+    unit_costs: bool = False
+    """Plan for the fewest actions instead of the least cost."""
+    success_cost: float = math.inf
+    """Return the first plan whose cost is at most this; until then, keep improving while time
+    remains (the default, infinity, returns the first plan found)."""
+    seed: int = 0
+    """Seeds the ``numpy.random.Generator`` passed to bindings that take ``rng``."""
+    planner: PlannerConfig = field(default_factory=PlannerConfig)
+    """The symbolic planner used on the optimistic problems."""
+
+    def __post_init__(self) -> None:
+        if self.algorithm not in ALGORITHMS:
+            raise ValueError(
+                f"unknown algorithm {self.algorithm!r}; expected one of {', '.join(ALGORITHMS)}"
+            )
+        if self.max_time <= 0:
+            raise ValueError("max_time must be positive")
+        if self.search_sample_ratio < 0:
+            raise ValueError("search_sample_ratio must be at least 0")
+        if self.max_skeletons is not None and self.max_skeletons < 1:
+            raise ValueError("max_skeletons must be at least 1")

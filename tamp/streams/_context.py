@@ -1,0 +1,305 @@
+"""Everything one solve knows: objects and their values, stream instances, certified facts.
+
+Nothing here outlives a solve or is shared between solves: two problems solved in one process (or
+in two threads) each have their own `SolveContext`.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from tamp.deadline import Deadline
+from tamp.language import OBJECT, Parameter, StreamDeclaration
+from tamp.language._semantics import GroundAtom
+from tamp.streams._bindings import Binding
+from tamp.streams._problem import StreamProblem
+from tamp.streams._trace import StreamCall, Trace
+
+OPTIMISTIC_PREFIX = "#"
+"""Placeholder objects of optimistic stream outputs are named ``#p3`` and the like."""
+
+
+def _value_key(value: Any) -> object:
+    """Equal values share one object: a hashable value by itself, an array by its bytes."""
+    if isinstance(value, np.ndarray):
+        return ("ndarray", value.dtype.str, value.shape, value.tobytes())
+    try:
+        hash(value)
+    except TypeError:
+        return ("id", id(value))
+    return (type(value).__name__, value)
+
+
+@dataclass
+class StreamResult:
+    """One output tuple of one stream instance (real), or its placeholder (optimistic)."""
+
+    instance: StreamInstance
+    outputs: tuple[str, ...]
+    certified: tuple[GroundAtom, ...]
+    complexity: int
+    optimistic: bool = False
+
+    def __hash__(self) -> int:
+        return id(self)
+
+    def __eq__(self, other: object) -> bool:
+        return self is other
+
+    def __str__(self) -> str:
+        outputs = f" -> ({' '.join(self.outputs)})" if self.outputs else ""
+        return f"{self.instance}{outputs}"
+
+
+@dataclass
+class StreamInstance:
+    """A stream applied to concrete input objects (and, for fluent streams, a state's facts)."""
+
+    stream: StreamDeclaration
+    inputs: tuple[str, ...]
+    fluent_facts: frozenset[GroundAtom] = frozenset()
+    results: list[StreamResult] = field(default_factory=list)
+    calls: int = 0
+    exhausted: bool = False
+    _batches: Any = None
+    _placeholders: tuple[str, ...] = ()
+
+    def __hash__(self) -> int:
+        return id(self)
+
+    def __eq__(self, other: object) -> bool:
+        return self is other
+
+    def __str__(self) -> str:
+        return f"{self.stream.name}({' '.join(self.inputs)})"
+
+
+@dataclass
+class FunctionValue:
+    name: str
+    inputs: tuple[str, ...]
+    value: float | None = None
+    evaluated: bool = False
+
+
+class SolveContext:
+    """Objects, instances, facts and the trace of one solve."""
+
+    def __init__(self, problem: StreamProblem, seed: int, deadline: Deadline) -> None:
+        self.problem = problem
+        self.rng = np.random.default_rng(seed)
+        self.deadline = deadline
+        self.trace = Trace()
+        task = problem.task
+        self.types: dict[str, str] = {o.name: o.type for o in task.objects}
+        self.values: dict[str, Any] = {
+            o.name: problem.values.get(o.name, o.name) for o in task.objects
+        }
+        self._by_value: dict[tuple[str, object], str] = {}
+        """Objects by type and value: equal values of one type share an object."""
+        for name, value in self.values.items():
+            if name in problem.values:
+                self._by_value.setdefault((self.types[name], _value_key(value)), name)
+        self.new_objects: list[str] = []
+        """Objects made by streams, in order of creation."""
+        self._counters: dict[str, int] = {}
+        self.facts: dict[GroundAtom, int] = {(a.predicate, *a.args): 0 for a in task.problem.init}
+        """Real facts: the initial state and everything certified, with their complexity."""
+        self.certifier: dict[GroundAtom, StreamResult] = {}
+        self.instances: dict[
+            tuple[str, tuple[str, ...], frozenset[GroundAtom]], StreamInstance
+        ] = {}
+        self.functions: dict[tuple[str, tuple[str, ...]], FunctionValue] = {}
+        self.external: dict[GroundAtom, bool] = {}
+        """Evaluated external predicate atoms."""
+        self.bindings: Mapping[str, Binding] = problem.bindings
+
+    # -- objects --
+
+    def _fresh_name(self, stem: str) -> str:
+        while True:
+            count = self._counters.get(stem, 0) + 1
+            self._counters[stem] = count
+            name = f"{stem}{count}"
+            if name not in self.types:
+                return name
+
+    def intern(self, value: Any, parameter: Parameter) -> str:
+        """The object standing for `value`, made (and named after `parameter`) if new."""
+        kind = parameter.types[0] if len(parameter.types) == 1 else OBJECT
+        key = (kind, _value_key(value))
+        known = self._by_value.get(key)
+        if known is not None:
+            return known
+        stem = parameter.name.lstrip("?").replace("#", "")
+        name = self._fresh_name(f"{stem}-")
+        self.types[name] = kind
+        self.values[name] = value
+        self._by_value[key] = name
+        self.new_objects.append(name)
+        return name
+
+    def placeholder(self, parameter: Parameter) -> str:
+        name = self._fresh_name(f"{OPTIMISTIC_PREFIX}{parameter.name.lstrip('?')}")
+        self.types[name] = parameter.types[0] if len(parameter.types) == 1 else OBJECT
+        return name
+
+    @staticmethod
+    def is_placeholder(name: str) -> bool:
+        return name.startswith(OPTIMISTIC_PREFIX)
+
+    # -- instances --
+
+    def instance(
+        self,
+        stream: StreamDeclaration,
+        inputs: tuple[str, ...],
+        fluent_facts: frozenset[GroundAtom] = frozenset(),
+    ) -> StreamInstance:
+        key = (stream.name, inputs, fluent_facts)
+        instance = self.instances.get(key)
+        if instance is None:
+            instance = StreamInstance(stream, inputs, fluent_facts)
+            self.instances[key] = instance
+        return instance
+
+    def placeholders(self, instance: StreamInstance) -> tuple[str, ...]:
+        """The instance's placeholder outputs, the same ones on every iteration."""
+        if not instance._placeholders and instance.stream.outputs:
+            instance._placeholders = tuple(self.placeholder(p) for p in instance.stream.outputs)
+        return instance._placeholders
+
+    def input_complexity(self, atoms: Iterable[GroundAtom]) -> int:
+        return max((self.facts.get(a, 0) for a in atoms), default=0)
+
+    def call(self, instance: StreamInstance, complexity: int) -> list[StreamResult]:
+        """Call `instance` once; record the call; new real facts join `facts`."""
+        if instance.exhausted:
+            return []
+        stream = instance.stream
+        binding = self.bindings[stream.name]
+        inputs = [self.values[name] for name in instance.inputs]
+        start = time.perf_counter()
+        error = ""
+        batch: list[tuple[Any, ...]] = []
+        try:
+            if instance._batches is None:
+                keywords: dict[str, Any] = {}
+                if binding.wants_rng:
+                    keywords["rng"] = self.rng
+                if stream.fluents:
+                    keywords["fluents"] = [
+                        (fact[0], *(self.values.get(a, a) for a in fact[1:]))
+                        for fact in sorted(instance.fluent_facts)
+                    ]
+                instance._batches = binding.open(inputs, keywords)
+            batch = next(instance._batches)
+            for output in batch:
+                if not isinstance(output, tuple | list) or len(output) != len(stream.outputs):
+                    raise TypeError(
+                        f"yielded {output!r}; expected a tuple of {len(stream.outputs)} value(s) "
+                        f"for ({' '.join(p.name for p in stream.outputs)})"
+                    )
+        except StopIteration:
+            instance.exhausted = True
+        except Exception as exception:  # user code failed: record it and go on with other samples
+            instance.exhausted = True
+            error = f"{type(exception).__name__}: {exception}"
+            batch = []
+        seconds = time.perf_counter() - start
+        instance.calls += 1
+        if stream.is_test and not error:
+            instance.exhausted = True
+        results = []
+        for output in batch:
+            names = tuple(
+                self.intern(value, p) for value, p in zip(output, stream.outputs, strict=True)
+            )
+            mapping = dict(zip((p.name for p in stream.inputs), instance.inputs, strict=True))
+            mapping.update(zip((p.name for p in stream.outputs), names, strict=True))
+            certified = tuple(
+                (a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.certified
+            )
+            result = StreamResult(instance, names, certified, complexity)
+            instance.results.append(result)
+            results.append(result)
+            if not stream.fluents:  # a fluent stream's facts hold only in the state it was given
+                for atom in certified:
+                    if atom not in self.facts:
+                        self.facts[atom] = complexity
+                        self.certifier[atom] = result
+        self.trace.calls.append(
+            StreamCall(
+                stream=stream.name,
+                inputs=instance.inputs,
+                outputs=tuple(r.outputs for r in results),
+                seconds=seconds,
+                error=error,
+                exhausted=instance.exhausted,
+            )
+        )
+        return results
+
+    def evaluate_function(self, name: str, inputs: tuple[str, ...]) -> float | None:
+        key = (name, inputs)
+        entry = self.functions.get(key)
+        if entry is None:
+            entry = self.functions[key] = FunctionValue(name, inputs)
+        if not entry.evaluated:
+            entry.evaluated = True
+            start = time.perf_counter()
+            error = ""
+            try:
+                value = self.problem.functions[name](*(self.values[i] for i in inputs))
+                entry.value = float(value)
+                if not entry.value >= 0:
+                    raise ValueError(f"returned {value!r}; costs must be numbers >= 0")
+            except Exception as exception:
+                entry.value = None
+                error = f"{type(exception).__name__}: {exception}"
+            self.trace.calls.append(
+                StreamCall(
+                    name,
+                    inputs,
+                    ((),) if entry.value is not None else (),
+                    time.perf_counter() - start,
+                    error,
+                    True,
+                )
+            )
+        return entry.value
+
+    def evaluate_external(self, atom: GroundAtom) -> bool:
+        known = self.external.get(atom)
+        if known is None:
+            start = time.perf_counter()
+            error = ""
+            try:
+                known = bool(self.bindings[atom[0]].function(*(self.values[a] for a in atom[1:])))
+            except Exception as exception:
+                known, error = True, f"{type(exception).__name__}: {exception}"  # unknown: unsafe
+            self.external[atom] = known
+            if known:
+                self.facts.setdefault(atom, 0)
+            self.trace.calls.append(
+                StreamCall(
+                    atom[0],
+                    tuple(atom[1:]),
+                    ((),) if known else (),
+                    time.perf_counter() - start,
+                    error,
+                    True,
+                )
+            )
+        return known
+
+    def value_of(self, name: str) -> Any:
+        return self.values.get(name, name)
+
+    def describe_values(self, names: Sequence[str]) -> tuple[Any, ...]:
+        return tuple(self.value_of(n) for n in names)

@@ -1,0 +1,224 @@
+"""From an optimistic plan to a skeleton, and binding a skeleton with real stream outputs.
+
+The stream plan of an optimistic plan is the set of optimistic results whose facts the plan
+relies on (found by `Semantics.explain`, which follows preconditions, conditional effects,
+derived predicates and the goal), closed under the producers of their placeholder inputs and
+ordered so that a result comes after its producers and before the first step that needs it.
+
+A `PartialBinding` walks the stream plan: at each entry it maps the entry's placeholder inputs to real
+objects, takes the next real result of that instance (calling it when every result so far is
+used), and branches. When every entry is bound, the plan's functions and external predicates are
+evaluated on the real values, and the real plan is validated on the real facts.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+from tamp.language import Semantics
+from tamp.language._semantics import GroundAtom
+from tamp.search import PlanStep
+from tamp.streams._context import SolveContext, StreamResult
+from tamp.streams._optimistic import Optimistic, build_task
+from tamp.streams._trace import SkeletonTrace
+
+
+@dataclass
+class Skeleton:
+    actions: tuple[PlanStep, ...]
+    stream_plan: tuple[StreamResult, ...]
+    needed_at: tuple[int, ...]
+    """For each stream plan entry, the first plan step that needs it (len(actions): the goal)."""
+    negatives: tuple[GroundAtom, ...]
+    """External predicate atoms the plan needs false."""
+    functions: tuple[tuple[str, tuple[str, ...]], ...]
+    optimistic_cost: float
+    trace: SkeletonTrace
+    alive: int = 0
+    """Bindings of this skeleton still in the queue."""
+
+    @property
+    def key(self) -> tuple[str, ...]:
+        return tuple(str(a) for a in self.actions)
+
+
+def retrace(
+    context: SolveContext,
+    optimistic: Optimistic,
+    plan: Sequence[PlanStep],
+    optimistic_cost: float,
+    index: int,
+    iteration: int,
+) -> Skeleton:
+    facts: dict[GroundAtom, object] = {**context.facts, **optimistic.facts}
+    task = build_task(context, facts, optimistic.function_values, "optimistic")
+    semantics = Semantics(
+        task,
+        tracked=optimistic.facts.keys(),
+        external={p.name for p in context.problem.streams.predicates},
+        function_values=task.problem.function_values,
+    )
+    explanation = semantics.explain(plan)
+    if not explanation.valid:  # the symbolic planner and the interpreter disagree: a bug
+        raise AssertionError(f"optimistic plan does not validate: {explanation.message}")
+    needed: dict[StreamResult, int] = {}
+
+    def need(result: StreamResult, step: int) -> None:
+        if needed.get(result, math.inf) <= step:
+            return
+        needed[result] = step
+        for name in result.instance.inputs:
+            producer = optimistic.producers.get(name)
+            if producer is not None:
+                need(producer, step)
+
+    for step, support in enumerate((*explanation.step_support, explanation.support)):
+        for positive, atom in support:
+            if positive and atom in optimistic.facts:
+                need(optimistic.facts[atom], step)
+    for step, action in enumerate(plan):
+        for arg in action.args:
+            if arg in optimistic.producers:
+                need(optimistic.producers[arg], step)
+    for _, args in explanation.functions:
+        for arg in args:
+            if arg in optimistic.producers:
+                need(optimistic.producers[arg], len(plan))
+
+    ordered: list[StreamResult] = []
+    placed: set[StreamResult] = set()
+
+    def place(result: StreamResult) -> None:
+        if result in placed:
+            return
+        for name in result.instance.inputs:
+            producer = optimistic.producers.get(name)
+            if producer is not None:
+                place(producer)
+        placed.add(result)
+        ordered.append(result)
+
+    for result in sorted(needed, key=lambda r: (needed[r], r.complexity)):
+        place(result)
+    negatives = tuple(sorted(atom for positive, atom in explanation.support if not positive))
+    trace = SkeletonTrace(
+        index=index,
+        iteration=iteration,
+        actions=tuple(str(a) for a in plan),
+        stream_plan=tuple(str(r) for r in ordered),
+    )
+    return Skeleton(
+        tuple(plan),
+        tuple(ordered),
+        tuple(needed[r] for r in ordered),
+        negatives,
+        tuple(sorted(explanation.functions)),
+        optimistic_cost,
+        trace,
+    )
+
+
+@dataclass
+class PartialBinding:
+    """A partial binding of a skeleton: its first `index` stream plan entries are bound."""
+
+    skeleton: Skeleton
+    index: int = 0
+    mapping: dict[str, str] = field(default_factory=dict)
+    local_facts: tuple[GroundAtom, ...] = ()
+    """Facts certified by fluent streams: they hold only in this binding's plan."""
+    consumed: int = 0
+    """How many results of the current entry's instance this binding has branched on."""
+
+    @property
+    def complete(self) -> bool:
+        return self.index == len(self.skeleton.stream_plan)
+
+    def real(self, names: Sequence[str]) -> tuple[str, ...]:
+        return tuple(self.mapping.get(n, n) for n in names)
+
+
+def _state_before(
+    context: SolveContext, binding: PartialBinding, step: int
+) -> frozenset[GroundAtom]:
+    """The real state before plan step `step` under `binding` (for fluent streams)."""
+    facts = list(context.facts) + list(binding.local_facts)
+    task = build_task(context, facts, {}, "prefix")
+    semantics = Semantics(task)
+    state = semantics.initial_state()
+    for action in binding.skeleton.actions[:step]:
+        args = binding.real(action.args)
+        if any(context.is_placeholder(a) for a in args):
+            break  # not bound yet: the state so far is the best available
+        outcome = semantics.transition(state, action.name, args)
+        if isinstance(outcome, str):
+            break
+        state = outcome[0]
+    return state
+
+
+def advance(context: SolveContext, binding: PartialBinding) -> tuple[PartialBinding | None, bool]:
+    """Bind one more stream plan entry: the child binding (or None) and whether `binding` can
+    still branch later."""
+    skeleton = binding.skeleton
+    result = skeleton.stream_plan[binding.index]
+    stream = result.instance.stream
+    inputs = binding.real(result.instance.inputs)
+    if any(context.is_placeholder(i) for i in inputs):
+        return None, False  # an input's producer failed to bind it (should not happen)
+    fluent_facts: frozenset[GroundAtom] = frozenset()
+    if stream.fluents:
+        state = _state_before(context, binding, skeleton.needed_at[binding.index])
+        fluent_facts = frozenset(a for a in state if a[0] in stream.fluents)
+    instance = context.instance(stream, inputs, fluent_facts)
+    if binding.consumed >= len(instance.results):
+        if instance.exhausted:
+            return None, False
+        level = result.complexity
+        context.call(instance, level)
+        if binding.consumed >= len(instance.results):
+            return None, not instance.exhausted
+    real = instance.results[binding.consumed]
+    binding.consumed += 1
+    mapping = {**binding.mapping, **dict(zip(result.outputs, real.outputs, strict=True))}
+    local = binding.local_facts + (real.certified if stream.fluents else ())
+    child = PartialBinding(skeleton, binding.index + 1, mapping, local)
+    skeleton.trace.bound = max(skeleton.trace.bound, child.index)
+    alive = binding.consumed < len(instance.results) or not instance.exhausted
+    return child, alive
+
+
+def finish(context: SolveContext, binding: PartialBinding) -> tuple[list[PlanStep], float] | str:
+    """The real plan of a complete binding and its cost, or why it fails."""
+    skeleton = binding.skeleton
+    plan = [PlanStep(a.name, binding.real(a.args)) for a in skeleton.actions]
+    if any(context.is_placeholder(arg) for step in plan for arg in step.args):
+        return "a plan argument is still a placeholder"
+    values: dict[tuple[str, tuple[str, ...]], float] = {}
+    for name, args in skeleton.functions:
+        real = binding.real(args)
+        value = context.evaluate_function(name, real)
+        if value is None:
+            return f"function ({name} {' '.join(real)}) has no value"
+        values[(name, real)] = value
+    for atom in skeleton.negatives:
+        real_atom = (atom[0], *binding.real(atom[1:]))
+        if context.evaluate_external(real_atom):
+            return f"external predicate ({' '.join(real_atom)}) holds"
+    facts = list(context.facts) + list(binding.local_facts)
+    known = {(f.name, f.inputs): f.value for f in context.functions.values() if f.value is not None}
+    task = build_task(context, facts, {**known, **values}, "real")
+    semantics = Semantics(task)
+    state = semantics.initial_state()
+    total = 0.0
+    for index, step in enumerate(plan):
+        outcome = semantics.step(state, step.name, step.args)
+        if isinstance(outcome, str):
+            return f"step {index + 1} {step}: {outcome}"
+        state, cost = outcome
+        total += cost
+    if not semantics.holds(task.problem.goal, state, {}):
+        return "the real plan does not reach the goal"
+    return plan, total
