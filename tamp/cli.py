@@ -2,6 +2,8 @@
 
     tamp plan DOMAIN PROBLEM [--planner python|fd] [--search NAME] [--timeout S]
                              [--plan-file F] [--json] [--strict]
+    tamp solve TASKDIR [--algorithm adaptive|focused|incremental] [--timeout S] [--seed N]
+                       [--json] [--strict]
 
 Exit status: 0 solved, 1 no plan (unsolvable or timed out, with the reason), 2 bad input.
 """
@@ -17,7 +19,8 @@ from pathlib import Path
 
 from tamp.errors import BackendUnavailableError, PddlError, PlannerError
 from tamp.language import load_task
-from tamp.search import HEURISTICS, PlannerConfig, plan
+from tamp.search import HEURISTICS, PlannerConfig, format_cost, plan
+from tamp.streams import ALGORITHMS, SolveConfig, jsonable, load_task_directory, solve
 
 EXIT_SOLVED = 0
 EXIT_NO_PLAN = 1
@@ -53,7 +56,58 @@ def _parser() -> argparse.ArgumentParser:
     plan_parser.add_argument(
         "--strict", action="store_true", help="undeclared requirements and type clashes are errors"
     )
+    solve_parser = commands.add_parser(
+        "solve", help="solve a task folder (domain.pddl, stream.pddl, problem.pddl, streams.py)"
+    )
+    solve_parser.add_argument("task", type=Path)
+    solve_parser.add_argument("--algorithm", choices=ALGORITHMS, default="adaptive")
+    solve_parser.add_argument("--timeout", type=float, default=60.0, help="seconds (default 60)")
+    solve_parser.add_argument("--seed", type=int, default=0, help="seeds the samplers' rng")
+    solve_parser.add_argument("--problem", default="problem.pddl", help="problem file in TASKDIR")
+    solve_parser.add_argument("--unit-costs", action="store_true", help="minimise plan length")
+    solve_parser.add_argument(
+        "--json", action="store_true", help="print one JSON object, with the trace"
+    )
+    solve_parser.add_argument("--strict", action="store_true")
     return parser
+
+
+def _solve(args: argparse.Namespace) -> int:
+    try:
+        config = SolveConfig(
+            algorithm=args.algorithm,
+            max_time=args.timeout,
+            seed=args.seed,
+            unit_costs=args.unit_costs,
+        )
+    except ValueError as error:
+        print(f"tamp solve: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        problem = load_task_directory(args.task, strict=args.strict, problem=args.problem)
+    except PddlError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    for warning in (*problem.task.warnings, *problem.streams.warnings):
+        print(warning, file=sys.stderr)
+    try:
+        result = solve(problem, config)
+    except PlannerError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.json:
+        print(json.dumps(result.to_json(), indent=2))
+    elif result.solved:
+        for action in result.plan:
+            print(action)
+        if result.cost is not None:
+            print(f"; cost = {format_cost(round(result.cost, 6))}")
+        for name, value in result.values.items():
+            print(f"; {name} = {jsonable(value)}")
+    if not result.solved:
+        print(f"no plan ({result.status.value}): {result.reason}", file=sys.stderr)
+        return EXIT_NO_PLAN
+    return EXIT_SOLVED
 
 
 def _plan(args: argparse.Namespace) -> int:
@@ -107,6 +161,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
     if args.command == "plan":
         return _plan(args)
+    if args.command == "solve":
+        return _solve(args)
     raise AssertionError(args.command)
 
 
