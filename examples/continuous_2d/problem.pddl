@@ -7,5 +7,5 @@
   (:init
     (AtConf q0) (Conf q0) (HandEmpty) (CanMove) (Stove stove) (Placeable b0 table) (Placeable b0 stove) (Pose b0 p-b0) (AtPose b0 p-b0) (Placeable b1 table) (Placeable b1 stove) (Pose b1 p-b1) (AtPose b1 p-b1) (Placeable b2 table) (Placeable b2 stove) (Pose b2 p-b2) (AtPose b2 p-b2)
     (= (total-cost) 0))
-  (:goal (and (Cooked b0) (Cooked b1)))
+  (:goal (and (Cooked b0)))
   (:metric minimize (total-cost)))

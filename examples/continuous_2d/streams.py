@@ -76,14 +76,15 @@ FUNCTIONS = {"distance": distance}
 
 
 def generate(blocks: int, seed: int) -> tuple[str, dict[str, object]]:
-    """A problem with `blocks` blocks: cook b0 and b1 (or b0 alone); the others are in the way,
-    the first two of them on the stove when the seed says so. Returns the problem text and its
-    VALUES."""
+    """A problem with `blocks` blocks: cook half of them (at least one), starting off the stove;
+    of the others, the first two are on the stove when the seed says so, in the way. Returns the
+    problem text and its VALUES."""
     rng = np.random.default_rng(seed)
     names = [f"b{i}" for i in range(blocks)]
+    targets = names[: max(1, blocks // 2)]
     poses: dict[str, tuple[float, float]] = {}
     for index, name in enumerate(names):
-        on_stove = index in (2, 3) and rng.random() < 0.5
+        on_stove = len(targets) <= index < len(targets) + 2 and rng.random() < 0.5
         region = "stove" if on_stove else "table"
         for _ in range(1000):
             (pose,) = sample_pose(name, region, rng)
@@ -108,7 +109,6 @@ def generate(blocks: int, seed: int) -> tuple[str, dict[str, object]]:
             f"(Pose {name} p-{name})",
             f"(AtPose {name} p-{name})",
         ]
-    targets = names[:2]
     goal = " ".join(f"(Cooked {t})" for t in targets)
     text = (
         f"(define (problem kitchen-2d-{blocks}-{seed}) (:domain kitchen-2d)\n"

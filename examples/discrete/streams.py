@@ -7,15 +7,7 @@ from collections import deque
 
 from tamp.streams import from_fn
 
-MAP = """
-........
-.######.
-.#....#.
-.#.##.#.
-...#..#.
-#.##.###
-....#..#
-""".split()
+MAP = ["........", ".######.", ".#....#.", ".#.##.#.", "...#..#.", "#.##.###", "....#..#"]
 
 Cell = tuple[int, int]
 

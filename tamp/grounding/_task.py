@@ -118,29 +118,55 @@ class GroundTask:
 
 
 class AxiomEvaluator:
-    """Computes the derived facts of a state, stratum by stratum (a least fixpoint in each)."""
+    """Computes the derived facts of a state, stratum by stratum (a least fixpoint in each).
+
+    Each rule is filed under one of its positive body facts from an earlier stratum or the state
+    (final when its stratum starts) and under each body fact of its own stratum (which may
+    become true later); a stratum then only looks at the rules filed under true facts, and
+    again at those filed under each fact it derives.
+    """
 
     def __init__(self, task: GroundTask) -> None:
-        self._layers = [
-            [(1 << a.head, a.body_pos, a.body_neg) for a in layer] for layer in task.axiom_layers
-        ]
+        self._layers: list[
+            tuple[list[tuple[int, int, int]], dict[int, list[tuple[int, int, int]]], int]
+        ] = []
+        for layer in task.axiom_layers:
+            heads = 0
+            for axiom in layer:
+                heads |= 1 << axiom.head
+            always: list[tuple[int, int, int]] = []
+            by_fact: dict[int, list[tuple[int, int, int]]] = {}
+            for axiom in layer:
+                rule = (axiom.head, axiom.body_pos, axiom.body_neg)
+                own = axiom.body_pos & heads
+                outside = axiom.body_pos & ~heads
+                keys = list(bits(own))
+                if outside:
+                    keys.append(outside.bit_length() - 1)
+                if not keys:
+                    always.append(rule)
+                for key in keys:
+                    by_fact.setdefault(key, []).append(rule)
+            self._layers.append((always, by_fact, heads))
         self.trivial = not self._layers
 
     def __call__(self, state: int) -> int:
         """`state` with its derived facts set."""
-        for layer in self._layers:
-            pending = layer
-            changed = True
-            while changed and pending:
-                changed = False
-                remaining = []
-                for head, body_pos, body_neg in pending:
-                    if state & head:
-                        continue
-                    if state & body_pos == body_pos and not state & body_neg:
-                        state |= head
-                        changed = True
-                    else:
-                        remaining.append((head, body_pos, body_neg))
-                pending = remaining
+        for always, by_fact, heads in self._layers:
+            pending = [f for f in bits(state) if f in by_fact]
+            for head, body_pos, body_neg in always:
+                if not state >> head & 1 and state & body_pos == body_pos and not state & body_neg:
+                    state |= 1 << head
+                    if head in by_fact:
+                        pending.append(head)
+            while pending:
+                for head, body_pos, body_neg in by_fact[pending.pop()]:
+                    if (
+                        not state >> head & 1
+                        and state & body_pos == body_pos
+                        and not state & body_neg
+                    ):
+                        state |= 1 << head
+                        if head in by_fact:
+                            pending.append(head)
         return state

@@ -82,10 +82,19 @@ class StateView:
     """A state with its derived atoms and an index by predicate, built once per state."""
 
     atoms: State
+    static: Mapping[str, list[GroundAtom]]
+    """The task's static atoms by predicate (shared by every state)."""
     derived: dict[GroundAtom, Support]
     """Every derived atom that holds, with the support of its first derivation."""
     by_predicate: dict[str, list[GroundAtom]] = field(default_factory=dict)
     false_support: dict[GroundAtom, Support] = field(default_factory=dict)
+    indexes: dict[tuple[str, tuple[int, ...]], dict[tuple[str, ...], list[GroundAtom]]] = field(
+        default_factory=dict
+    )
+    static_indexes: dict[tuple[str, tuple[int, ...]], dict[tuple[str, ...], list[GroundAtom]]] = (
+        field(default_factory=dict)
+    )
+    """Shared by every state, like `static`."""
     complete_layers: int = 0
     """Strata whose derived atoms are final: a derived atom absent from a complete stratum is
     false; one from a stratum still being computed may yet become true."""
@@ -93,10 +102,32 @@ class StateView:
     def __contains__(self, atom: GroundAtom) -> bool:
         return atom in self.atoms or atom in self.derived
 
+    def matching(
+        self, predicate: str, positions: tuple[int, ...], key: tuple[str, ...]
+    ) -> list[GroundAtom]:
+        """The atoms of `predicate` whose arguments at `positions` (1-based in the atom) are
+        `key`, from an index built on first use."""
+        if not positions:
+            return self.of(predicate)
+        indexes = self.static_indexes if predicate in self.static else self.indexes
+        index = indexes.get((predicate, positions))
+        if index is None:
+            index = {}
+            for atom in self.of(predicate):
+                index.setdefault(tuple(atom[p] for p in positions), []).append(atom)
+            indexes[(predicate, positions)] = index
+        return index.get(key, [])
+
     def of(self, predicate: str) -> list[GroundAtom]:
+        static = self.static.get(predicate)
+        if static is not None:
+            return static
         atoms = self.by_predicate.get(predicate)
         if atoms is None:
-            atoms = [a for a in itertools.chain(self.atoms, self.derived) if a[0] == predicate]
+            # Sorted, so that which support is found first does not depend on the hash seed.
+            atoms = sorted(
+                a for a in itertools.chain(self.atoms, self.derived) if a[0] == predicate
+            )
             self.by_predicate[predicate] = atoms
         return atoms
 
@@ -152,18 +183,37 @@ class Semantics:
             for name in {a.head.name for a in layer}
         }
         self._derived_predicates = frozenset(strata)
+        fluent = task.domain.fluent_predicates
+        self._fluent = fluent
+        self._static: frozenset[GroundAtom] = frozenset(
+            (a.predicate, *a.args) for a in task.problem.init if a.predicate not in fluent
+        )
+        index: dict[str, list[GroundAtom]] = {}
+        for atom in self._static:
+            index.setdefault(atom[0], []).append(atom)
+        for name in task.domain.predicates_by_name:
+            if name not in fluent and name not in self._derived_predicates:
+                index.setdefault(name, [])
+        self._static_index = {name: sorted(atoms) for name, atoms in index.items()}
+        self._static_indexes: dict[
+            tuple[str, tuple[int, ...]], dict[tuple[str, ...], list[GroundAtom]]
+        ] = {}
         self._last: StateView | None = None
 
     # -- states --
 
     def initial_state(self) -> State:
-        return frozenset((a.predicate, *a.args) for a in self.task.problem.init)
+        """The initial atoms of fluent predicates: static atoms live in the `Semantics` itself,
+        so that states stay small whatever the number of static facts."""
+        return frozenset(
+            (a.predicate, *a.args) for a in self.task.problem.init if a.predicate in self._fluent
+        )
 
     def view(self, state: State) -> StateView:
         """`state` with its derived atoms (cached for the last state asked about)."""
         if self._last is not None and self._last.atoms == state:
             return self._last
-        view = StateView(state, {})
+        view = StateView(state, self._static_index, {}, static_indexes=self._static_indexes)
         for layer, recursive in zip(self._layers, self._recursive, strict=True):
             view.false_support.clear()  # explanations from an unfinished stratum are provisional
             while True:
@@ -186,7 +236,7 @@ class Semantics:
         return view
 
     def derive(self, state: State) -> State:
-        """`state` with every derived atom that holds in it."""
+        """`state` with every derived atom that holds in it (static atoms not included)."""
         return state | frozenset(self.view(state).derived)
 
     def _bindings(self, parameters: Sequence[Parameter]) -> Iterator[dict[str, str]]:
@@ -254,7 +304,7 @@ class Semantics:
             if self._stratum[atom.predicate] >= view.complete_layers:
                 return False, NO_SUPPORT  # not derived yet: only positive uses reach here
             return False, self._false_support(ground, view, set())
-        if ground in view.atoms:
+        if ground in view.atoms or ground in self._static:
             return True, frozenset({(True, ground)}) if ground in self.tracked else NO_SUPPORT
         if atom.predicate in self.external:
             return False, frozenset({(False, ground)})
@@ -297,18 +347,27 @@ class Semantics:
                 value, support = self._all(self.support(f, view, binding) for f in outer)
                 if not value:
                     return False, support
-            anchor = self._anchor(conjuncts, names)
+            anchor = self._anchor(conjuncts, names, view, binding)
         elif isinstance(body, Imply):
             antecedents = (
                 body.antecedent.operands if isinstance(body.antecedent, And) else (body.antecedent,)
             )
-            anchor = self._anchor(antecedents, names)
+            anchor = self._anchor(antecedents, names, view, binding)
         candidates = self._candidates(formula.variables, anchor, view, binding)
         evaluations = (self.support(body, view, {**binding, **extra}) for extra in candidates)
         return self._any(evaluations) if exists else self._all(evaluations)
 
-    def _anchor(self, formulas: Iterable[Formula], names: set[str]) -> Atom | None:
-        """A positive atom of an ordinary predicate over some of the quantified `names`."""
+    def _anchor(
+        self,
+        formulas: Iterable[Formula],
+        names: set[str],
+        view: StateView,
+        binding: Mapping[str, str],
+    ) -> Atom | None:
+        """Of the positive atoms of ordinary predicates over some of the quantified `names`, the
+        one with the fewest matching atoms in `view`."""
+        best: Atom | None = None
+        fewest = 0
         for formula in formulas:
             if (
                 isinstance(formula, Atom)
@@ -317,8 +376,18 @@ class Semantics:
                 and formula.predicate not in self.external
                 and any(a in names for a in formula.args)
             ):
-                return formula
-        return None
+                count = len(self._matches(formula, names, view, binding))
+                if best is None or count < fewest:
+                    best, fewest = formula, count
+        return best
+
+    @staticmethod
+    def _matches(
+        anchor: Atom, names: set[str], view: StateView, binding: Mapping[str, str]
+    ) -> list[GroundAtom]:
+        positions = tuple(i + 1 for i, t in enumerate(anchor.args) if t not in names)
+        key = tuple(binding.get(anchor.args[p - 1], anchor.args[p - 1]) for p in positions)
+        return view.matching(anchor.predicate, positions, key)
 
     def _candidates(
         self,
@@ -333,15 +402,13 @@ class Semantics:
         types = {v.name: v for v in variables}
         object_types = self.task.object_types
         hierarchy = self.task.domain.types
-        for atom in view.of(anchor.predicate):
+        for atom in self._matches(anchor, set(types), view, binding):
             extra: dict[str, str] = {}
             for term, value in zip(anchor.args, atom[1:], strict=True):
                 if term in types:
                     if extra.get(term, value) != value:
                         break
                     extra[term] = value
-                elif binding.get(term, term) != value:
-                    break
             else:
                 if all(
                     any(

@@ -37,18 +37,12 @@ from tamp.language._reader import (
 )
 from tamp.language._sexpr import SExpr, SList, Symbol, describe
 from tamp.language._syntax import (
-    AddEffect,
     And,
     Atom,
-    ConditionalEffect,
-    ConjunctiveEffect,
-    DeleteEffect,
     Diagnostic,
     Domain,
-    Effect,
     Parameter,
     TypedObject,
-    UniversalEffect,
 )
 from tamp.language._task import read_text
 
@@ -112,19 +106,9 @@ class StreamFile:
         return frozenset(a.predicate for s in self.streams for a in s.certified)
 
 
-def _effect_predicates(effect: Effect) -> set[str]:
-    if isinstance(effect, AddEffect | DeleteEffect):
-        return {effect.atom.predicate}
-    if isinstance(effect, ConjunctiveEffect):
-        return set().union(*(_effect_predicates(e) for e in effect.effects))
-    if isinstance(effect, UniversalEffect | ConditionalEffect):
-        return _effect_predicates(effect.effect)
-    return set()
-
-
 def fluent_predicates(domain: Domain) -> frozenset[str]:
     """The predicates some action changes."""
-    return frozenset().union(*(_effect_predicates(a.effect) for a in domain.actions))
+    return domain.fluent_predicates
 
 
 class _StreamReader:

@@ -326,6 +326,21 @@ class Domain:
     def derived_predicates(self) -> frozenset[str]:
         return frozenset(axiom.head.name for axiom in self.axioms)
 
+    @cached_property
+    def fluent_predicates(self) -> frozenset[str]:
+        """The predicates some action adds or deletes."""
+        return frozenset().union(*(_effect_predicates(a.effect) for a in self.actions))
+
+
+def _effect_predicates(effect: Effect) -> set[str]:
+    if isinstance(effect, AddEffect | DeleteEffect):
+        return {effect.atom.predicate}
+    if isinstance(effect, ConjunctiveEffect):
+        return set().union(*(_effect_predicates(e) for e in effect.effects))
+    if isinstance(effect, UniversalEffect | ConditionalEffect):
+        return _effect_predicates(effect.effect)
+    return set()
+
 
 @dataclass(frozen=True)
 class Metric:

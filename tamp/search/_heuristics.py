@@ -65,6 +65,12 @@ class RelaxationHeuristic:
     Relaxed operators keep all the adds of an action (or of one conditional effect, or an axiom's
     head) behind one precondition counter, so that an action with three adds costs one counter,
     not three. Integer costs (unit costs, most action costs) use a bucket queue, others a heap.
+
+    Negative conditions are not simply ignored: every fact needed false gets a *negated fact*,
+    true where the fact is false and added by the actions that delete it; a derived fact needed
+    false gets negated axioms when each of its rules has a single literal (``not d`` then needs
+    every such literal false), as Fast Downward does. So ``(not (UnsafePose b p))`` tells the
+    heuristic to move the block in the way first, instead of looking free.
     """
 
     def __init__(self, task: GroundTask, costs: Sequence[float], kind: str) -> None:
@@ -73,31 +79,39 @@ class RelaxationHeuristic:
         self.name = kind
         self._kind = kind
         self._task = task
+        negated = _negated_facts(task)
+        self._negated = sorted(negated.items())
         preconditions: list[list[int]] = []
         effects: list[list[int]] = []
         base: list[float] = []
         owner: list[int] = []
 
-        def add(pre: list[int], adds: int, cost: float, action: int) -> None:
+        def needs(pos: int, neg: int) -> list[int]:
+            return list(bits(pos)) + [negated[f] for f in bits(neg) if f in negated]
+
+        def add(pre: list[int], adds: list[int], cost: float, action: int) -> None:
             if adds:
                 preconditions.append(pre)
-                effects.append(list(bits(adds)))
+                effects.append(adds)
                 base.append(cost)
                 owner.append(action)
 
+        def produces(add_mask: int, delete_mask: int) -> list[int]:
+            return list(bits(add_mask)) + [negated[f] for f in bits(delete_mask) if f in negated]
+
         for index, action in enumerate(task.actions):
-            pre = list(bits(action.pre_pos))
-            add(pre, action.add, costs[index], index)
+            pre = needs(action.pre_pos, action.pre_neg)
+            add(pre, produces(action.add, action.delete), costs[index], index)
             for effect in action.conditional:
-                add(
-                    list(bits(action.pre_pos | effect.condition_pos)),
-                    effect.add,
-                    costs[index],
-                    index,
+                condition = needs(
+                    action.pre_pos | effect.condition_pos, action.pre_neg | effect.condition_neg
                 )
+                add(condition, produces(effect.add, effect.delete), costs[index], index)
         for axiom in task.axioms:
-            add(list(bits(axiom.body_pos)), 1 << axiom.head, 0.0, -1)
-        num_facts = len(task.facts)
+            add(needs(axiom.body_pos, axiom.body_neg), [axiom.head], 0.0, -1)
+        for fact, body in _negated_axioms(task, negated).items():
+            add(body, [negated[fact]], 0.0, -1)
+        num_facts = len(task.facts) + len(negated)
         users: list[list[int]] = [[] for _ in range(num_facts)]
         for operator, pre in enumerate(preconditions):
             for fact in pre:
@@ -108,7 +122,7 @@ class RelaxationHeuristic:
         self._users = users
         self._counts = [len(p) for p in preconditions]
         self._free = [u for u, p in enumerate(preconditions) if not p]
-        self._goals = list(bits(task.goal_pos))
+        self._goals = needs(task.goal_pos, task.goal_neg)
         self._is_goal = [False] * num_facts
         for fact in self._goals:
             self._is_goal[fact] = True
@@ -118,6 +132,14 @@ class RelaxationHeuristic:
         infinity = INFINITY
         self._infinite = [infinity] * num_facts
         self._zeros: list[float] = [0] * len(preconditions)
+
+    def _initial(self, extended_state: int) -> int:
+        """The state's facts and the negated facts of those it lacks, as one bit mask."""
+        mask = extended_state
+        for fact, negation in self._negated:
+            if not extended_state >> fact & 1:
+                mask |= 1 << negation
+        return mask
 
     def explore(self, extended_state: int) -> tuple[list[float], list[int]]:
         """Each fact's cost from `extended_state` and its best supporter (an operator index),
@@ -132,7 +154,7 @@ class RelaxationHeuristic:
         is_goal = self._is_goal
         goals_left = len(self._goals)
         queue = _BucketQueue() if self._integral else _HeapQueue()
-        for fact in bits(extended_state):
+        for fact in bits(self._initial(extended_state)):
             cost[fact] = 0
             queue.push(0, fact)
         for operator in self._free:
@@ -188,7 +210,8 @@ class RelaxationHeuristic:
         chosen: set[int] = set()
         value = 0.0
         seen: set[int] = set()
-        stack = [g for g in self._goals if not extended_state >> g & 1]
+        initial = self._initial(extended_state)
+        stack = [g for g in self._goals if not initial >> g & 1]
         while stack:
             fact = stack.pop()
             if fact in seen:
@@ -200,7 +223,7 @@ class RelaxationHeuristic:
                 chosen.add(action)
                 value += base[operator]
             for pre in preconditions[operator]:
-                if pre not in seen and not extended_state >> pre & 1:
+                if pre not in seen and not initial >> pre & 1:
                     stack.append(pre)
         actions = self._task.actions
         preferred = [a for a in chosen if actions[a].applicable(extended_state)]
@@ -244,6 +267,66 @@ class _HeapQueue:
         heap = self._heap
         while heap:
             yield heapq.heappop(heap)
+
+
+def _negated_facts(task: GroundTask) -> dict[int, int]:
+    """Every fact some condition needs false, numbered after the task's facts."""
+    needed = task.goal_neg
+    for action in task.actions:
+        needed |= action.pre_neg
+        for effect in action.conditional:
+            needed |= effect.condition_neg
+    for axiom in task.axioms:
+        needed |= axiom.body_neg
+    # A derived fact needed false may need the negations of its rules' literals in turn.
+    rules: dict[int, list[tuple[int, int]]] = {}
+    for axiom in task.axioms:
+        rules.setdefault(axiom.head, []).append((axiom.body_pos, axiom.body_neg))
+    pending = list(bits(needed))
+    while pending:
+        fact = pending.pop()
+        for body_pos, body_neg in rules.get(fact, ()):
+            if (
+                body_pos.bit_count() + body_neg.bit_count() == 1
+                and body_pos
+                and not needed >> body_pos.bit_length() - 1 & 1
+            ):
+                needed |= body_pos
+                pending.append(body_pos.bit_length() - 1)
+    first = len(task.facts)
+    return {fact: first + index for index, fact in enumerate(bits(needed))}
+
+
+def _negated_axioms(task: GroundTask, negated: dict[int, int]) -> dict[int, list[int]]:
+    """What the negation of each derived fact needed false needs: if each of its rules has one
+    literal, the negation of every such literal; otherwise nothing (the negation counts as
+    reachable, as if the condition were ignored). Both keep the relaxation an over-approximation:
+    a real state where the fact is false has every rule's literal false."""
+    rules: dict[int, list[tuple[int, int]]] = {}
+    for axiom in task.axioms:
+        rules.setdefault(axiom.head, []).append((axiom.body_pos, axiom.body_neg))
+    result: dict[int, list[int]] = {}
+    for fact in negated:
+        if fact < task.num_fluents or fact not in rules:
+            continue
+        body: list[int] = []
+        for body_pos, body_neg in rules[fact]:
+            if body_pos.bit_count() + body_neg.bit_count() != 1:
+                body = []
+                break
+            if body_pos:
+                literal = body_pos.bit_length() - 1
+                if literal not in negated:
+                    body = []
+                    break
+                body.append(negated[literal])
+            else:
+                body.append(body_neg.bit_length() - 1)
+        else:
+            result[fact] = sorted(set(body))
+            continue
+        result[fact] = []  # too complex to negate: assumed reachable, as before
+    return result
 
 
 HEURISTICS = ("ff", "add", "max", "goal-count", "blind")

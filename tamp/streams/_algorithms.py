@@ -18,7 +18,7 @@ import time
 from dataclasses import dataclass, replace
 
 from tamp.deadline import Deadline
-from tamp.errors import PlannerError
+from tamp.errors import DeadlineExceeded, PlannerError
 from tamp.grounding._join import Database
 from tamp.search import PlanResult, PlanStep, plan
 from tamp.streams._config import SolveConfig
@@ -57,7 +57,10 @@ class _Search:
         instantiated = time.perf_counter()
         trace.add_time("instantiate", instantiated - start)
         task = build_task(
-            context, {**context.facts, **optimistic.facts}, optimistic.function_values, "optimistic"
+            context,
+            {**optimistic.real, **optimistic.facts},
+            optimistic.function_values,
+            "optimistic",
         )
         planner = replace(
             self.config.planner,
@@ -75,6 +78,8 @@ class _Search:
                 optimistic_facts=len(optimistic.facts),
                 optimistic_plan=tuple(str(s) for s in result.plan) if result.solved else None,
                 search_seconds=searched - start,
+                grounded_actions=result.statistics.grounded_actions,
+                expansions=result.statistics.expansions,
             )
         )
         return optimistic, result, searched - start
@@ -317,7 +322,7 @@ def _incremental(context: SolveContext, config: SolveConfig) -> _Outcome:
             for binding in list(joins[stream.name].bindings(database)):
                 instance = context.instance(stream, tuple(binding[p.name] for p in stream.inputs))
                 if not instance.exhausted:
-                    context.call(instance, iteration)
+                    context.call(instance)
                     called += 1
                 if context.deadline.expired():
                     break
@@ -342,7 +347,12 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
     config = config or SolveConfig()
     start = time.perf_counter()
     context = SolveContext(problem, config.seed, Deadline.after(config.max_time))
-    outcome = _ALGORITHMS[config.algorithm](context, config)
+    try:
+        outcome = _ALGORITHMS[config.algorithm](context, config)
+    except DeadlineExceeded:
+        outcome = _Outcome(
+            SolveStatus.TIMEOUT, [], None, f"the time limit of {config.max_time:g} s was reached"
+        )
     context.trace.seconds["total"] = time.perf_counter() - start
     steps = tuple(PlanAction(s.name, s.args, context.describe_values(s.args)) for s in outcome.plan)
     made = {a for s in outcome.plan for a in s.args if a in set(context.new_objects)}

@@ -25,6 +25,7 @@ import enum
 import inspect
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
+from functools import cached_property
 from typing import Any
 
 from tamp.errors import SourceLocation
@@ -67,11 +68,11 @@ class Binding:
         except (TypeError, ValueError):
             return []
 
-    @property
+    @cached_property
     def wants_rng(self) -> bool:
         return any(p.name == "rng" for p in self._parameters())
 
-    @property
+    @cached_property
     def wants_fluents(self) -> bool:
         return any(p.name == "fluents" for p in self._parameters())
 

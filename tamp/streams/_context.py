@@ -66,6 +66,8 @@ class StreamInstance:
     results: list[StreamResult] = field(default_factory=list)
     calls: int = 0
     exhausted: bool = False
+    input_complexity: int = -1
+    """The complexity of its domain facts, once computed (they never change)."""
     _batches: Any = None
     _placeholders: tuple[str, ...] = ()
 
@@ -108,7 +110,10 @@ class SolveContext:
         self.new_objects: list[str] = []
         """Objects made by streams, in order of creation."""
         self._counters: dict[str, int] = {}
-        self.facts: dict[GroundAtom, int] = {(a.predicate, *a.args): 0 for a in task.problem.init}
+        self.facts: dict[GroundAtom, int] = {
+            (a.predicate, *a.args): 0
+            for a in sorted(task.problem.init, key=lambda a: (a.predicate, a.args))
+        }
         """Real facts: the initial state and everything certified, with their complexity."""
         self.certifier: dict[GroundAtom, StreamResult] = {}
         self.instances: dict[
@@ -177,10 +182,22 @@ class SolveContext:
     def input_complexity(self, atoms: Iterable[GroundAtom]) -> int:
         return max((self.facts.get(a, 0) for a in atoms), default=0)
 
-    def call(self, instance: StreamInstance, complexity: int) -> list[StreamResult]:
+    def complexity(self, instance: StreamInstance) -> int:
+        """What a new result of `instance` costs: its domain facts' complexity, plus one, plus
+        one per earlier call (so a sampler's later samples come later)."""
+        if instance.input_complexity < 0:
+            stream = instance.stream
+            mapping = dict(zip((p.name for p in stream.inputs), instance.inputs, strict=True))
+            domain = ((a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.domain)
+            instance.input_complexity = self.input_complexity(domain)
+        return instance.input_complexity + 1 + instance.calls
+
+    def call(self, instance: StreamInstance) -> list[StreamResult]:
         """Call `instance` once; record the call; new real facts join `facts`."""
         if instance.exhausted:
             return []
+        self.deadline.check()
+        complexity = self.complexity(instance)
         stream = instance.stream
         binding = self.bindings[stream.name]
         inputs = [self.values[name] for name in instance.inputs]

@@ -48,6 +48,8 @@ def domain_join(
 
 @dataclass
 class Optimistic:
+    real: dict[GroundAtom, int] = field(default_factory=dict)
+    """The real facts within the complexity limit (all of the initial state among them)."""
     facts: dict[GroundAtom, StreamResult] = field(default_factory=dict)
     """Optimistic facts and the optimistic result certifying each."""
     producers: dict[str, StreamResult] = field(default_factory=dict)
@@ -59,9 +61,12 @@ class Optimistic:
 
 def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Optimistic:
     """The optimistic results up to complexity `limit` (see the module docstring)."""
-    optimistic = Optimistic()
+    # Real facts above the limit stay out too: samples drawn late (the k-th call of a sampler has
+    # complexity k or more) only join the optimistic problem as the limit rises, which keeps it
+    # from growing with every sample ever drawn.
+    optimistic = Optimistic(real={a: c for a, c in context.facts.items() if c <= limit})
     database = Database()
-    complexity = dict(context.facts)
+    complexity = dict(optimistic.real)
     for atom in complexity:
         database.add(atom[0], atom[1:])
     streams = context.problem.streams.streams
@@ -70,6 +75,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
     while changed:
         changed = False
         for stream in streams:
+            context.deadline.check()
             for binding in joins[stream.name].bindings(database):
                 inputs = tuple(binding[p.name] for p in stream.inputs)
                 instance = context.instance(stream, inputs)

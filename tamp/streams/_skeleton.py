@@ -52,7 +52,7 @@ def retrace(
     index: int,
     iteration: int,
 ) -> Skeleton:
-    facts: dict[GroundAtom, object] = {**context.facts, **optimistic.facts}
+    facts: dict[GroundAtom, object] = {**optimistic.real, **optimistic.facts}
     task = build_task(context, facts, optimistic.function_values, "optimistic")
     semantics = Semantics(
         task,
@@ -75,7 +75,7 @@ def retrace(
                 need(producer, step)
 
     for step, support in enumerate((*explanation.step_support, explanation.support)):
-        for positive, atom in support:
+        for positive, atom in sorted(support):  # sorted: the same stream plan in every process
             if positive and atom in optimistic.facts:
                 need(optimistic.facts[atom], step)
     for step, action in enumerate(plan):
@@ -176,8 +176,7 @@ def advance(context: SolveContext, binding: PartialBinding) -> tuple[PartialBind
     if binding.consumed >= len(instance.results):
         if instance.exhausted:
             return None, False
-        level = result.complexity
-        context.call(instance, level)
+        context.call(instance)
         if binding.consumed >= len(instance.results):
             return None, not instance.exhausted
     real = instance.results[binding.consumed]

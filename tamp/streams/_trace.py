@@ -58,6 +58,8 @@ class IterationTrace:
     optimistic_plan: tuple[str, ...] | None
     """None when the optimistic problem had no plan."""
     search_seconds: float
+    grounded_actions: int = 0
+    expansions: int = 0
     skeleton: int | None = None
 
 
