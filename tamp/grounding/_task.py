@@ -147,12 +147,12 @@ class AxiomEvaluator:
                     always.append(rule)
                 for key in keys:
                     by_fact.setdefault(key, []).append(rule)
-            self._layers.append((always, by_fact, heads))
+            self._layers.append((always, by_fact))
         self.trivial = not self._layers
 
     def __call__(self, state: int) -> int:
         """`state` with its derived facts set."""
-        for always, by_fact, heads in self._layers:
+        for always, by_fact in self._layers:
             pending = [f for f in bits(state) if f in by_fact]
             for head, body_pos, body_neg in always:
                 if not state >> head & 1 and state & body_pos == body_pos and not state & body_neg:
