@@ -127,9 +127,8 @@ class AxiomEvaluator:
     """
 
     def __init__(self, task: GroundTask) -> None:
-        self._layers: list[
-            tuple[list[tuple[int, int, int]], dict[int, list[tuple[int, int, int]]], int]
-        ] = []
+        Rule = tuple[int, int, int]  # head, positive body, negative body
+        self._layers: list[tuple[list[Rule], dict[int, list[Rule]]]] = []
         for layer in task.axiom_layers:
             heads = 0
             for axiom in layer:

@@ -142,12 +142,12 @@ class _StreamReader:
         for atom, source in zip(atoms, sources, strict=True):
             if atom.predicate in self.fluent:
                 fail(
-                    f"the {what} mentions '{atom.predicate}', which actions change; streams can "
-                    "only certify facts no action changes",
+                    f"the {what} cannot mention '{atom.predicate}': actions change it, and streams "
+                    "can only certify facts no action changes",
                     source,
                 )
             if atom.predicate in self.domain.derived_predicates:
-                fail(f"the {what} mentions derived predicate '{atom.predicate}'", source)
+                fail(f"the {what} cannot mention derived predicate '{atom.predicate}'", source)
 
     def stream(self, section: SList) -> StreamDeclaration:
         items = _Items(section, "the stream")

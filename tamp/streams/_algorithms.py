@@ -245,7 +245,7 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
         binding: PartialBinding | None = PartialBinding(skeleton)
         while binding is not None and not binding.complete and not context.deadline.expired():
             skeleton.trace.attempts += 1
-            binding, _ = advance(context, binding)
+            binding, _ = advance(context, binding, fresh=True)
         context.trace.add_time("sample", time.perf_counter() - start)
         if binding is None or not binding.complete:
             skeleton.trace.outcome = "failed"

@@ -159,9 +159,12 @@ def _state_before(
     return state
 
 
-def advance(context: SolveContext, binding: PartialBinding) -> tuple[PartialBinding | None, bool]:
+def advance(
+    context: SolveContext, binding: PartialBinding, *, fresh: bool = False
+) -> tuple[PartialBinding | None, bool]:
     """Bind one more stream plan entry: the child binding (or None) and whether `binding` can
-    still branch later."""
+    still branch later. With `fresh`, an instance that can still produce is called for a new
+    result instead of reusing its earlier ones (which the optimistic planner already knew of)."""
     skeleton = binding.skeleton
     result = skeleton.stream_plan[binding.index]
     stream = result.instance.stream
@@ -173,6 +176,11 @@ def advance(context: SolveContext, binding: PartialBinding) -> tuple[PartialBind
         state = _state_before(context, binding, skeleton.needed_at[binding.index])
         fluent_facts = frozenset(a for a in state if a[0] in stream.fluents)
     instance = context.instance(stream, inputs, fluent_facts)
+    if fresh and not instance.exhausted:
+        produced = context.call(instance)
+        if not produced:
+            return None, not instance.exhausted
+        binding.consumed = instance.results.index(produced[0])
     if binding.consumed >= len(instance.results):
         if instance.exhausted:
             return None, False

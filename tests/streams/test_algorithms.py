@@ -1,0 +1,270 @@
+from __future__ import annotations
+
+import itertools
+import json
+import math
+import threading
+from collections.abc import Iterator
+from typing import Any
+
+import pytest
+
+from tamp.language import parse_domain, parse_problem
+from tamp.language._task import Task
+from tamp.streams import (
+    ALGORITHMS,
+    SolveConfig,
+    SolveResult,
+    SolveStatus,
+    StreamProblem,
+    from_sampler,
+    from_test,
+    load_task_directory,
+    solve,
+)
+from tests.helpers import ROOT
+
+EXAMPLES = ROOT / "examples"
+
+
+def check_line_world(problem: StreamProblem, result: SolveResult) -> None:
+    """Replay a 1-D plan on positions: placements never overlap, goal blocks end in the goal."""
+    positions = {b: problem.values[f"p{b}"] for b in "abc"}
+    for action in result.plan:
+        if action.name == "pick":
+            positions.pop(action.args[0])
+        else:
+            block, pose = action.args[0], action.values[1]
+            assert all(abs(pose - other) >= 1.0 for other in positions.values()), action
+            positions[block] = pose
+    assert all(10.5 <= positions[b] <= 13.0 for b in "ab")
+
+
+def check_kitchen(problem: StreamProblem, result: SolveResult) -> None:
+    poses = {name[2:]: pose for name, pose in problem.values.items() if name.startswith("p-")}
+    cooked = set()
+    for action in result.plan:
+        if action.name == "pick":
+            poses.pop(action.args[0])
+        elif action.name == "place":
+            block, (x, y) = action.args[0], action.values[1]
+            assert all(abs(x - ox) >= 1.0 or abs(y - oy) >= 1.0 for ox, oy in poses.values()), (
+                action
+            )
+            poses[block] = (x, y)
+        elif action.name == "cook":
+            x, y = poses[action.args[0]]
+            assert 4.5 <= x <= 6.5 and -1.0 <= y <= 1.0, action
+            cooked.add(action.args[0])
+        elif action.name == "move":
+            start, (a, b), end = action.values
+            assert a == start and b == end
+    assert cooked >= {"b0"}
+
+
+def check_grid(problem: StreamProblem, result: SolveResult) -> None:
+    at = problem.values["start"]
+    for action in result.plan:
+        if action.name == "drive":
+            start, path, end = action.values
+            assert start == at == path[0] and path[-1] == end
+            assert all(
+                abs(r1 - r2) + abs(c1 - c2) == 1 for (r1, c1), (r2, c2) in itertools.pairwise(path)
+            )
+            at = end
+
+
+CHECKS = {"continuous_1d": check_line_world, "continuous_2d": check_kitchen, "discrete": check_grid}
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+@pytest.mark.parametrize("example", sorted(CHECKS))
+def test_examples_solve_with_valid_values(example: str, algorithm: str) -> None:
+    problem = load_task_directory(EXAMPLES / example)
+    result = solve(problem, SolveConfig(algorithm=algorithm, max_time=30))
+    assert result.status is SolveStatus.SOLVED, result.reason
+    CHECKS[example](problem, result)
+    assert result.cost is not None and result.cost > 0
+    assert json.loads(json.dumps(result.to_json()))["status"] == "solved"
+    assert {"total", "search"} <= set(result.trace.seconds)
+
+
+# --- small problems built in the test --------------------------------------------------------
+
+DOMAIN = """(define (domain spots) (:requirements :strips :typing :negative-preconditions)
+  (:types item spot)
+  (:predicates (Spot ?s - spot) (Good ?s - spot) (Reachable ?s - spot) (Blocked ?s - spot)
+               (At ?i - item ?s - spot) (Done ?i - item))
+  (:action put :parameters (?i - item ?s - spot)
+    :precondition (and (Spot ?s) (Good ?s) (not (Blocked ?s)) (not (Done ?i)))
+    :effect (and (At ?i ?s) (Done ?i))))"""
+
+STREAMS = """(define (stream spots)
+  (:stream sample-left :inputs (?i - item) :domain (Item ?i) :outputs (?s - spot) :certified (Spot ?s))
+  (:stream sample-right :inputs (?i - item) :domain (Item ?i) :outputs (?s - spot) :certified (Spot ?s))
+  (:stream test-good :inputs (?s - spot) :domain (Spot ?s) :certified (Good ?s))
+  (:predicate (Blocked ?s - spot) (Spot ?s)))"""
+
+PROBLEM = """(define (problem p) (:domain spots) (:objects box - item)
+  (:init (Item box)) (:goal (At box {spot})))"""
+
+
+def spots_problem(
+    bindings: dict[str, Any], goal: str = "(exists (?s - spot) (At box ?s))"
+) -> StreamProblem:
+    domain = parse_domain(DOMAIN.replace("(Done ?i - item))", "(Done ?i - item) (Item ?i - item))"))
+    problem = parse_problem(
+        f"(define (problem p) (:domain spots) (:objects box - item) (:init (Item box)) (:goal {goal}))",
+        domain,
+    )
+    defaults: dict[str, Any] = {
+        "sample-left": from_sampler(lambda item, rng: (float(rng.uniform(-1, 0)),)),
+        "sample-right": from_sampler(lambda item, rng: (float(rng.uniform(0, 1)),)),
+        "test-good": from_test(lambda s: s > 0.5),
+        "blocked": from_test(lambda s: False),
+    }
+    return StreamProblem.create(Task(domain, problem), STREAMS, {**defaults, **bindings})
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_algorithms_agree_on_small_problems(algorithm: str) -> None:
+    feasible = solve(spots_problem({}), SolveConfig(algorithm=algorithm, max_time=10))
+    assert feasible.solved and feasible.plan[0].values[1] > 0.5
+    # Nothing can ever be good: the test never certifies, so the run ends within its limit.
+    never = spots_problem({"test-good": from_test(lambda s: False)})
+    result = solve(never, SolveConfig(algorithm=algorithm, max_time=2))
+    assert result.status in (SolveStatus.INFEASIBLE, SolveStatus.TIMEOUT)
+    assert result.trace.seconds["total"] < 5
+    done = spots_problem({}, goal="(Done box)")
+    assert solve(done, SolveConfig(algorithm=algorithm, max_time=10)).solved, algorithm
+    # A goal no action can reach: the optimistic algorithms see it at once; incremental cannot
+    # tell more samples would not help, and stops at its limit.
+    impossible = spots_problem({}, goal="(and (Done box) (not (Done box)))")
+    result = solve(impossible, SolveConfig(algorithm=algorithm, max_time=2))
+    expected = SolveStatus.TIMEOUT if algorithm == "incremental" else SolveStatus.INFEASIBLE
+    assert result.status is expected and result.trace.seconds["total"] < 4
+
+
+def test_streams_that_never_certify_end_within_the_limit() -> None:
+    def nothing(item: str) -> Iterator[None]:
+        while True:
+            yield None
+
+    problem = spots_problem(
+        {"sample-left": from_sampler(lambda item: None), "sample-right": nothing}
+    )
+    for algorithm in ALGORITHMS:
+        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=1.5))
+        assert result.status in (SolveStatus.INFEASIBLE, SolveStatus.TIMEOUT), algorithm
+        assert result.trace.seconds["total"] < 4
+
+
+def test_a_stream_that_raises_is_reported_and_the_planner_goes_on() -> None:
+    def broken(item: str) -> tuple[float]:
+        raise RuntimeError("the camera is unplugged")
+
+    problem = spots_problem({"sample-left": from_sampler(broken)})
+    for algorithm in ALGORITHMS:
+        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=10))
+        assert result.solved, algorithm
+        errors = [c for c in result.trace.calls if c.error]
+        assert errors and errors[0].stream == "sample-left" and errors[0].inputs == ("box",)
+        assert "RuntimeError: the camera is unplugged" in errors[0].error
+
+
+def test_wrong_outputs_are_reported_like_errors() -> None:
+    problem = spots_problem({"sample-right": from_sampler(lambda item: 0.7)})
+    result = solve(problem, SolveConfig(max_time=3))
+    errors = [c for c in result.trace.calls if c.stream == "sample-right" and c.error]
+    assert errors and "expected a tuple of 1 value(s)" in errors[0].error
+
+
+def test_external_predicates_are_checked_on_real_values() -> None:
+    problem = spots_problem({"blocked": from_test(lambda s: s < 0.9)})
+    for algorithm in ALGORITHMS:
+        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=10))
+        assert result.solved and result.plan[0].values[1] >= 0.9, algorithm
+
+
+def test_bindings_get_the_seeded_rng_and_results_reproduce() -> None:
+    for algorithm in ("focused", "incremental"):
+        first = solve(spots_problem({}), SolveConfig(algorithm=algorithm, seed=3))
+        again = solve(spots_problem({}), SolveConfig(algorithm=algorithm, seed=3))
+        other = solve(spots_problem({}), SolveConfig(algorithm=algorithm, seed=4))
+        assert first.plan == again.plan
+        assert first.plan[0].values != other.plan[0].values
+
+
+def test_two_problems_in_two_threads_do_not_see_each_other() -> None:
+    kitchen = load_task_directory(EXAMPLES / "continuous_2d")
+    grid = load_task_directory(EXAMPLES / "discrete")
+    alone = [solve(p, SolveConfig(algorithm="focused")) for p in (kitchen, grid)]
+    together: list[SolveResult | None] = [None, None]
+
+    def run(index: int, problem: StreamProblem) -> None:
+        together[index] = solve(problem, SolveConfig(algorithm="focused"))
+
+    threads = [threading.Thread(target=run, args=(i, p)) for i, p in enumerate((kitchen, grid))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    assert [r.plan for r in alone] == [r.plan for r in together if r is not None]
+
+
+def test_fluent_streams_see_the_state_they_are_used_in() -> None:
+    domain = parse_domain("""(define (domain lamp) (:requirements :strips :typing :negative-preconditions)
+      (:types switch)
+      (:predicates (Switch ?s - switch) (On ?s - switch) (Safe ?s - switch) (Done))
+      (:action flip :parameters (?s - switch) :precondition (and (Switch ?s) (not (On ?s))) :effect (On ?s))
+      (:action finish :parameters (?s - switch) :precondition (and (On ?s) (Safe ?s)) :effect (Done)))""")
+    problem = parse_problem(
+        """(define (problem p) (:domain lamp) (:objects a b - switch)
+      (:init (Switch a) (Switch b) (On a)) (:goal (and (Done) (On b))))""",
+        domain,
+    )
+    streams = """(define (stream lamp)
+      (:stream check :inputs (?s - switch) :domain (Switch ?s) :fluents (On) :certified (Safe ?s)))"""
+    seen: list[list[tuple[str, ...]]] = []
+
+    def check(switch: str, fluents: list[tuple[str, ...]]) -> bool:
+        seen.append(sorted(fluents))
+        return ("on", "b") in fluents  # safe only once b is on
+
+    stream_problem = StreamProblem.create(
+        Task(domain, problem), streams, {"check": from_test(check)}
+    )
+    for algorithm in ("adaptive", "focused"):
+        seen.clear()
+        result = solve(stream_problem, SolveConfig(algorithm=algorithm, max_time=10))
+        assert result.solved, (algorithm, result.reason)
+        assert [a.name for a in result.plan] == ["flip", "finish"]
+        assert [("on", "a"), ("on", "b")] in seen
+
+
+def test_anytime_improvement_never_returns_a_worse_plan() -> None:
+    # Focused is deterministic for a seed, so the anytime run starts from the same first plan.
+    problem = load_task_directory(EXAMPLES / "continuous_2d")
+    first = solve(problem, SolveConfig(algorithm="focused", max_time=20))
+    better = solve(problem, SolveConfig(algorithm="focused", max_time=3, success_cost=0))
+    assert first.solved and better.solved
+    assert first.cost is not None and better.cost is not None and better.cost <= first.cost + 1e-9
+    assert "best plan found" in better.reason
+
+
+def test_config_rejects_bad_options() -> None:
+    with pytest.raises(ValueError, match="unknown algorithm"):
+        SolveConfig(algorithm="binding")
+    with pytest.raises(ValueError):
+        SolveConfig(max_time=0)
+    assert math.isinf(SolveConfig().success_cost)
+
+
+def test_function_values_from_bindings_set_the_cost() -> None:
+    problem = load_task_directory(EXAMPLES / "discrete")
+    result = solve(problem, SolveConfig(algorithm="focused"))
+    drives = [a for a in result.plan if a.name == "drive"]
+    expected = sum(len(a.values[1]) - 1 for a in drives) + sum(
+        1 for a in result.plan if a.name != "drive"
+    )
+    assert result.cost == pytest.approx(expected)
