@@ -124,3 +124,37 @@ def test_console_script_is_installed() -> None:
         check=False,
     )
     assert completed.returncode == 0 and "; cost =" in completed.stdout
+
+
+def test_solve_prints_the_plan_and_the_values(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "solve", EXAMPLES.parent / "discrete", "--algorithm", "focused")
+    assert code == 0
+    lines = out.splitlines()
+    assert lines[0].startswith("(drive start p-")
+    assert any(line.startswith("; cost = ") for line in lines)
+    assert any(line.startswith("; p-1 = [[0, 0], ") for line in lines)
+
+
+def test_solve_json_has_values_and_trace(capsys: pytest.CaptureFixture[str]) -> None:
+    code, out, _ = run(capsys, "solve", EXAMPLES.parent / "continuous_1d", "--json", "--seed", "2")
+    assert code == 0
+    payload = json.loads(out)
+    assert payload["status"] == "solved"
+    placed = [step["args"][1] for step in payload["plan"] if step["action"] == "place"]
+    assert placed and all(isinstance(payload["values"][p], float) for p in placed)
+    assert payload["trace"]["calls"] and payload["trace"]["iterations"]
+
+
+def test_solve_exit_codes_for_no_plan_and_bad_input(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    import shutil
+
+    folder = tmp_path / "grid"
+    shutil.copytree(EXAMPLES.parent / "discrete", folder)
+    problem = folder / "problem.pddl"
+    problem.write_text(problem.read_text().replace("(ParcelAt letter office)", "(ParcelAt letter vault)"))
+    code, _, err = run(capsys, "solve", folder, "--timeout", "20")
+    assert code == 1 and "no plan (infeasible)" in err
+    streams = folder / "streams.py"
+    streams.write_text(streams.read_text().replace('STREAMS = {"find-path": from_fn(find_path)}', "STREAMS = {}"))
+    code, _, err = run(capsys, "solve", folder)
+    assert code == 2 and "stream.pddl:2:3: stream 'find-path' has no binding in STREAMS" in err
