@@ -145,16 +145,22 @@ def test_solve_json_has_values_and_trace(capsys: pytest.CaptureFixture[str]) -> 
     assert payload["trace"]["calls"] and payload["trace"]["iterations"]
 
 
-def test_solve_exit_codes_for_no_plan_and_bad_input(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+def test_solve_exit_codes_for_no_plan_and_bad_input(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
     import shutil
 
     folder = tmp_path / "grid"
     shutil.copytree(EXAMPLES.parent / "discrete", folder)
     problem = folder / "problem.pddl"
-    problem.write_text(problem.read_text().replace("(ParcelAt letter office)", "(ParcelAt letter vault)"))
+    problem.write_text(
+        problem.read_text().replace("(ParcelAt letter office)", "(ParcelAt letter vault)")
+    )
     code, _, err = run(capsys, "solve", folder, "--timeout", "20")
     assert code == 1 and "no plan (infeasible)" in err
     streams = folder / "streams.py"
-    streams.write_text(streams.read_text().replace('STREAMS = {"find-path": from_fn(find_path)}', "STREAMS = {}"))
+    streams.write_text(
+        streams.read_text().replace('STREAMS = {"find-path": from_fn(find_path)}', "STREAMS = {}")
+    )
     code, _, err = run(capsys, "solve", folder)
     assert code == 2 and "stream.pddl:2:3: stream 'find-path' has no binding in STREAMS" in err

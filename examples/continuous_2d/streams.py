@@ -69,8 +69,9 @@ STREAMS = {
     "sample-pose": from_sampler(sample_pose),
     "inverse-kinematics": from_fn(inverse_kinematics),
     "plan-motion": from_fn(plan_motion),
-    "test-region": from_test(contained),
-    "test-cfree": from_test(collision_free),
+    # Cheap tests run as soon as their inputs are real, so the planner knows what collides.
+    "test-region": from_test(contained, eager=True),
+    "test-cfree": from_test(collision_free, eager=True),
 }
 FUNCTIONS = {"distance": distance}
 

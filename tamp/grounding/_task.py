@@ -120,52 +120,55 @@ class GroundTask:
 class AxiomEvaluator:
     """Computes the derived facts of a state, stratum by stratum (a least fixpoint in each).
 
-    Each rule is filed under one of its positive body facts from an earlier stratum or the state
-    (final when its stratum starts) and under each body fact of its own stratum (which may
-    become true later); a stratum then only looks at the rules filed under true facts, and
-    again at those filed under each fact it derives.
+    Rules with the same body are merged into one, which sets all their heads at once (a forall
+    precondition compiles into hundreds of rules per body fact). Each merged rule is filed under
+    one of its positive body facts from an earlier stratum or the state (final when its stratum
+    starts) and under each body fact of its own stratum (which may become true later); a stratum
+    then only looks at the rules filed under true facts, and again at those filed under each fact
+    it derives.
     """
 
     def __init__(self, task: GroundTask) -> None:
-        Rule = tuple[int, int, int]  # head, positive body, negative body
-        self._layers: list[tuple[list[Rule], dict[int, list[Rule]]]] = []
+        Rule = tuple[int, int, int]  # heads mask, positive body, negative body
+        self._layers: list[tuple[list[Rule], dict[int, list[Rule]], int]] = []
         for layer in task.axiom_layers:
             heads = 0
+            merged: dict[tuple[int, int], int] = {}
             for axiom in layer:
                 heads |= 1 << axiom.head
-            always: list[tuple[int, int, int]] = []
-            by_fact: dict[int, list[tuple[int, int, int]]] = {}
-            for axiom in layer:
-                rule = (axiom.head, axiom.body_pos, axiom.body_neg)
-                own = axiom.body_pos & heads
-                outside = axiom.body_pos & ~heads
+                body = (axiom.body_pos, axiom.body_neg)
+                merged[body] = merged.get(body, 0) | 1 << axiom.head
+            always: list[Rule] = []
+            by_fact: dict[int, list[Rule]] = {}
+            for (body_pos, body_neg), head_mask in merged.items():
+                rule = (head_mask, body_pos, body_neg)
+                own = body_pos & heads
+                outside = body_pos & ~heads
                 keys = list(bits(own))
                 if outside:
                     keys.append(outside.bit_length() - 1)
                 if not keys:
                     always.append(rule)
-                for key in keys:
-                    by_fact.setdefault(key, []).append(rule)
-            self._layers.append((always, by_fact))
+                for fact in keys:
+                    by_fact.setdefault(fact, []).append(rule)
+            keyed = 0
+            for fact in by_fact:
+                keyed |= 1 << fact
+            self._layers.append((always, by_fact, keyed))
         self.trivial = not self._layers
 
     def __call__(self, state: int) -> int:
         """`state` with its derived facts set."""
-        for always, by_fact in self._layers:
-            pending = [f for f in bits(state) if f in by_fact]
-            for head, body_pos, body_neg in always:
-                if not state >> head & 1 and state & body_pos == body_pos and not state & body_neg:
-                    state |= 1 << head
-                    if head in by_fact:
-                        pending.append(head)
-            while pending:
-                for head, body_pos, body_neg in by_fact[pending.pop()]:
-                    if (
-                        not state >> head & 1
-                        and state & body_pos == body_pos
-                        and not state & body_neg
-                    ):
-                        state |= 1 << head
-                        if head in by_fact:
-                            pending.append(head)
+        for always, by_fact, keyed in self._layers:
+            pending = list(bits(state & keyed))
+            rules = always
+            while True:
+                for head_mask, body_pos, body_neg in rules:
+                    new = head_mask & ~state
+                    if new and state & body_pos == body_pos and not state & body_neg:
+                        state |= new
+                        pending.extend(bits(new & keyed))
+                if not pending:
+                    break
+                rules = by_fact[pending.pop()]
         return state

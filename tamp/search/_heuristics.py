@@ -107,10 +107,23 @@ class RelaxationHeuristic:
                     action.pre_pos | effect.condition_pos, action.pre_neg | effect.condition_neg
                 )
                 add(condition, produces(effect.add, effect.delete), costs[index], index)
+        # Axioms are free and count for no action, so those with the same body can share one
+        # operator: `@forall.3(b p) :- (atpose b2 p2)` for hundreds of (b, p) becomes one.
+        shared: dict[tuple[int, ...], int] = {}
+
+        def add_axiom(body: list[int], head: int) -> None:
+            key = tuple(sorted(body))
+            operator = shared.get(key)
+            if operator is None:
+                shared[key] = len(preconditions)
+                add(list(key), [head], 0.0, -1)
+            else:
+                effects[operator].append(head)
+
         for axiom in task.axioms:
-            add(needs(axiom.body_pos, axiom.body_neg), [axiom.head], 0.0, -1)
+            add_axiom(needs(axiom.body_pos, axiom.body_neg), axiom.head)
         for fact, body in _negated_axioms(task, negated).items():
-            add(body, [negated[fact]], 0.0, -1)
+            add_axiom(body, negated[fact])
         num_facts = len(task.facts) + len(negated)
         users: list[list[int]] = [[] for _ in range(num_facts)]
         for operator, pre in enumerate(preconditions):

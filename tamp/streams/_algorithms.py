@@ -62,9 +62,15 @@ class _Search:
             optimistic.function_values,
             "optimistic",
         )
+        # Until there is a plan to improve on, optimistic problems are searched by length, as
+        # lama-first does: the first plan comes sooner, and its real cost is known only after
+        # binding anyway. Once costs are to be improved, they are searched by cost.
+        by_length = self.config.unit_costs or (
+            math.isinf(self.cost_bound) and math.isinf(self.config.success_cost)
+        )
         planner = replace(
             self.config.planner,
-            cost_type="unit" if self.config.unit_costs else self.config.planner.cost_type,
+            cost_type="unit" if by_length else self.config.planner.cost_type,
             timeout=max(context.deadline.remaining(), 0.001),
             cost_bound=self.cost_bound,
         )
@@ -143,15 +149,14 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             if result.solved:
                 skeleton = search.skeleton(optimistic, result)
                 existing = skeletons.get(skeleton.key)
-                if existing is None or existing.alive == 0:
+                if existing is None or existing.alive <= 0 or existing.retired:
                     skeletons[skeleton.key] = skeleton
                     order.append(skeleton)
                     skeleton.alive = 1
                     push(PartialBinding(skeleton))
-                    live = [s for s in order if s.alive > 0]
+                    live = [s for s in order if s.alive > 0 and not s.retired]
                     if config.max_skeletons is not None and len(live) > config.max_skeletons:
-                        live[0].alive = 0
-                        live[0].trace.outcome = "dropped"
+                        live[0].retire("dropped: too many skeletons")
                 else:
                     skeleton.trace.outcome = "duplicate"
                 stale_version = None
@@ -182,18 +187,27 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
         ):
             attempts, _, _, binding = heapq.heappop(queue)
             skeleton = binding.skeleton
-            if skeleton.alive <= 0 and skeleton.trace.outcome == "dropped":
-                continue
             if skeleton.optimistic_cost >= search.cost_bound:
+                skeleton.retire("pruned: cannot beat the best plan")
+            if skeleton.retired:
                 skeleton.alive -= 1
-                skeleton.trace.outcome = "pruned: cannot beat the best plan"
                 continue
             if attempts < skeleton.trace.attempts:
                 push(binding)  # its skeleton was served meanwhile: queue it at its current turn
                 continue
             skeleton.trace.attempts += 1
             processed += 1
+            reached = skeleton.trace.bound
             child, alive = advance(context, binding)
+            if skeleton.trace.bound > reached:
+                skeleton.progressed_at = skeleton.trace.attempts
+            elif (
+                skeleton.trace.attempts - skeleton.progressed_at
+                > config.stall_attempts_per_stream * len(skeleton.stream_plan)
+            ):
+                # No binding got further for a long time: set it aside. Its instances were called,
+                # so their complexity rose and the optimistic planner will look elsewhere.
+                skeleton.retire("stalled")
             if alive:
                 push(binding)
             else:
@@ -212,6 +226,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             if best is None or outcome[1] < best[1]:
                 best = outcome
                 search.cost_bound = outcome[1]
+                context.trace.solutions.append((context.elapsed(), outcome[1]))
             if outcome[1] <= config.success_cost:
                 context.trace.add_time("sample", time.perf_counter() - sample_start)
                 return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
@@ -256,6 +271,7 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
         if best is None or outcome[1] < best[1]:
             best = outcome
             search.cost_bound = outcome[1]
+            context.trace.solutions.append((context.elapsed(), outcome[1]))
         if outcome[1] <= config.success_cost:
             return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
     return _no_plan(

@@ -14,6 +14,9 @@ binding has nothing more to give. The adapters say how a function turns into bat
 - `from_test`: a predicate; true certifies the stream's facts; called once. A plain function
   bound to a test stream (no outputs) or to an external predicate is taken as this.
 
+Every adapter takes ``eager=True`` for streams cheap enough to call as soon as their inputs are
+real objects, rather than planning optimistically with them (collision tests, region tests).
+
 A binding that has an ``rng`` parameter receives the solve's seeded ``numpy.random.Generator``
 as ``rng=``; a fluent stream's binding receives ``fluents=``, the list of the current state's
 facts of its fluent predicates as ``(predicate, value, ...)`` tuples.
@@ -47,6 +50,9 @@ class Binding:
 
     function: Callable[..., Any]
     kind: Kind
+    eager: bool = False
+    """Call it as soon as an instance's inputs are all real, instead of assuming it succeeds:
+    right for cheap tests (collision checks), whose answers then guide the optimistic planner."""
 
     @property
     def name(self) -> str:
@@ -115,24 +121,24 @@ class Binding:
             yield [()] if function(*inputs, **keywords) else []
 
 
-def from_gen_fn(function: Callable[..., Iterator[Any]]) -> Binding:
-    return Binding(function, Kind.GENERATOR)
+def from_gen_fn(function: Callable[..., Iterator[Any]], *, eager: bool = False) -> Binding:
+    return Binding(function, Kind.GENERATOR, eager)
 
 
-def from_fn(function: Callable[..., Any]) -> Binding:
-    return Binding(function, Kind.FUNCTION)
+def from_fn(function: Callable[..., Any], *, eager: bool = False) -> Binding:
+    return Binding(function, Kind.FUNCTION, eager)
 
 
-def from_sampler(function: Callable[..., Any]) -> Binding:
-    return Binding(function, Kind.SAMPLER)
+def from_sampler(function: Callable[..., Any], *, eager: bool = False) -> Binding:
+    return Binding(function, Kind.SAMPLER, eager)
 
 
-def from_list_fn(function: Callable[..., Any]) -> Binding:
-    return Binding(function, Kind.LIST)
+def from_list_fn(function: Callable[..., Any], *, eager: bool = False) -> Binding:
+    return Binding(function, Kind.LIST, eager)
 
 
-def from_test(function: Callable[..., Any]) -> Binding:
-    return Binding(function, Kind.TEST)
+def from_test(function: Callable[..., Any], *, eager: bool = False) -> Binding:
+    return Binding(function, Kind.TEST, eager)
 
 
 def as_binding(value: object, *, test: bool) -> Binding | None:

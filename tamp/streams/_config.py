@@ -22,6 +22,9 @@ class SolveConfig:
     """Most skeletons kept in the adaptive queue (the oldest are dropped); None for no limit."""
     search_sample_ratio: float = 1.0
     """Seconds of sampling queued skeletons per second of optimistic search (adaptive)."""
+    stall_attempts_per_stream: int = 20
+    """Adaptive sets a skeleton aside after this many attempts per stream plan entry without any
+    of its bindings getting further than before."""
     initial_complexity: int = 0
     """The first complexity limit of optimistic instantiation."""
     max_complexity: int = 64

@@ -96,6 +96,7 @@ class SolveContext:
         self.problem = problem
         self.rng = np.random.default_rng(seed)
         self.deadline = deadline
+        self.started = time.perf_counter()
         self.trace = Trace()
         task = problem.task
         self.types: dict[str, str] = {o.name: o.type for o in task.objects}
@@ -123,6 +124,9 @@ class SolveContext:
         self.external: dict[GroundAtom, bool] = {}
         """Evaluated external predicate atoms."""
         self.bindings: Mapping[str, Binding] = problem.bindings
+
+    def elapsed(self) -> float:
+        return time.perf_counter() - self.started
 
     # -- objects --
 

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 
 from tamp.grounding._join import Database, Join
 from tamp.grounding._normalize import Literal
-from tamp.language import Atom, Parameter, Problem, Task, TypedObject
+from tamp.language import Atom, Parameter, Problem, StreamDeclaration, Task, TypedObject
 from tamp.language._semantics import GroundAtom
 from tamp.streams._context import SolveContext, StreamResult
 
@@ -70,6 +70,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
     for atom in complexity:
         database.add(atom[0], atom[1:])
     streams = context.problem.streams.streams
+    eager = {s.name: context.bindings[s.name].eager for s in streams}
     made: set[int] = set()
     changed = True
     while changed:
@@ -79,6 +80,19 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
             for binding in joins[stream.name].bindings(database):
                 inputs = tuple(binding[p.name] for p in stream.inputs)
                 instance = context.instance(stream, inputs)
+                if (
+                    eager[stream.name]
+                    and not instance.calls
+                    and not any(context.is_placeholder(i) for i in inputs)
+                    and all(a in context.facts for a in _domain_facts(stream, binding))
+                ):
+                    for result in context.call(instance):
+                        for atom in result.certified:
+                            if atom not in complexity:
+                                complexity[atom] = result.complexity
+                                optimistic.real[atom] = result.complexity
+                                database.add(atom[0], atom[1:])
+                                changed = True
                 if instance.exhausted or id(instance) in made:
                     continue
                 domain = [
@@ -113,6 +127,10 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
             value = known.value if known is not None and known.evaluated else None
             optimistic.function_values[(function.name, inputs)] = 0.0 if value is None else value
     return optimistic
+
+
+def _domain_facts(stream: StreamDeclaration, binding: dict[str, str]) -> list[GroundAtom]:
+    return [(a.predicate, *(binding.get(t, t) for t in a.args)) for a in stream.domain]
 
 
 def make_joins(context: SolveContext) -> dict[str, Join]:

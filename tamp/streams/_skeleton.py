@@ -38,6 +38,15 @@ class Skeleton:
     trace: SkeletonTrace
     alive: int = 0
     """Bindings of this skeleton still in the queue."""
+    retired: str = ""
+    """Why the skeleton was set aside ("" while it is worked on)."""
+    progressed_at: int = 0
+    """The attempt at which a binding last got further than any before."""
+
+    def retire(self, reason: str) -> None:
+        if not self.retired:
+            self.retired = reason
+            self.trace.outcome = reason
 
     @property
     def key(self) -> tuple[str, ...]:
@@ -87,21 +96,25 @@ def retrace(
             if arg in optimistic.producers:
                 need(optimistic.producers[arg], len(plan))
 
+    # Topological order, choosing among the ready results tests first (cheap, and they prune),
+    # then by the step that needs them: a sample is tested before IK and motions are spent on it.
     ordered: list[StreamResult] = []
     placed: set[StreamResult] = set()
-
-    def place(result: StreamResult) -> None:
-        if result in placed:
-            return
-        for name in result.instance.inputs:
-            producer = optimistic.producers.get(name)
-            if producer is not None:
-                place(producer)
-        placed.add(result)
-        ordered.append(result)
-
-    for result in sorted(needed, key=lambda r: (needed[r], r.complexity)):
-        place(result)
+    remaining = sorted(needed, key=lambda r: (needed[r], r.complexity))
+    while remaining:
+        ready = [
+            r
+            for r in remaining
+            if all(
+                optimistic.producers.get(n) in placed
+                for n in r.instance.inputs
+                if n in optimistic.producers
+            )
+        ]
+        choice = min(ready, key=lambda r: (not r.instance.stream.is_test, needed[r], r.complexity))
+        remaining.remove(choice)
+        placed.add(choice)
+        ordered.append(choice)
     negatives = tuple(sorted(atom for positive, atom in explanation.support if not positive))
     trace = SkeletonTrace(
         index=index,

@@ -68,6 +68,8 @@ class Trace:
     iterations: list[IterationTrace] = field(default_factory=list)
     skeletons: list[SkeletonTrace] = field(default_factory=list)
     calls: list[StreamCall] = field(default_factory=list)
+    solutions: list[tuple[float, float]] = field(default_factory=list)
+    """Each plan better than the ones before: (seconds into the solve, cost)."""
     seconds: dict[str, float] = field(default_factory=dict)
     """Wall time per phase: "instantiate", "search", "retrace", "sample", "validate", "total"."""
 
@@ -95,6 +97,7 @@ class Trace:
                 }
                 for c in self.calls
             ],
+            "solutions": [[round(t, 6), c] for t, c in self.solutions],
             "seconds": {k: round(v, 6) for k, v in self.seconds.items()},
         }
 

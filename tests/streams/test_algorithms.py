@@ -242,14 +242,15 @@ def test_fluent_streams_see_the_state_they_are_used_in() -> None:
         assert [("on", "a"), ("on", "b")] in seen
 
 
-def test_anytime_improvement_never_returns_a_worse_plan() -> None:
-    # Focused is deterministic for a seed, so the anytime run starts from the same first plan.
+def test_anytime_improvement_keeps_the_best_plan() -> None:
     problem = load_task_directory(EXAMPLES / "continuous_2d")
-    first = solve(problem, SolveConfig(algorithm="focused", max_time=20))
-    better = solve(problem, SolveConfig(algorithm="focused", max_time=3, success_cost=0))
-    assert first.solved and better.solved
-    assert first.cost is not None and better.cost is not None and better.cost <= first.cost + 1e-9
-    assert "best plan found" in better.reason
+    first = solve(problem, SolveConfig(max_time=20))
+    assert first.solved and [c for _, c in first.trace.solutions] == [first.cost]
+    anytime = solve(problem, SolveConfig(algorithm="focused", max_time=3, success_cost=0))
+    costs = [c for _, c in anytime.trace.solutions]
+    assert anytime.solved and costs and anytime.cost == costs[-1]
+    assert all(later < earlier for earlier, later in itertools.pairwise(costs))
+    assert "best plan found" in anytime.reason
 
 
 def test_config_rejects_bad_options() -> None:

@@ -50,8 +50,8 @@ def test_a_binding_without_declaration(tmp_path: Path) -> None:
     source = folder / "streams.py"
     source.write_text(
         source.read_text().replace(
-            '    "test-cfree": from_test(collision_free),\n',
-            '    "test-cfree": from_test(collision_free),\n    "test-cfre": from_test(collision_free),\n',
+            '    "test-cfree": from_test(collision_free, eager=True),\n',
+            '    "test-cfree": from_test(collision_free, eager=True),\n    "test-cfre": from_test(collision_free),\n',
         )
     )
     with pytest.raises(StreamBindingError) as caught:
