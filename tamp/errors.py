@@ -14,6 +14,7 @@ names the file, line and column. The hierarchy lets callers catch a whole stage 
     │   │   ├── RequirementError   (a feature used but not declared, under strict checking)
     │   │   └── UnsupportedFeatureError
     │   └── GroundingError         (the parsed task cannot be compiled for search)
+    ├── SpecError                  (a world spec or task definition is malformed)
     ├── PlannerError
     │   └── BackendUnavailableError
     └── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
@@ -84,6 +85,18 @@ class UnsupportedFeatureError(ParseError):
 
 class GroundingError(PddlError):
     """The parsed task cannot be compiled for search (e.g. derived predicates not stratifiable)."""
+
+
+class SpecError(TampError):
+    """A world spec (YAML) is malformed: names the file, line, column and key path."""
+
+    def __init__(self, message: str, location: SourceLocation | None = None, key: str = "") -> None:
+        self.message = message
+        self.location = location
+        self.key = key
+        where = f"{location}: " if location is not None else ""
+        at = f"{key}: " if key else ""
+        super().__init__(f"{where}{at}{message}")
 
 
 class PlannerError(TampError):

@@ -1,0 +1,443 @@
+"""World specs: a scene as data, read strictly from YAML into frozen dataclasses.
+
+    name: square
+    robot: {base: {xyz: [-0.56, 0, 0]}, home: [0, -0.6, 0, -2.4, 0, 1.85, 0.785]}
+    table: {size: [1.0, 1.2], thickness: 0.05}
+    fixtures:
+      peg:
+        pose: {xyz: [0.23, 0.1, 0.1]}
+        parts: [{box: [0.016, 0.016, 0.1]}]
+    objects:
+      nut:
+        mass: 0.05
+        region: {x: [-0.12, -0.08], y: [-0.22, -0.18], yaw: [-3.14, 3.14]}
+        parts:
+          - {box: [0.0105, 0.04375, 0.01], at: {xyz: [0.03325, 0, 0]}}
+          - {name: handle, box: [0.02525, 0.015875, 0.01], at: {xyz: [0.054, 0, 0]}}
+
+Sizes are in metres; boxes are given by half extents, cylinders by radius and half height. The
+table top is the plane z = 0. A body has `parts` (one link) or `links` (an articulated fixture:
+each link has a `parent` and a `joint`). Every error names the file, line, column and key.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterator, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, TypeVar
+
+import yaml
+
+from tamp.errors import SourceLocation, SpecError
+from worlds.pose import Pose, Vector
+
+RGBA = tuple[float, float, float, float]
+
+
+@dataclass(frozen=True)
+class Box:
+    half_extents: Vector
+
+
+@dataclass(frozen=True)
+class Cylinder:
+    """Its axis is the z axis of its part frame."""
+
+    radius: float
+    half_height: float
+
+
+@dataclass(frozen=True)
+class Mesh:
+    file: str
+    """An absolute path to an .obj file."""
+    scale: float = 1.0
+
+
+Shape = Box | Cylinder | Mesh
+
+
+@dataclass(frozen=True)
+class Part:
+    shape: Shape
+    pose: Pose = Pose()
+    """X_LP: the part in its link's frame."""
+    name: str = ""
+    """Grasp samplers look parts up by name (a nut's "handle")."""
+    color: RGBA = (0.6, 0.6, 0.6, 1.0)
+
+
+@dataclass(frozen=True)
+class Joint:
+    kind: str
+    """``revolute`` or ``prismatic``."""
+    axis: Vector
+    origin: Pose
+    """X_PC at joint position 0: the child link's frame in the parent link's frame."""
+    lower: float
+    upper: float
+    initial: float = 0.0
+
+
+@dataclass(frozen=True)
+class Link:
+    name: str
+    parts: tuple[Part, ...]
+    mass: float = 0.0
+    """0 for a link of a fixture that never moves."""
+    parent: str | None = None
+    joint: Joint | None = None
+
+
+@dataclass(frozen=True)
+class Region:
+    """Where a body's initial pose is sampled: x, y of its frame on the table, and its yaw."""
+
+    x: tuple[float, float]
+    y: tuple[float, float]
+    yaw: tuple[float, float] = (0.0, 0.0)
+    z: float = 0.0
+    """Height of the surface it rests on (the table top is 0)."""
+
+
+@dataclass(frozen=True)
+class Body:
+    name: str
+    links: tuple[Link, ...]
+    movable: bool
+    pose: Pose = Pose()
+    """X_WB of a fixture's base link (for movable objects: the default before sampling)."""
+    region: Region | None = None
+
+    @property
+    def base(self) -> Link:
+        return self.links[0]
+
+
+@dataclass(frozen=True)
+class Robot:
+    urdf: str = "franka_panda/panda.urdf"
+    """Relative to ``pybullet_data``, or absolute."""
+    base: Pose = Pose()
+    home: tuple[float, ...] = (0.0, -0.6, 0.0, -2.4, 0.0, 1.85, 0.785)
+    """The arm's seven joint positions at the start."""
+
+
+@dataclass(frozen=True)
+class Table:
+    size: tuple[float, float] = (1.0, 1.2)
+    thickness: float = 0.05
+    center: tuple[float, float] = (0.0, 0.0)
+
+
+@dataclass(frozen=True)
+class WorldSpec:
+    name: str
+    robot: Robot
+    table: Table
+    fixtures: tuple[Body, ...]
+    objects: tuple[Body, ...]
+    source: str = "<string>"
+    locations: dict[str, SourceLocation] = field(default_factory=dict, compare=False, repr=False)
+    """Where each key path was read, for errors found after loading."""
+
+    @property
+    def bodies(self) -> tuple[Body, ...]:
+        return self.fixtures + self.objects
+
+    def body(self, name: str) -> Body:
+        for body in self.bodies:
+            if body.name == name:
+                return body
+        raise KeyError(f"no body '{name}' in world '{self.name}'")
+
+
+# --- Reading ----------------------------------------------------------------------------------
+
+
+@dataclass
+class _Node:
+    value: Any
+    location: SourceLocation
+    path: str
+
+
+T = TypeVar("T")
+
+
+class _Reader:
+    def __init__(self, file: str) -> None:
+        self.file = file
+        self.locations: dict[str, SourceLocation] = {}
+        self._constructor = yaml.SafeLoader("")  # turns scalar nodes into numbers, strings, ...
+
+    def wrap(self, node: yaml.Node, path: str) -> _Node:
+        location = SourceLocation(self.file, node.start_mark.line + 1, node.start_mark.column + 1)
+        self.locations[path] = location
+        if isinstance(node, yaml.MappingNode):
+            value: Any = {}
+            for key_node, value_node in node.value:
+                key = str(key_node.value)
+                if key in value:
+                    raise SpecError(
+                        "this key appears twice", location, f"{path}.{key}" if path else key
+                    )
+                value[key] = self.wrap(value_node, f"{path}.{key}" if path else key)
+            return _Node(value, location, path)
+        if isinstance(node, yaml.SequenceNode):
+            return _Node(
+                [self.wrap(n, f"{path}[{i}]") for i, n in enumerate(node.value)], location, path
+            )
+        return _Node(self._constructor.construct_object(node), location, path)
+
+    def fail(self, node: _Node, message: str) -> SpecError:
+        return SpecError(message, node.location, node.path)
+
+    def mapping(
+        self, node: _Node, required: Sequence[str], optional: Sequence[str] = ()
+    ) -> dict[str, _Node]:
+        if not isinstance(node.value, dict):
+            raise self.fail(
+                node, f"expected a mapping with keys {', '.join(required) or ', '.join(optional)}"
+            )
+        allowed = set(required) | set(optional)
+        for key, child in node.value.items():
+            if key not in allowed:
+                raise SpecError(
+                    f"unknown key '{key}'; expected one of {', '.join(sorted(allowed))}",
+                    child.location,
+                    child.path,
+                )
+        for key in required:
+            if key not in node.value:
+                raise self.fail(node, f"missing key '{key}'")
+        return dict(node.value)
+
+    def number(self, node: _Node) -> float:
+        if isinstance(node.value, bool) or not isinstance(node.value, int | float):
+            raise self.fail(node, f"expected a number, found {node.value!r}")
+        return float(node.value)
+
+    def positive(self, node: _Node) -> float:
+        value = self.number(node)
+        if value <= 0:
+            raise self.fail(node, f"expected a positive number, found {value}")
+        return value
+
+    def numbers(self, node: _Node, count: int) -> tuple[float, ...]:
+        if not isinstance(node.value, list) or len(node.value) != count:
+            raise self.fail(node, f"expected a list of {count} numbers")
+        return tuple(self.number(n) for n in node.value)
+
+    def interval(self, node: _Node) -> tuple[float, float]:
+        low, high = self.numbers(node, 2)
+        if low > high:
+            raise self.fail(node, f"the interval [{low}, {high}] is empty")
+        return low, high
+
+    def text(self, node: _Node) -> str:
+        if not isinstance(node.value, str) or not node.value:
+            raise self.fail(node, f"expected a name, found {node.value!r}")
+        return node.value
+
+    def named(self, node: _Node, read: Callable[[str, _Node], T]) -> Iterator[T]:
+        if node.value is None:
+            return
+        if not isinstance(node.value, dict):
+            raise self.fail(node, "expected a mapping from names to entries")
+        for name, child in node.value.items():
+            yield read(name, child)
+
+    # -- the schema --
+
+    def pose(self, node: _Node) -> Pose:
+        keys = self.mapping(node, (), ("xyz", "rpy"))
+        xyz = self.numbers(keys["xyz"], 3) if "xyz" in keys else (0.0, 0.0, 0.0)
+        rpy = self.numbers(keys["rpy"], 3) if "rpy" in keys else (0.0, 0.0, 0.0)
+        return Pose.from_rpy(xyz, rpy)
+
+    def part(self, node: _Node, folder: Path) -> Part:
+        keys = self.mapping(node, (), ("box", "cylinder", "mesh", "scale", "at", "name", "color"))
+        shapes = [k for k in ("box", "cylinder", "mesh") if k in keys]
+        if len(shapes) != 1:
+            raise self.fail(node, "a part needs exactly one of box, cylinder or mesh")
+        kind = shapes[0]
+        shape: Shape
+        if kind == "box":
+            half = self.numbers(keys["box"], 3)
+            if min(half) <= 0:
+                raise self.fail(keys["box"], "box half extents must be positive")
+            shape = Box(half)  # type: ignore[arg-type]
+        elif kind == "cylinder":
+            radius, half_height = self.numbers(keys["cylinder"], 2)
+            if radius <= 0 or half_height <= 0:
+                raise self.fail(
+                    keys["cylinder"], "cylinder radius and half height must be positive"
+                )
+            shape = Cylinder(radius, half_height)
+        else:
+            file = folder / self.text(keys["mesh"])
+            if not file.exists():
+                raise self.fail(keys["mesh"], f"mesh file {file} does not exist")
+            if file.suffix.lower() != ".obj":
+                raise self.fail(keys["mesh"], "meshes must be .obj files (both engines read them)")
+            scale = self.positive(keys["scale"]) if "scale" in keys else 1.0
+            shape = Mesh(str(file.resolve()), scale)
+        if "scale" in keys and kind != "mesh":
+            raise self.fail(keys["scale"], "only meshes take a scale")
+        color = self.numbers(keys["color"], 4) if "color" in keys else (0.6, 0.6, 0.6, 1.0)
+        return Part(
+            shape,
+            self.pose(keys["at"]) if "at" in keys else Pose(),
+            self.text(keys["name"]) if "name" in keys else "",
+            color,  # type: ignore[arg-type]
+        )
+
+    def parts(self, node: _Node, folder: Path) -> tuple[Part, ...]:
+        if not isinstance(node.value, list):
+            raise self.fail(node, "expected a list of parts")
+        if not node.value:
+            raise self.fail(node, "a link needs at least one part: it has no collision geometry")
+        return tuple(self.part(n, folder) for n in node.value)
+
+    def joint(self, node: _Node) -> Joint:
+        keys = self.mapping(node, ("type", "axis", "range"), ("origin", "initial"))
+        kind = self.text(keys["type"])
+        if kind not in ("revolute", "prismatic"):
+            raise self.fail(keys["type"], f"joint type must be revolute or prismatic, not {kind!r}")
+        axis = self.numbers(keys["axis"], 3)
+        if not any(axis):
+            raise self.fail(keys["axis"], "the joint axis cannot be zero")
+        lower, upper = self.interval(keys["range"])
+        initial = self.number(keys["initial"]) if "initial" in keys else lower
+        if not lower <= initial <= upper:
+            raise self.fail(
+                keys["initial"], f"the initial position {initial} is outside [{lower}, {upper}]"
+            )
+        origin = self.pose(keys["origin"]) if "origin" in keys else Pose()
+        return Joint(kind, axis, origin, lower, upper, initial)  # type: ignore[arg-type]
+
+    def body(self, name: str, node: _Node, folder: Path, movable: bool) -> Body:
+        optional = ["pose", "mass", "parts", "links", "region"]
+        keys = self.mapping(node, (), optional)
+        if ("parts" in keys) == ("links" in keys):
+            raise self.fail(node, "a body needs either 'parts' (one link) or 'links'")
+        mass = self.positive(keys["mass"]) if "mass" in keys else 0.0
+        if movable and "links" in keys:
+            raise self.fail(keys["links"], "only fixtures can be articulated")
+        if movable and mass <= 0:
+            raise self.fail(node, "a movable object needs a positive 'mass'")
+        if "parts" in keys:
+            links: tuple[Link, ...] = (Link("base", self.parts(keys["parts"], folder), mass),)
+        else:
+            links = tuple(self.named(keys["links"], lambda n, child: self.link(n, child, folder)))
+            if not links:
+                raise self.fail(keys["links"], "a body needs at least one link")
+            names = {link.name for link in links}
+            if links[0].parent is not None:
+                raise self.fail(keys["links"], "the first link is the base: it has no parent")
+            for link in links[1:]:
+                if link.parent not in names or link.parent == link.name:
+                    raise SpecError(
+                        f"link '{link.name}' has parent {link.parent!r}, which is not another link of this body",
+                        self.locations.get(f"{keys['links'].path}.{link.name}"),
+                        f"{keys['links'].path}.{link.name}",
+                    )
+        region = self.region(keys["region"]) if "region" in keys else None
+        if movable and region is None:
+            raise self.fail(
+                node, "a movable object needs a 'region' to sample its initial pose from"
+            )
+        return Body(
+            name, links, movable, self.pose(keys["pose"]) if "pose" in keys else Pose(), region
+        )
+
+    def link(self, name: str, node: _Node, folder: Path) -> Link:
+        keys = self.mapping(node, ("parts",), ("mass", "parent", "joint"))
+        parent = self.text(keys["parent"]) if "parent" in keys else None
+        if (parent is None) != ("joint" not in keys):
+            raise self.fail(node, "a link other than the base needs both 'parent' and 'joint'")
+        return Link(
+            name,
+            self.parts(keys["parts"], folder),
+            self.positive(keys["mass"]) if "mass" in keys else 0.0,
+            parent,
+            self.joint(keys["joint"]) if "joint" in keys else None,
+        )
+
+    def region(self, node: _Node) -> Region:
+        keys = self.mapping(node, ("x", "y"), ("yaw", "z"))
+        return Region(
+            self.interval(keys["x"]),
+            self.interval(keys["y"]),
+            self.interval(keys["yaw"]) if "yaw" in keys else (0.0, 0.0),
+            self.number(keys["z"]) if "z" in keys else 0.0,
+        )
+
+    def robot(self, node: _Node) -> Robot:
+        keys = self.mapping(node, (), ("urdf", "base", "home"))
+        return Robot(
+            self.text(keys["urdf"]) if "urdf" in keys else Robot.urdf,
+            self.pose(keys["base"]) if "base" in keys else Pose(),
+            self.numbers(keys["home"], 7) if "home" in keys else Robot.home,
+        )
+
+    def table(self, node: _Node) -> Table:
+        keys = self.mapping(node, (), ("size", "thickness", "center"))
+        size = self.numbers(keys["size"], 2) if "size" in keys else Table.size
+        if min(size) <= 0:
+            raise self.fail(keys["size"], "the table size must be positive")
+        return Table(
+            size,  # type: ignore[arg-type]
+            self.positive(keys["thickness"]) if "thickness" in keys else Table.thickness,
+            self.numbers(keys["center"], 2) if "center" in keys else Table.center,  # type: ignore[arg-type]
+        )
+
+
+def parse_world(text: str, file: str = "<string>", folder: Path | None = None) -> WorldSpec:
+    """Read a world spec. Raises `SpecError` naming the file, line, column and key."""
+    reader = _Reader(file)
+    try:
+        root = yaml.compose(text)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        location = (
+            SourceLocation(file, mark.line + 1, mark.column + 1) if mark is not None else None
+        )
+        raise SpecError(f"not valid YAML: {getattr(error, 'problem', error)}", location) from None
+    if root is None:
+        raise SpecError("the file is empty", SourceLocation(file, 1, 1))
+    node = reader.wrap(root, "")
+    keys = reader.mapping(node, ("name", "objects"), ("robot", "table", "fixtures"))
+    base = folder if folder is not None else Path(file).parent
+    fixtures = (
+        tuple(reader.named(keys["fixtures"], lambda n, c: reader.body(n, c, base, False)))
+        if "fixtures" in keys
+        else ()
+    )
+    objects = tuple(reader.named(keys["objects"], lambda n, c: reader.body(n, c, base, True)))
+    names = [b.name for b in fixtures + objects]
+    for name in names:
+        if names.count(name) > 1:
+            raise SpecError(f"two bodies are named '{name}'", node.location, name)
+        if name in ("robot", "table"):
+            raise SpecError(f"'{name}' is reserved", node.location, name)
+    return WorldSpec(
+        name=reader.text(keys["name"]),
+        robot=reader.robot(keys["robot"]) if "robot" in keys else Robot(),
+        table=reader.table(keys["table"]) if "table" in keys else Table(),
+        fixtures=fixtures,
+        objects=objects,
+        source=file,
+        locations=reader.locations,
+    )
+
+
+def load_world(path: str | Path) -> WorldSpec:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as error:
+        raise SpecError(f"cannot read {path}: {error.strerror or error}") from None
+    return parse_world(text, str(path), path.parent)
