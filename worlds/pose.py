@@ -149,3 +149,7 @@ class Pose:
             tuple(round(v, digits) for v in self.xyz),  # type: ignore[arg-type]
             tuple(round(v, digits) for v in self.wxyz),  # type: ignore[arg-type]
         )
+
+
+IDENTITY = Pose()
+"""The identity pose (immutable, so it can be every default)."""

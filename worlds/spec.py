@@ -30,7 +30,7 @@ from typing import Any, TypeVar
 import yaml
 
 from tamp.errors import SourceLocation, SpecError
-from worlds.pose import Pose, Vector
+from worlds.pose import IDENTITY, Pose, Vector
 
 RGBA = tuple[float, float, float, float]
 
@@ -61,7 +61,7 @@ Shape = Box | Cylinder | Mesh
 @dataclass(frozen=True)
 class Part:
     shape: Shape
-    pose: Pose = Pose()
+    pose: Pose = IDENTITY
     """X_LP: the part in its link's frame."""
     name: str = ""
     """Grasp samplers look parts up by name (a nut's "handle")."""
@@ -106,7 +106,7 @@ class Body:
     name: str
     links: tuple[Link, ...]
     movable: bool
-    pose: Pose = Pose()
+    pose: Pose = IDENTITY
     """X_WB of a fixture's base link (for movable objects: the default before sampling)."""
     region: Region | None = None
 
@@ -119,7 +119,7 @@ class Body:
 class Robot:
     urdf: str = "franka_panda/panda.urdf"
     """Relative to ``pybullet_data``, or absolute."""
-    base: Pose = Pose()
+    base: Pose = IDENTITY
     home: tuple[float, ...] = (0.0, -0.6, 0.0, -2.4, 0.0, 1.85, 0.785)
     """The arm's seven joint positions at the start."""
 
