@@ -130,6 +130,18 @@ class Pose:
     def transform(self, point: Sequence[float]) -> NDArray[np.float64]:
         return self.rotation() @ np.asarray(point, dtype=float) + np.array(self.xyz)
 
+    def rpy(self) -> Vector:
+        """Roll, pitch, yaw (the inverse of `from_rpy`), as URDF writes rotations."""
+        r = self.rotation()
+        pitch = math.asin(max(-1.0, min(1.0, -r[2, 0])))
+        if abs(r[2, 0]) < 1 - 1e-9:
+            roll = math.atan2(r[2, 1], r[2, 2])
+            yaw = math.atan2(r[1, 0], r[0, 0])
+        else:  # gimbal lock: put the rotation in yaw
+            roll = 0.0
+            yaw = math.atan2(-r[0, 1], r[1, 1])
+        return (roll, pitch, yaw)
+
     @property
     def yaw(self) -> float:
         w, x, y, z = self.wxyz

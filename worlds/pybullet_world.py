@@ -1,0 +1,212 @@
+"""The PyBullet side of a world: physics, rendering, and collision answers.
+
+Each `PyBulletWorld` owns its own physics client (``pybullet.DIRECT``) and a private folder for
+the URDF files it writes; two worlds in one process do not share anything. Poses in and out are
+URDF link frames (PyBullet's own base frame is the centre of mass; the conversion stays here).
+"""
+
+from __future__ import annotations
+
+import tempfile
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pybullet as p
+from numpy.typing import NDArray
+
+from worlds.pose import Pose
+from worlds.robot import ARM_JOINTS, FINGER_JOINTS, panda_model
+from worlds.spec import WorldSpec
+from worlds.urdf import body_urdf, table_body
+
+
+@dataclass(frozen=True)
+class Camera:
+    """A pinhole camera looking at `target` from `eye`."""
+
+    eye: tuple[float, float, float] = (1.0, -0.9, 0.9)
+    target: tuple[float, float, float] = (0.0, 0.0, 0.1)
+    up: tuple[float, float, float] = (0.0, 0.0, 1.0)
+    fov: float = 50.0
+    width: int = 640
+    height: int = 480
+
+
+class PyBulletWorld:
+    def __init__(self, spec: WorldSpec, *, time_step: float = 1 / 240) -> None:
+        self.spec = spec
+        self.client = p.connect(p.DIRECT)
+        self._folder = tempfile.TemporaryDirectory(prefix=f"world-{spec.name}-")
+        c = self.client
+        p.setGravity(0, 0, -9.81, physicsClientId=c)
+        p.setTimeStep(time_step, physicsClientId=c)
+        robot = panda_model(spec.robot.urdf)
+        position, orientation = spec.robot.base.to_pybullet()
+        self.robot = p.loadURDF(
+            str(robot.urdf),
+            position,
+            orientation,
+            useFixedBase=True,
+            flags=p.URDF_USE_INERTIA_FROM_FILE,
+            physicsClientId=c,
+        )
+        self.bodies: dict[str, int] = {}
+        for body in (table_body(spec.table), *spec.bodies):
+            file = Path(self._folder.name) / f"{body.name}.urdf"
+            file.write_text(body_urdf(body))
+            position, orientation = body.pose.to_pybullet()
+            self.bodies[body.name] = p.loadURDF(
+                str(file), position, orientation, useFixedBase=not body.movable, physicsClientId=c
+            )
+        self._joints: dict[int, dict[str, int]] = {}
+        self._links: dict[int, dict[str, int]] = {}
+        for body_id in (self.robot, *self.bodies.values()):
+            joints, links = {}, {}
+            for index in range(p.getNumJoints(body_id, physicsClientId=c)):
+                info = p.getJointInfo(body_id, index, physicsClientId=c)
+                joints[info[1].decode()] = index
+                links[info[12].decode()] = index
+            self._joints[body_id] = joints
+            self._links[body_id] = links
+        self.arm = [self._joints[self.robot][n] for n in ARM_JOINTS]
+        self.fingers = [self._joints[self.robot][n] for n in FINGER_JOINTS]
+        for body in spec.fixtures:
+            for link in body.links[1:]:
+                assert link.joint is not None
+                self.set_joint(body.name, f"{link.name}_joint", link.joint.initial)
+        self.set_arm(spec.robot.home)
+        self.set_gripper(0.08)
+
+    # -- state --
+
+    def set_arm(self, q: Sequence[float]) -> None:
+        for index, value in zip(self.arm, q, strict=True):
+            p.resetJointState(self.robot, index, float(value), physicsClientId=self.client)
+
+    def arm_positions(self) -> tuple[float, ...]:
+        states = p.getJointStates(self.robot, self.arm, physicsClientId=self.client)
+        return tuple(float(s[0]) for s in states)
+
+    def set_gripper(self, width: float) -> None:
+        for index in self.fingers:
+            p.resetJointState(self.robot, index, width / 2, physicsClientId=self.client)
+
+    def gripper_width(self) -> float:
+        states = p.getJointStates(self.robot, self.fingers, physicsClientId=self.client)
+        return float(sum(s[0] for s in states))
+
+    def _com_offset(self, body_id: int) -> Pose:
+        """X_LC: the base's centre-of-mass frame in its URDF link frame."""
+        info = p.getDynamicsInfo(body_id, -1, physicsClientId=self.client)
+        return Pose.from_pybullet(info[3], info[4])
+
+    def set_pose(self, name: str, X_WB: Pose) -> None:
+        """Place body `name` so that its base link frame is at `X_WB`."""
+        body_id = self.bodies[name]
+        X_WC = X_WB @ self._com_offset(body_id)
+        position, orientation = X_WC.to_pybullet()
+        p.resetBasePositionAndOrientation(
+            body_id, position, orientation, physicsClientId=self.client
+        )
+        p.resetBaseVelocity(body_id, (0, 0, 0), (0, 0, 0), physicsClientId=self.client)
+
+    def pose(self, name: str) -> Pose:
+        """X_WB: body `name`'s base link frame."""
+        body_id = self.bodies[name]
+        position, orientation = p.getBasePositionAndOrientation(
+            body_id, physicsClientId=self.client
+        )
+        return Pose.from_pybullet(position, orientation) @ self._com_offset(body_id).inverse()
+
+    def set_joint(self, body: str, joint: str, value: float) -> None:
+        body_id = self.bodies[body]
+        p.resetJointState(body_id, self._joints[body_id][joint], value, physicsClientId=self.client)
+
+    def joint(self, body: str, joint: str) -> float:
+        body_id = self.bodies[body]
+        return float(
+            p.getJointState(body_id, self._joints[body_id][joint], physicsClientId=self.client)[0]
+        )
+
+    def link_pose(self, link: str, body: str | None = None) -> Pose:
+        """X_WL of a robot link (or of a link of `body`), its URDF link frame."""
+        body_id = self.robot if body is None else self.bodies[body]
+        index = self._links[body_id][link]
+        state = p.getLinkState(
+            body_id, index, computeForwardKinematics=True, physicsClientId=self.client
+        )
+        return Pose.from_pybullet(state[4], state[5])
+
+    @property
+    def robot_links(self) -> Mapping[str, int]:
+        return self._links[self.robot]
+
+    # -- collisions --
+
+    def robot_distances(self, max_distance: float) -> dict[str, float]:
+        """For each body within `max_distance` of the robot's moving links, the signed distance
+        (< 0: overlap). The base link, bolted to the table, does not count (Drake filters it)."""
+        result = {}
+        for name, body_id in self.bodies.items():
+            points = p.getClosestPoints(
+                self.robot, body_id, max_distance, physicsClientId=self.client
+            )
+            distances = [float(point[8]) for point in points if point[3] != -1]
+            if distances:
+                result[name] = min(distances)
+        return result
+
+    def robot_collisions(self, padding: float = 0.0) -> list[str]:
+        """The bodies some moving robot link is within `padding` of (penetrating when 0)."""
+        return sorted(name for name, d in self.robot_distances(padding).items() if d < padding)
+
+    def body_collisions(self, name: str, padding: float = 0.0) -> list[str]:
+        """The other bodies (and "robot") that body `name` is within `padding` of."""
+        body_id = self.bodies[name]
+        hits = []
+        for other, other_id in (("robot", self.robot), *self.bodies.items()):
+            if other_id == body_id:
+                continue
+            points = p.getClosestPoints(body_id, other_id, padding, physicsClientId=self.client)
+            if any(point[8] < padding for point in points):
+                hits.append(other)
+        return hits
+
+    # -- physics and pictures --
+
+    def step(self, steps: int = 1) -> None:
+        for _ in range(steps):
+            p.stepSimulation(physicsClientId=self.client)
+
+    def render(self, camera: Camera | None = None) -> NDArray[np.uint8]:
+        """An RGB image (height x width x 3) from PyBullet's TinyRenderer (works headless)."""
+        camera = camera or Camera()
+        view = p.computeViewMatrix(
+            camera.eye, camera.target, camera.up, physicsClientId=self.client
+        )
+        projection = p.computeProjectionMatrixFOV(
+            camera.fov, camera.width / camera.height, 0.01, 5.0, physicsClientId=self.client
+        )
+        _, _, rgba, _, _ = p.getCameraImage(
+            camera.width,
+            camera.height,
+            view,
+            projection,
+            renderer=p.ER_TINY_RENDERER,
+            physicsClientId=self.client,
+        )
+        return np.asarray(rgba, dtype=np.uint8).reshape(camera.height, camera.width, 4)[:, :, :3]
+
+    def close(self) -> None:
+        if self.client >= 0:
+            p.disconnect(physicsClientId=self.client)
+            self.client = -1
+            self._folder.cleanup()
+
+    def __enter__(self) -> PyBulletWorld:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()

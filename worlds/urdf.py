@@ -1,0 +1,94 @@
+"""One spec, one URDF: how both engines get the same bodies.
+
+Each body of a `WorldSpec` is written as a URDF document (its links, parts as visual and
+collision elements, inertials from `worlds.mass`, joints); PyBullet loads it from a file and Drake
+from the string. The geometry both engines see is therefore the same by construction, and
+`tests/worlds/test_agreement.py` checks it.
+"""
+
+from __future__ import annotations
+
+from xml.sax.saxutils import quoteattr
+
+from worlds.mass import mass_properties
+from worlds.pose import Pose
+from worlds.spec import Body, Box, Cylinder, Link, Part, Table
+
+_MOVING_FIXTURE_MASS = 0.5
+"""Mass of an articulated fixture's moving link when the spec gives none (a lid, a drawer)."""
+
+
+def _origin(pose: Pose) -> str:
+    xyz = " ".join(f"{v:.9g}" for v in pose.xyz)
+    rpy = " ".join(f"{v:.9g}" for v in pose.rpy())
+    return f'<origin xyz="{xyz}" rpy="{rpy}"/>'
+
+
+def _geometry(part: Part) -> str:
+    shape = part.shape
+    if isinstance(shape, Box):
+        size = " ".join(f"{2 * h:.9g}" for h in shape.half_extents)
+        return f'<geometry><box size="{size}"/></geometry>'
+    if isinstance(shape, Cylinder):
+        return f'<geometry><cylinder radius="{shape.radius:.9g}" length="{2 * shape.half_height:.9g}"/></geometry>'
+    scale = f"{shape.scale:.9g}"
+    return f'<geometry><mesh filename={quoteattr(shape.file)} scale="{scale} {scale} {scale}"/></geometry>'
+
+
+def _link(link: Link, body: Body) -> str:
+    mass = link.mass
+    if mass <= 0 and (body.movable or link.joint is not None):
+        mass = _MOVING_FIXTURE_MASS
+    lines = [f"  <link name={quoteattr(link.name)}>"]
+    if mass <= 0:  # a fixed link: an explicit zero keeps PyBullet from inventing one
+        lines.append(
+            '    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>'
+        )
+    else:
+        properties = mass_properties(link, mass)
+        (ixx, ixy, ixz), (_, iyy, iyz), (_, _, izz) = properties.inertia
+        lines.append(
+            f'    <inertial>{_origin(Pose(properties.center))}<mass value="{mass:.9g}"/>'
+            f'<inertia ixx="{ixx:.9g}" ixy="{ixy:.9g}" ixz="{ixz:.9g}" iyy="{iyy:.9g}" iyz="{iyz:.9g}" izz="{izz:.9g}"/>'
+            "</inertial>"
+        )
+    for index, part in enumerate(link.parts):
+        name = quoteattr(part.name or f"{link.name}_{index}")
+        rgba = " ".join(f"{c:.4g}" for c in part.color)
+        lines.append(
+            f"    <visual name={name}>{_origin(part.pose)}{_geometry(part)}"
+            f'<material name="{body.name}_{link.name}_{index}"><color rgba="{rgba}"/></material></visual>'
+        )
+        lines.append(
+            f"    <collision name={name}>{_origin(part.pose)}{_geometry(part)}</collision>"
+        )
+    lines.append("  </link>")
+    return "\n".join(lines)
+
+
+def _joint(link: Link) -> str:
+    joint = link.joint
+    assert joint is not None and link.parent is not None
+    axis = " ".join(f"{v:.9g}" for v in joint.axis)
+    return (
+        f'  <joint name="{link.name}_joint" type="{joint.kind}">'
+        f'<parent link="{link.parent}"/><child link="{link.name}"/>{_origin(joint.origin)}'
+        f'<axis xyz="{axis}"/><limit lower="{joint.lower:.9g}" upper="{joint.upper:.9g}" effort="100" velocity="2"/>'
+        '<dynamics damping="0.1" friction="0.0"/></joint>'
+    )
+
+
+def body_urdf(body: Body) -> str:
+    parts = [f'<?xml version="1.0"?>\n<robot name={quoteattr(body.name)}>']
+    parts += [_link(link, body) for link in body.links]
+    parts += [_joint(link) for link in body.links[1:]]
+    parts.append("</robot>\n")
+    return "\n".join(parts)
+
+
+def table_body(table: Table) -> Body:
+    """The table as a fixture: a box whose top is the plane z = 0."""
+    half = (table.size[0] / 2, table.size[1] / 2, table.thickness / 2)
+    part = Part(Box(half), Pose((0.0, 0.0, -table.thickness / 2)), "top", (0.76, 0.6, 0.42, 1.0))
+    x, y = table.center
+    return Body("table", (Link("base", (part,)),), False, Pose((x, y, 0.0)))
