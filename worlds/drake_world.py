@@ -9,7 +9,8 @@ share a flange) are filtered, as are pairs of links joined by a joint, which Dra
 from __future__ import annotations
 
 import logging
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
 
 import numpy as np
 from pydrake.common.eigen_geometry import Quaternion
@@ -89,6 +90,19 @@ class DrakeWorld:
         return self.plant.GetBodyByName(spec.base.name, self.instances[name])
 
     # -- state --
+
+    @contextmanager
+    def preserved(self) -> Iterator[None]:
+        """Restore every position (arm, fingers, objects, fixture joints) after the block."""
+        saved = self.plant.GetPositions(self.plant_context).copy()
+        try:
+            yield
+        finally:
+            self.plant.SetPositions(self.plant_context, saved)
+
+    def arm_indices(self) -> list[int]:
+        """Where the arm joints sit in the plant's position vector."""
+        return [j.position_start() for j in self.arm_joints]
 
     def set_arm(self, q: Sequence[float]) -> None:
         for joint, value in zip(self.arm_joints, q, strict=True):

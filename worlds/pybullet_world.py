@@ -26,8 +26,8 @@ from worlds.urdf import body_urdf, table_body
 class Camera:
     """A pinhole camera looking at `target` from `eye`."""
 
-    eye: tuple[float, float, float] = (1.0, -0.9, 0.9)
-    target: tuple[float, float, float] = (0.0, 0.0, 0.1)
+    eye: tuple[float, float, float] = (1.15, -0.95, 0.95)
+    target: tuple[float, float, float] = (-0.1, 0.0, 0.15)
     up: tuple[float, float, float] = (0.0, 0.0, 1.0)
     fov: float = 50.0
     width: int = 640

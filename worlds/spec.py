@@ -23,7 +23,7 @@ each link has a `parent` and a `joint`). Every error names the file, line, colum
 from __future__ import annotations
 
 from collections.abc import Callable, Iterator, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any, TypeVar
 
@@ -139,8 +139,21 @@ class WorldSpec:
     fixtures: tuple[Body, ...]
     objects: tuple[Body, ...]
     source: str = "<string>"
+    variants: dict[str, dict[str, Region]] = field(default_factory=dict, compare=False)
+    """Named variants (``broad``) replacing the sampling regions of some objects."""
     locations: dict[str, SourceLocation] = field(default_factory=dict, compare=False, repr=False)
     """Where each key path was read, for errors found after loading."""
+
+    def variant(self, name: str) -> WorldSpec:
+        """This world with variant `name`'s regions (``default`` is the world itself)."""
+        if name == "default":
+            return self
+        regions = self.variants.get(name)
+        if regions is None:
+            known = ", ".join(["default", *self.variants]) or "default"
+            raise SpecError(f"world '{self.name}' has no variant '{name}' (it has: {known})")
+        objects = tuple(replace(b, region=regions.get(b.name, b.region)) for b in self.objects)
+        return replace(self, name=f"{self.name}-{name}", objects=objects)
 
     @property
     def bodies(self) -> tuple[Body, ...]:
@@ -409,7 +422,7 @@ def parse_world(text: str, file: str = "<string>", folder: Path | None = None) -
     if root is None:
         raise SpecError("the file is empty", SourceLocation(file, 1, 1))
     node = reader.wrap(root, "")
-    keys = reader.mapping(node, ("name", "objects"), ("robot", "table", "fixtures"))
+    keys = reader.mapping(node, ("name", "objects"), ("robot", "table", "fixtures", "variants"))
     base = folder if folder is not None else Path(file).parent
     fixtures = (
         tuple(reader.named(keys["fixtures"], lambda n, c: reader.body(n, c, base, False)))
@@ -423,8 +436,18 @@ def parse_world(text: str, file: str = "<string>", folder: Path | None = None) -
             raise SpecError(f"two bodies are named '{name}'", node.location, name)
         if name in ("robot", "table"):
             raise SpecError(f"'{name}' is reserved", node.location, name)
+    variants: dict[str, dict[str, Region]] = {}
+    if "variants" in keys:
+        movable = {b.name for b in objects}
+        for variant, regions in reader.named(keys["variants"], lambda n, c: (n, c)):
+            variants[variant] = {}
+            for name, region in reader.named(regions, lambda n, c: (n, c)):
+                if name not in movable:
+                    raise reader.fail(region, f"'{name}' is not a movable object of this world")
+                variants[variant][name] = reader.region(region)
     return WorldSpec(
         name=reader.text(keys["name"]),
+        variants=variants,
         robot=reader.robot(keys["robot"]) if "robot" in keys else Robot(),
         table=reader.table(keys["table"]) if "table" in keys else Table(),
         fixtures=fixtures,

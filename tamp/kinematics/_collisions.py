@@ -1,0 +1,138 @@
+"""Is the robot (and what it holds) in collision at a configuration?
+
+Drake's `QueryObject.HasCollisions` over a `DrakeWorld`, with collision filters that say which
+pairs matter: the environment among itself never does (objects rest on the table, a nut sits on
+its peg); a held object counts against the environment but not against the hand that holds it;
+an object about to be picked can be ignored against the fingers. Filters are transient
+declarations, removed when the check is done, so the world is left as it was found.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator, Sequence
+from contextlib import contextmanager
+from dataclasses import dataclass
+
+from pydrake.geometry import CollisionFilterDeclaration, GeometryId, GeometrySet, Role
+from pydrake.multibody.tree import BodyIndex
+
+from worlds.drake_world import DrakeWorld
+from worlds.pose import Pose
+from worlds.robot import FINGER_LINKS, HAND_LINK, X_HandGrasp
+
+
+@dataclass(frozen=True)
+class Attachment:
+    """A held object: `body`, at `X_GO` in the gripper's grasp frame G."""
+
+    body: str
+    X_GO: Pose
+
+
+class CollisionChecker:
+    def __init__(self, world: DrakeWorld) -> None:
+        self.world = world
+        plant = world.plant
+        inspector = world.query().inspector()
+        self._geometries: dict[str, list[GeometryId]] = {}
+        for name, instance in world.instances.items():
+            ids = []
+            for index in plant.GetBodyIndices(instance):
+                frame = plant.GetBodyFrameIdOrThrow(BodyIndex(index))
+                ids.extend(inspector.GetGeometries(frame, Role.kProximity))
+            self._geometries[name] = ids
+        gripper = []
+        for link in (HAND_LINK, *FINGER_LINKS):
+            frame = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(link, world.robot).index())
+            gripper.extend(inspector.GetGeometries(frame, Role.kProximity))
+        self._gripper = GeometrySet(gripper)
+        self._robot = []
+        for index in plant.GetBodyIndices(world.robot):
+            frame = plant.GetBodyFrameIdOrThrow(BodyIndex(index))
+            self._robot.extend(inspector.GetGeometries(frame, Role.kProximity))
+        environment = GeometrySet([g for ids in self._geometries.values() for g in ids])
+        self._manager().Apply(CollisionFilterDeclaration().ExcludeWithin(environment))
+
+    def _manager(self):  # type: ignore[no-untyped-def]
+        context = self.world.scene_graph.GetMyMutableContextFromRoot(self.world.context)
+        return self.world.scene_graph.collision_filter_manager(context)
+
+    @contextmanager
+    def holding(self, attachment: Attachment | None, ignore: Sequence[str] = ()) -> Iterator[None]:
+        """While in the block, `attachment`'s object counts against the environment (not the
+        gripper), and the bodies in `ignore` do not count against the gripper."""
+        manager = self._manager()
+        ids = []
+        if attachment is not None:
+            held = GeometrySet(self._geometries[attachment.body])
+            others = GeometrySet(
+                [
+                    g
+                    for name, ids in self._geometries.items()
+                    if name != attachment.body
+                    for g in ids
+                ]
+            )
+            ids.append(
+                manager.ApplyTransient(CollisionFilterDeclaration().AllowBetween(held, others))
+            )
+            ids.append(
+                manager.ApplyTransient(
+                    CollisionFilterDeclaration().ExcludeBetween(held, self._gripper)
+                )
+            )
+        for name in ignore:
+            ignored = GeometrySet(self._geometries[name])
+            ids.append(
+                manager.ApplyTransient(
+                    CollisionFilterDeclaration().ExcludeBetween(ignored, self._gripper)
+                )
+            )
+        try:
+            yield
+        finally:
+            for declaration in reversed(ids):
+                manager.RemoveDeclaration(declaration)
+
+    @contextmanager
+    def without(self, names: Sequence[str]) -> Iterator[None]:
+        """While in the block, the bodies in `names` collide with nothing (an optimiser that
+        cannot move a held object should not be constrained by where it was left)."""
+        manager = self._manager()
+        everything = GeometrySet(
+            self._robot + [g for ids in self._geometries.values() for g in ids]
+        )
+        ids = [
+            manager.ApplyTransient(
+                CollisionFilterDeclaration().ExcludeBetween(
+                    GeometrySet(self._geometries[n]), everything
+                )
+            )
+            for n in names
+        ]
+        try:
+            yield
+        finally:
+            for declaration in reversed(ids):
+                manager.RemoveDeclaration(declaration)
+
+    def grasp_pose(self, q: Sequence[float]) -> Pose:
+        """X_WG at arm configuration `q` (the world's arm is left at `q`)."""
+        self.world.set_arm(q)
+        return self.world.link_pose(HAND_LINK) @ X_HandGrasp
+
+    def colliding(
+        self, q: Sequence[float], attachment: Attachment | None = None, padding: float = 0.0
+    ) -> bool:
+        """Whether the arm at `q` (holding `attachment`) touches anything or itself; the state
+        to check under (filters from `holding`) is the caller's."""
+        world = self.world
+        world.set_arm(q)
+        if attachment is not None:
+            world.set_pose(attachment.body, self.grasp_pose(q) @ attachment.X_GO)
+        query = world.query()
+        if padding <= 0:
+            return bool(query.HasCollisions())
+        return any(
+            d.distance < padding for d in query.ComputeSignedDistancePairwiseClosestPoints(padding)
+        )

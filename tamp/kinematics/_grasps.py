@@ -1,0 +1,178 @@
+"""Grasps: where an object sits in the gripper.
+
+A `Grasp` is X_GO, the object's pose in the grasp frame G (between the fingertips; z points out
+of the palm towards the object, y is the direction the fingers close along), with the finger
+opening it needs. The gripper approaches along G's z. Samplers by part shape:
+
+- boxes: top grasps (fingers across a horizontal extent that fits), side grasps (approach along
+  a horizontal axis); any named part, such as a nut's handle, is grasped as a box;
+- cylinders: top grasps at any angle about the axis, side grasps from any direction;
+- meshes: antipodal grasps, two surface points whose normals oppose, found by ray casting.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterator
+from dataclasses import dataclass
+
+import numpy as np
+
+from worlds.pose import Pose
+from worlds.robot import MAX_FINGER_WIDTH
+from worlds.spec import Body, Box, Cylinder, Mesh, Part
+
+_FIT = MAX_FINGER_WIDTH - 0.005
+"""Widest span the fingers can close on, with a margin."""
+
+_DEPTH = 0.015
+"""How far the fingertips reach past the top of what they grasp."""
+
+
+@dataclass(frozen=True)
+class Grasp:
+    X_GO: Pose
+    width: float
+    """The finger opening that just fits the object, in metres."""
+    kind: str = "top"
+    """top, side, handle or antipodal."""
+
+
+def _frame(z_axis: np.ndarray, y_axis: np.ndarray, origin: np.ndarray) -> Pose:
+    """A pose from its z and y axes (orthonormalised) and origin, in the part frame."""
+    z = z_axis / np.linalg.norm(z_axis)
+    y = y_axis - z * (y_axis @ z)
+    y = y / np.linalg.norm(y)
+    x = np.cross(y, z)
+    matrix = np.eye(4)
+    matrix[:3, 0], matrix[:3, 1], matrix[:3, 2], matrix[:3, 3] = x, y, z, origin
+    return Pose.from_matrix(matrix)
+
+
+def _box_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Grasp]:
+    assert isinstance(part.shape, Box)
+    hx, hy, hz = part.shape.half_extents
+    half = np.array([hx, hy, hz])
+    options = []
+    down = np.array([0.0, 0.0, -1.0])
+    for axis in (0, 1):  # top grasps: fingers across x or y
+        if 2 * half[axis] < _FIT:
+            y = np.eye(3)[axis]
+            other = 1 - axis
+            slide = max(0.0, half[other] - 0.01)
+            options.append(
+                (
+                    "top",
+                    down,
+                    y,
+                    np.array([0.0, 0.0, hz - min(_DEPTH, hz)]),
+                    2 * half[axis],
+                    other,
+                    slide,
+                )
+            )
+    if kind != "top":
+        for approach in (0, 1):  # side grasps: approach along x or y, fingers across the other
+            across = 1 - approach
+            if 2 * half[across] < _FIT:
+                for sign in (-1.0, 1.0):
+                    z = -sign * np.eye(3)[approach]
+                    origin = (
+                        sign * np.eye(3)[approach] * (half[approach] - min(_DEPTH, half[approach]))
+                    )
+                    options.append(
+                        (
+                            "side",
+                            z,
+                            np.eye(3)[across],
+                            origin,
+                            2 * half[across],
+                            2,
+                            max(0.0, hz - 0.01),
+                        )
+                    )
+    if not options:
+        return
+    while True:
+        label, z, y, origin, width, slide_axis, slide = options[int(rng.integers(len(options)))]
+        point = origin.copy()
+        point[slide_axis] += rng.uniform(-slide, slide)
+        flip = 1.0 if rng.random() < 0.5 else -1.0  # the gripper is symmetric: both ways round
+        X_PG = _frame(z, flip * y, point)
+        yield Grasp(
+            (part.pose @ X_PG).inverse(), width, "handle" if part.name == "handle" else label
+        )
+
+
+def _cylinder_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Grasp]:
+    assert isinstance(part.shape, Cylinder)
+    r, h = part.shape.radius, part.shape.half_height
+    while True:
+        angle = rng.uniform(-math.pi, math.pi)
+        radial = np.array([math.cos(angle), math.sin(angle), 0.0])
+        tangent = np.array([-math.sin(angle), math.cos(angle), 0.0])
+        if kind != "top" and 2 * r < _FIT and rng.random() < 0.5:
+            height = rng.uniform(-max(0.0, h - 0.01), max(0.0, h - 0.01))
+            X_PG = _frame(
+                -radial, tangent, radial * (r - min(_DEPTH, r)) + np.array([0, 0, height])
+            )
+            yield Grasp((part.pose @ X_PG).inverse(), 2 * r, "side")
+        elif 2 * r < _FIT:
+            X_PG = _frame(
+                np.array([0.0, 0.0, -1.0]), radial, np.array([0.0, 0.0, h - min(_DEPTH, h)])
+            )
+            yield Grasp((part.pose @ X_PG).inverse(), 2 * r, "top")
+        else:
+            return
+
+
+def _antipodal_grasps(part: Part, rng: np.random.Generator) -> Iterator[Grasp]:
+    import trimesh
+
+    assert isinstance(part.shape, Mesh)
+    mesh = trimesh.load(part.shape.file, force="mesh")
+    mesh.apply_scale(part.shape.scale)
+    for _ in range(2000):
+        points, faces = trimesh.sample.sample_surface(mesh, 1, seed=int(rng.integers(2**31)))
+        normal = mesh.face_normals[faces[0]]
+        origin = points[0] - normal * 1e-4
+        hits, _, _ = mesh.ray.intersects_location([origin], [-normal])
+        if not len(hits):
+            continue
+        other = hits[np.argmax(np.linalg.norm(hits - points[0], axis=1))]
+        width = float(np.linalg.norm(other - points[0]))
+        if width > _FIT or width < 0.002:
+            continue
+        center = (points[0] + other) / 2
+        y = (other - points[0]) / width
+        # Approach from above where possible: the z axis orthogonal to the closing direction.
+        z = np.array([0.0, 0.0, -1.0]) - y * y[2]
+        if np.linalg.norm(z) < 0.1:
+            z = np.cross(y, [1.0, 0.0, 0.0])
+        X_PG = _frame(z, y, center)
+        yield Grasp((part.pose @ X_PG).inverse(), width, "antipodal")
+
+
+def sample_grasps(
+    body: Body, rng: np.random.Generator, *, kind: str = "any", part: str | None = None
+) -> Iterator[Grasp]:
+    """Grasps of `body` (of its part named `part`, if given), forever or until none exist.
+    `kind` "top" keeps to top grasps (and handles)."""
+    parts = [p for p in body.base.parts if part is None or p.name == part]
+    if not parts:
+        raise ValueError(f"{body.name} has no part named {part!r}")
+    generators = []
+    for candidate in parts:
+        if isinstance(candidate.shape, Box):
+            generators.append(_box_grasps(candidate, rng, kind))
+        elif isinstance(candidate.shape, Cylinder):
+            generators.append(_cylinder_grasps(candidate, rng, kind))
+        else:
+            generators.append(_antipodal_grasps(candidate, rng))
+    while generators:
+        generator = generators[int(rng.integers(len(generators)))]
+        grasp = next(generator, None)
+        if grasp is None:
+            generators.remove(generator)
+            continue
+        yield grasp

@@ -1,0 +1,149 @@
+"""Inverse kinematics of the Panda's grasp frame with Drake's `InverseKinematics` and SNOPT.
+
+A target is a grasp-frame pose X_WG. Each attempt solves position and orientation constraints
+(within tolerances), the joint limits, and optionally a minimum distance to everything the
+collision filters keep; the first attempt starts from the seed, later ones from random
+configurations. A solution is accepted only if the collision checker agrees (with the held
+object attached, which the optimisation does not move).
+"""
+
+from __future__ import annotations
+
+import enum
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from pydrake.math import RotationMatrix
+from pydrake.multibody.inverse_kinematics import InverseKinematics
+from pydrake.solvers import SnoptSolver
+
+from tamp.kinematics._collisions import Attachment, CollisionChecker
+from worlds.pose import Pose
+from worlds.robot import HAND_LINK, X_HandGrasp
+
+
+class IkStatus(enum.Enum):
+    SOLVED = "solved"
+    NO_SOLUTION = "no solution"
+    """No attempt (seed and restarts) gave a collision-free solution."""
+
+
+@dataclass(frozen=True)
+class IkConfig:
+    restarts: int = 8
+    """Random initial guesses after the seed."""
+    position_tolerance: float = 1e-3
+    """Metres, per axis."""
+    angle_tolerance: float = 0.01
+    """Radians."""
+    min_distance: float | None = 0.002
+    """Minimum distance from the arm to the environment inside the optimisation; None for none."""
+    padding: float = 0.0
+    """Clearance the final collision check demands."""
+
+
+@dataclass(frozen=True)
+class IkResult:
+    status: IkStatus
+    q: tuple[float, ...]
+    """The arm's seven joint positions (empty without a solution)."""
+    attempts: int
+    seconds: float
+
+    @property
+    def solved(self) -> bool:
+        return self.status is IkStatus.SOLVED
+
+
+class Kinematics:
+    """IK and FK for one `DrakeWorld`, sharing its collision checker."""
+
+    def __init__(self, checker: CollisionChecker) -> None:
+        self.checker = checker
+        self.world = checker.world
+        plant = self.world.plant
+        self._hand = plant.GetFrameByName(HAND_LINK, self.world.robot)
+        self._arm = self.world.arm_indices()
+        lower = plant.GetPositionLowerLimits()
+        upper = plant.GetPositionUpperLimits()
+        self.lower = np.array([lower[i] for i in self._arm])
+        self.upper = np.array([upper[i] for i in self._arm])
+        self._solver = SnoptSolver()
+
+    def forward(self, q: Sequence[float]) -> Pose:
+        """X_WG: the grasp frame at arm configuration `q` (world state restored)."""
+        with self.world.preserved():
+            return self.checker.grasp_pose(q)
+
+    def solve(
+        self,
+        X_WG: Pose,
+        rng: np.random.Generator,
+        *,
+        seed: Sequence[float] | None = None,
+        attachment: Attachment | None = None,
+        ignore: Sequence[str] = (),
+        config: IkConfig | None = None,
+    ) -> IkResult:
+        """An arm configuration putting the grasp frame at `X_WG`, free of collisions while
+        holding `attachment` and ignoring `ignore` against the gripper."""
+        config = config or IkConfig()
+        start = time.perf_counter()
+        world, plant = self.world, self.world.plant
+        held = [attachment.body] if attachment is not None else []
+        with world.preserved():
+            current = plant.GetPositions(world.plant_context).copy()
+            initial = np.array(seed if seed is not None else current[self._arm], dtype=float)
+            for attempt in range(config.restarts + 1):
+                guess = current.copy()
+                guess[self._arm] = initial if attempt == 0 else rng.uniform(self.lower, self.upper)
+                # The optimiser cannot carry the held object: it ignores it, and the check after
+                # carries it along.
+                with self.checker.without(held), self.checker.holding(None, ignore):
+                    q = self._attempt(X_WG, current, guess, config)
+                if q is not None:
+                    with self.checker.holding(attachment, ignore):
+                        free = not self.checker.colliding(q, attachment, config.padding)
+                    if free:
+                        return IkResult(
+                            IkStatus.SOLVED, q, attempt + 1, time.perf_counter() - start
+                        )
+                plant.SetPositions(world.plant_context, current)
+        return IkResult(IkStatus.NO_SOLUTION, (), config.restarts + 1, time.perf_counter() - start)
+
+    def _attempt(
+        self, X_WG: Pose, current: np.ndarray, guess: np.ndarray, config: IkConfig
+    ) -> tuple[float, ...] | None:
+        world, plant = self.world, self.world.plant
+        ik = InverseKinematics(plant, world.plant_context, with_joint_limits=True)
+        variables = ik.q()
+        target = np.array(X_WG.xyz)
+        tolerance = np.full(3, config.position_tolerance)
+        ik.AddPositionConstraint(
+            self._hand,
+            np.array(X_HandGrasp.xyz),
+            plant.world_frame(),
+            target - tolerance,
+            target + tolerance,
+        )
+        ik.AddOrientationConstraint(
+            self._hand,
+            RotationMatrix(),
+            plant.world_frame(),
+            RotationMatrix(X_WG.rotation()),
+            config.angle_tolerance,
+        )
+        if config.min_distance is not None:
+            ik.AddMinimumDistanceLowerBoundConstraint(config.min_distance, 0.01)
+        program = ik.get_mutable_prog()
+        others = [i for i in range(len(current)) if i not in self._arm]
+        if others:  # everything but the arm stays where it is
+            program.AddBoundingBoxConstraint(current[others], current[others], variables[others])
+        program.SetInitialGuess(variables, guess)
+        result = self._solver.Solve(program)
+        if not result.is_success():
+            return None
+        solution = result.GetSolution(variables)
+        return tuple(float(solution[i]) for i in self._arm)

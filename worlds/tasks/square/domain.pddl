@@ -1,0 +1,42 @@
+; Square (robosuite NutAssembly, square nut): pick the nut and put it on the peg. Moving and
+; picking are planned; inserting the nut onto the peg is a learned action, whose end
+; configuration is unknown until it runs (the constant qhat), so the executor replans after it.
+(define (domain square)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types obj fixture pose grasp conf traj policy)
+  (:constants qhat - conf insert-policy - policy)
+  (:predicates
+    ; certified by streams
+    (Pose ?o - obj ?p - pose) (Grasp ?o - obj ?g - grasp) (Conf ?q - conf) (Traj ?t - traj)
+    (Kin ?q - conf ?o - obj ?g - grasp ?p - pose)
+    (FreeMotion ?q1 - conf ?t - traj ?q2 - conf)
+    (HoldingMotion ?q1 - conf ?t - traj ?q2 - conf ?o - obj ?g - grasp)
+    (PreInsert ?o - obj ?g - grasp ?q - conf ?f - fixture ?pi - policy)
+    ; static
+    (Movable ?o - obj) (Peg ?f - fixture)
+    ; fluent
+    (AtConf ?q - conf) (HandEmpty) (CanMove) (AtPose ?o - obj ?p - pose) (AtGrasp ?o - obj ?g - grasp)
+    (Inserted ?o - obj ?f - fixture ?pi - policy))
+
+  (:action move
+    :parameters (?q1 - conf ?t - traj ?q2 - conf)
+    :precondition (and (FreeMotion ?q1 ?t ?q2) (AtConf ?q1) (HandEmpty) (CanMove))
+    :effect (and (AtConf ?q2) (not (AtConf ?q1)) (not (CanMove))))
+  (:action move_holding
+    :parameters (?q1 - conf ?t - traj ?q2 - conf ?o - obj ?g - grasp)
+    :precondition (and (HoldingMotion ?q1 ?t ?q2 ?o ?g) (AtConf ?q1) (AtGrasp ?o ?g) (CanMove))
+    :effect (and (AtConf ?q2) (not (AtConf ?q1)) (not (CanMove))))
+  (:action pick
+    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf)
+    :precondition (and (Kin ?q ?o ?g ?p) (AtPose ?o ?p) (HandEmpty) (AtConf ?q))
+    :effect (and (AtGrasp ?o ?g) (CanMove) (not (AtPose ?o ?p)) (not (HandEmpty))))
+  (:action place
+    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf)
+    :precondition (and (Kin ?q ?o ?g ?p) (AtGrasp ?o ?g) (AtConf ?q))
+    :effect (and (AtPose ?o ?p) (HandEmpty) (CanMove) (not (AtGrasp ?o ?g))))
+  ; learned: from PreInsert states to Inserted states
+  (:action insert
+    :parameters (?o - obj ?g - grasp ?q1 - conf ?f - fixture ?pi - policy)
+    :precondition (and (PreInsert ?o ?g ?q1 ?f ?pi) (Peg ?f) (AtGrasp ?o ?g) (AtConf ?q1))
+    :effect (and (Inserted ?o ?f ?pi) (HandEmpty) (AtConf qhat) (CanMove)
+                 (not (AtGrasp ?o ?g)) (not (AtConf ?q1)))))
