@@ -162,17 +162,27 @@ class PyBulletWorld:
         """The bodies some moving robot link is within `padding` of (penetrating when 0)."""
         return sorted(name for name, d in self.robot_distances(padding).items() if d < padding)
 
+    def body_distances(self, name: str, max_distance: float) -> dict[str, float]:
+        """For each other body (and "robot") within `max_distance` of body `name`, the signed
+        distance. Bullet's shapes carry a collision margin: resting cylinders read about -1 mm."""
+        body_id = self.bodies[name]
+        result = {}
+        for other, other_id in (("robot", self.robot), *self.bodies.items()):
+            if other_id != body_id:
+                points = p.getClosestPoints(
+                    body_id, other_id, max_distance, physicsClientId=self.client
+                )
+                if points:
+                    result[other] = min(float(point[8]) for point in points)
+        return result
+
     def body_collisions(self, name: str, padding: float = 0.0) -> list[str]:
         """The other bodies (and "robot") that body `name` is within `padding` of."""
-        body_id = self.bodies[name]
-        hits = []
-        for other, other_id in (("robot", self.robot), *self.bodies.items()):
-            if other_id == body_id:
-                continue
-            points = p.getClosestPoints(body_id, other_id, padding, physicsClientId=self.client)
-            if any(point[8] < padding for point in points):
-                hits.append(other)
-        return hits
+        return sorted(
+            other
+            for other, d in self.body_distances(name, max(padding, 0.0)).items()
+            if d < padding
+        )
 
     # -- physics and pictures --
 

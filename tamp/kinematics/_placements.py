@@ -43,13 +43,15 @@ def sample_above(
     radius: float,
     yaw: tuple[float, float],
 ) -> Iterator[Pose]:
-    """Poses of an object's frame above the frame `X_WF` of a fixture (a peg's top, a hook's
-    tip): within `radius` horizontally, `height` above, rotated by `yaw` about the vertical."""
+    """Poses near the frame `X_WF` (a peg's top, a socket, a hook's tip): within `radius` of it
+    horizontally, `height` above it and turned by `yaw`, all about the world's vertical (so a
+    frame tilted on its side is still approached from above)."""
     while True:
         angle = rng.uniform(-np.pi, np.pi)
         distance = radius * np.sqrt(rng.uniform())
-        offset = Pose.from_rpy(
-            (distance * np.cos(angle), distance * np.sin(angle), rng.uniform(*height)),
-            (0.0, 0.0, rng.uniform(*yaw)),
+        offset = np.array(
+            [distance * np.cos(angle), distance * np.sin(angle), rng.uniform(*height)]
         )
-        yield X_WF @ offset
+        turn = Pose.from_rpy(rpy=(0.0, 0.0, rng.uniform(*yaw)))
+        rotated = turn @ Pose((0.0, 0.0, 0.0), X_WF.wxyz)
+        yield Pose(tuple(float(v) for v in np.array(X_WF.xyz) + offset), rotated.wxyz)  # type: ignore[arg-type]

@@ -9,7 +9,7 @@ states come from `PreActionSpec`s: where the held object should be relative to a
 from __future__ import annotations
 
 import math
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,18 +39,24 @@ class Trajectory:
 
 @dataclass(frozen=True)
 class PreActionSpec:
-    """Where a held object starts a learned action: its frame above fixture frame
-    `X_FT` (`fixture`'s base frame times `X_FT`), within `radius`, `height` above, yawed by one
-    of `yaws` (plus up to `yaw_noise`)."""
+    """The start and nominal end states of a learned action, relative to the frame of what it
+    acts on (the holder H: a peg, a stand, a lid's link).
 
-    fixture: str
-    X_FT: Pose = IDENTITY
+    With `holding`, the held object's frame starts at `X_HT` (within `radius`, `height` above,
+    yawed by one of `yaws` plus up to `yaw_noise`) and ends at `outcome`; without (opening a
+    drawer), the grasp frame G starts at `X_HT`.
+    """
+
+    X_HT: Pose = IDENTITY
     height: tuple[float, float] = (0.02, 0.05)
     radius: float = 0.005
     yaws: tuple[float, ...] = (0.0,)
     yaw_noise: float = 0.05
     link: str = "base"
-    """The fixture link the frame is on (a hinged lid, a drawer)."""
+    """The holder's link the frames are on (a hinged lid, a drawer); "base" for the holder's pose."""
+    outcome: Pose | None = None
+    """X_HO: where the object ends up, nominally (None if the action moves no object)."""
+    holding: bool = True
 
 
 @dataclass
@@ -65,6 +71,9 @@ class Scene:
     """Per learned action name."""
     grasp_parts: Mapping[str, str] = field(default_factory=dict)
     """Objects grasped by a named part only (the nut by its handle)."""
+    pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    """Fixtures the gripper may touch when picking an object (a drawer holding it: its state in
+    the kinematic model is the initial one, closed)."""
     ik: IkConfig = field(default_factory=IkConfig)
 
     @classmethod
@@ -91,7 +100,9 @@ class RobotStreams:
         self, obj: str, X_WO: Pose, grasp: Grasp, rng: np.random.Generator
     ) -> tuple[Conf] | None:
         X_WG = X_WO @ grasp.X_GO.inverse()
-        result = self.scene.kinematics.solve(X_WG, rng, ignore=(obj,), config=self.scene.ik)
+        # The fingers may touch what they grasp, and the table under a thin object.
+        ignore = (obj, "table", *self.scene.pick_ignores.get(obj, ()))
+        result = self.scene.kinematics.solve(X_WG, rng, ignore=ignore, config=self.scene.ik)
         return (result.q,) if result.solved else None
 
     def plan_free_motion(self, q1: Conf | str, q2: Conf | str) -> tuple[Trajectory] | None:
@@ -108,32 +119,72 @@ class RobotStreams:
         for pose in sample_placements(self.scene.spec.body(obj), region, rng):
             yield (pose,)
 
-    def pre_action(self, action: str) -> object:
-        """The binding of the stream that samples `action`'s start states."""
-        spec = self.scene.pre_actions[action]
+    def _frame(self, spec: PreActionSpec, holder: str, X_WH: Pose) -> Pose:
+        if spec.link == "base":
+            return X_WH @ spec.X_HT
+        world = self.scene.world
+        return X_WH @ world.pose(holder).inverse() @ world.link_pose(spec.link, holder) @ spec.X_HT
 
-        def sample(
-            obj: str, grasp: Grasp, fixture: str, rng: np.random.Generator
+    def _targets(
+        self, spec: PreActionSpec, frame: Pose, rng: np.random.Generator
+    ) -> Iterator[Pose]:
+        for X_WT in sample_above(
+            frame,
+            rng,
+            height=spec.height,
+            radius=spec.radius,
+            yaw=(-spec.yaw_noise, spec.yaw_noise),
+        ):
+            # The symmetric alternatives turn the object about its own vertical axis.
+            yield X_WT @ Pose.from_rpy(rpy=(0, 0, spec.yaws[int(rng.integers(len(spec.yaws)))]))
+
+    def predict_slide(self, obj: str, holder: str, X_WO: Pose) -> tuple[Pose]:
+        """Where an object in a drawer ends up when the drawer opens fully."""
+        body = self.scene.spec.body(holder)
+        drawer = next(
+            link for link in body.links if link.joint is not None and link.joint.kind == "prismatic"
+        )
+        assert drawer.joint is not None
+        direction = self.scene.world.pose(holder).rotation() @ np.array(drawer.joint.axis)
+        shift = direction / np.linalg.norm(direction) * drawer.joint.upper
+        return (Pose(tuple(float(v) for v in np.array(X_WO.xyz) + shift), X_WO.wxyz).rounded(),)  # type: ignore[arg-type]
+
+    def pre_action(self, action: str) -> Callable[..., Iterator[tuple[Conf] | None]]:
+        """The binding of the stream sampling `action`'s start configurations: inputs (object,
+        grasp, holder, holder pose) when holding, (holder, holder pose) otherwise."""
+        spec = self.scene.pre_actions[action]
+        scene = self.scene
+
+        def holding(
+            obj: str, grasp: Grasp, holder: str, X_WH: Pose, rng: np.random.Generator
         ) -> Iterator[tuple[Conf] | None]:
-            scene = self.scene
-            target = scene.world.link_pose(spec.link, fixture) @ spec.X_FT
-            for X_WO in sample_above(
-                target,
-                rng,
-                height=spec.height,
-                radius=spec.radius,
-                yaw=(-spec.yaw_noise, spec.yaw_noise),
-            ):
-                X_WO = X_WO @ Pose.from_rpy(
-                    rpy=(0, 0, spec.yaws[int(rng.integers(len(spec.yaws)))])
-                )
-                X_WG = X_WO @ grasp.X_GO.inverse()
+            attachment = Attachment(obj, grasp.X_GO)
+            for X_WO in self._targets(spec, self._frame(spec, holder, X_WH), rng):
                 result = scene.kinematics.solve(
-                    X_WG, rng, attachment=Attachment(obj, grasp.X_GO), config=scene.ik
+                    X_WO @ grasp.X_GO.inverse(), rng, attachment=attachment, config=scene.ik
                 )
                 yield (result.q,) if result.solved else None
 
-        return sample
+        def empty(
+            holder: str, X_WH: Pose, rng: np.random.Generator
+        ) -> Iterator[tuple[Conf] | None]:
+            for X_WG in self._targets(spec, self._frame(spec, holder, X_WH), rng):
+                result = scene.kinematics.solve(X_WG, rng, ignore=(holder,), config=scene.ik)
+                yield (result.q,) if result.solved else None
+
+        return holding if spec.holding else empty
+
+    def outcome(self, action: str) -> Callable[[str, str, Pose], tuple[Pose] | None]:
+        """The binding of the stream predicting where `action` leaves its object."""
+        spec = self.scene.pre_actions[action]
+        if spec.outcome is None:
+            raise ValueError(f"learned action {action!r} moves no object")
+        X_HO = spec.outcome
+
+        def predict(obj: str, holder: str, X_WH: Pose) -> tuple[Pose]:
+            return ((X_WH @ X_HO).rounded(),)
+
+        return predict
 
 
 def _straight(q1: Conf | str, q2: Conf | str) -> Trajectory:

@@ -7,9 +7,11 @@ a `tamp.streams.StreamProblem` whose bindings run on the instance's Drake world.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Iterator, Mapping
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -18,7 +20,8 @@ from tamp.kinematics import IkConfig
 from tamp.kinematics._placements import sample_placements
 from tamp.kinematics._streams import UNKNOWN_CONF, PreActionSpec, RobotStreams, Scene
 from tamp.language import Task, load_domain, load_streams, parse_problem
-from tamp.streams import StreamProblem, from_fn, from_gen_fn
+from tamp.streams import Binding, StreamProblem, from_fn, from_gen_fn
+from tamp.streams._bindings import Kind
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.spec import WorldSpec, load_world
@@ -41,8 +44,14 @@ class TaskDefinition:
     """Task facts for the initial state, e.g. ``(Peg peg)``."""
     pre_actions: Mapping[str, PreActionSpec] = field(default_factory=dict)
     grasp_parts: Mapping[str, str] = field(default_factory=dict)
-    bindings: Mapping[str, str] = field(default_factory=dict)
-    """Stream name -> the learned action whose start states it samples."""
+    pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    fluent_joints: Mapping[str, tuple[str, float]] = field(default_factory=dict)
+    """For fluent streams: a fact of this predicate about a fixture puts its joint (name) at
+    this position in the kinematic model, e.g. ``LidOpen`` -> ``("lid_joint", 1.7)``."""
+    pre_streams: Mapping[str, str] = field(default_factory=dict)
+    """Stream name -> the learned action whose start configurations it samples."""
+    outcome_streams: Mapping[str, str] = field(default_factory=dict)
+    """Stream name -> the learned action whose nominal end pose it predicts."""
 
     def world(self, variant: str = "default") -> WorldSpec:
         return load_world(self.folder / "world.yaml").variant(variant)
@@ -58,8 +67,7 @@ class TaskInstance:
 
     def problem_text(self) -> str:
         spec = self.spec
-        movable = [b.name for b in spec.objects]
-        fixtures = [b.name for b in spec.fixtures]
+        bodies = [b.name for b in spec.bodies]
         init = [
             "(AtConf q0)",
             "(Conf q0)",
@@ -68,12 +76,19 @@ class TaskInstance:
             "(CanMove)",
             *self.definition.static_facts,
         ]
-        for name in movable:
-            init += [f"(Movable {name})", f"(Pose {name} p0-{name})", f"(AtPose {name} p0-{name})"]
+        for name in bodies:
+            init += [f"(Pose {name} p0-{name})", f"(AtPose {name} p0-{name})"]
+        init += [f"(Movable {b.name})" for b in spec.objects]
+        # An object on the table can go back where it was (not one that started in a drawer).
+        init += [
+            f"(Placement {b.name} p0-{b.name})"
+            for b in spec.objects
+            if b.region is None or b.region.z == 0
+        ]
         return (
             f"(define (problem {spec.name}-{self.seed}) (:domain {self.definition.name})\n"
-            f"  (:objects {' '.join(movable)} - obj {' '.join(fixtures)} - fixture\n"
-            f"            {' '.join(f'p0-{n}' for n in movable)} - pose q0 - conf)\n"
+            f"  (:objects {' '.join(bodies)} - obj\n"
+            f"            {' '.join(f'p0-{n}' for n in bodies)} - pose q0 - conf)\n"
             f"  (:init {' '.join(init)})\n"
             f"  (:goal {self.definition.goal}))\n"
         )
@@ -83,6 +98,7 @@ class TaskInstance:
             self.spec,
             pre_actions=self.definition.pre_actions,
             grasp_parts=self.definition.grasp_parts,
+            pick_ignores=self.definition.pick_ignores,
             ik=ik or IkConfig(),
         )
         scene.set_poses(self.poses)
@@ -102,15 +118,69 @@ class TaskInstance:
             "inverse-kinematics": from_fn(robot.inverse_kinematics),
             "plan-free-motion": from_fn(robot.plan_free_motion),
             "plan-holding-motion": from_fn(robot.plan_holding_motion),
+            "predict-slide": from_fn(robot.predict_slide),
         }
-        for stream, action in self.definition.bindings.items():
-            bindings[stream] = from_gen_fn(robot.pre_action(action))  # type: ignore[arg-type]
+        for stream, action in self.definition.pre_streams.items():
+            bindings[stream] = from_gen_fn(robot.pre_action(action))
+        for stream, action in self.definition.outcome_streams.items():
+            bindings[stream] = from_fn(robot.outcome(action))
+        for stream in streams.streams:  # fluent streams see the fixtures as the plan left them
+            if stream.fluents and stream.name in bindings:
+                bindings[stream.name] = _with_fluents(
+                    bindings[stream.name], scene, self.definition.fluent_joints
+                )  # type: ignore[arg-type]
         declared = {s.name for s in streams.streams}
-        values: dict[str, object] = {f"p0-{name}": pose for name, pose in self.poses.items()}
+        values: dict[str, object] = {f"p0-{b.name}": b.pose for b in self.spec.fixtures}
+        values.update({f"p0-{name}": pose for name, pose in self.poses.items()})
         values["q0"] = tuple(self.spec.robot.home)
         return StreamProblem.create(
             task, streams, {k: v for k, v in bindings.items() if k in declared}, values=values
         )
+
+
+def _with_fluents(
+    binding: Binding, scene: Scene, joints: Mapping[str, tuple[str, float]]
+) -> Binding:
+    """`binding`, each call of it run with the fixture joints the fluent facts call for (a lid
+    the plan opened is open), the kinematic model restored afterwards."""
+    function = binding.function
+    wants_rng = binding.wants_rng
+
+    @contextmanager
+    def state(fluents: list[tuple[Any, ...]]) -> Iterator[None]:
+        with scene.world.preserved():
+            for fact in fluents:
+                if fact[0] in joints:
+                    joint, value = joints[fact[0]]
+                    scene.world.set_joint(fact[1], joint, value)
+            yield
+
+    def keywords(rng: np.random.Generator) -> dict[str, Any]:
+        return {"rng": rng} if wants_rng else {}
+
+    if binding.kind is Kind.GENERATOR:
+
+        def generate(
+            *args: Any, fluents: list[tuple[Any, ...]], rng: np.random.Generator
+        ) -> Iterator[Any]:
+            iterator = function(*args, **keywords(rng))
+            while True:
+                with state(fluents):
+                    item = next(iterator, _DONE)
+                if item is _DONE:
+                    return
+                yield item
+
+        return Binding(generate, binding.kind, binding.eager)
+
+    def call(*args: Any, fluents: list[tuple[Any, ...]], rng: np.random.Generator) -> Any:
+        with state(fluents):
+            return function(*args, **keywords(rng))
+
+    return Binding(call, binding.kind, binding.eager)
+
+
+_DONE = object()
 
 
 def sample_task(
@@ -122,11 +192,21 @@ def sample_task(
     rng = np.random.default_rng(seed)
     poses: dict[str, Pose] = {}
     with PyBulletWorld(spec) as world:
+        for index, body in enumerate(spec.objects):  # out of the way until their turn
+            world.set_pose(body.name, Pose((0.0, 0.0, -10.0 - index)))
         for body in spec.objects:
             assert body.region is not None
             for pose in sample_placements(body, body.region, rng):
                 world.set_pose(body.name, pose)
-                if not set(world.body_collisions(body.name, padding=0.005)) - {"table"}:
+                # Resting on a fixture is fine (it floats a hair above; Bullet's margins read up
+                # to -1 mm); overlapping a fixture, or nearing an object, is not.
+                distances = world.body_distances(body.name, 0.005)
+                movable = {b.name for b in spec.objects}
+                if all(
+                    d > -0.002 if other not in movable else d > 0.005
+                    for other, d in distances.items()
+                    if other != "table"
+                ):
                     poses[body.name] = pose
                     break
                 attempts -= 1

@@ -20,7 +20,12 @@
     :outputs (?t - traj)
     :certified (and (Traj ?t) (HoldingMotion ?q1 ?t ?q2 ?o ?g)))
   (:stream sample-pre-insert
-    :inputs (?o - obj ?g - grasp ?f - fixture)
-    :domain (and (Grasp ?o ?g) (Peg ?f))
+    :inputs (?o - obj ?g - grasp ?h - obj ?ph - pose)
+    :domain (and (Grasp ?o ?g) (Peg ?h) (Pose ?h ?ph))
     :outputs (?q - conf)
-    :certified (and (Conf ?q) (PreInsert ?o ?g ?q ?f insert-policy))))
+    :certified (and (Conf ?q) (PreInsert ?o ?g ?q ?h ?ph insert-policy)))
+  (:stream predict-insertion
+    :inputs (?o - obj ?h - obj ?ph - pose)
+    :domain (and (Movable ?o) (Peg ?h) (Pose ?h ?ph))
+    :outputs (?p - pose)
+    :certified (and (Pose ?o ?p) (Insertion ?o ?h ?ph ?p))))

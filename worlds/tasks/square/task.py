@@ -13,6 +13,9 @@ from worlds.tasks._task import TaskDefinition
 PEG_TOP = Pose((0.0, 0.0, 0.1))
 """The top of the peg in the peg's frame (its centre, 0.1 below the top)."""
 
+INSERTED = Pose((0.0, 0.0, -0.0899), (0.0, 0.0, 0.0, 1.0))
+"""The nut on the table around the peg, handle towards the robot (yawed by pi)."""
+
 
 def success(world: PyBulletWorld) -> bool:
     """tasks.md: the nut's centre within 3 cm of the peg in x and in y, and below table + 0.05."""
@@ -29,7 +32,10 @@ DEFINITION = TaskDefinition(
     success=success,
     static_facts=("(Peg peg)",),
     # The handle towards the robot (the nut's +x axis points away from the peg's -x side).
-    pre_actions={"insert": PreActionSpec("peg", PEG_TOP, height=(0.02, 0.04), yaws=(math.pi,))},
+    pre_actions={
+        "insert": PreActionSpec(PEG_TOP, height=(0.02, 0.04), yaws=(math.pi,), outcome=INSERTED)
+    },
     grasp_parts={"nut": "handle"},
-    bindings={"sample-pre-insert": "insert"},
+    pre_streams={"sample-pre-insert": "insert"},
+    outcome_streams={"predict-insertion": "insert"},
 )

@@ -1,0 +1,26 @@
+"""Helpers the tasks' success tests share: contacts and grasps read from PyBullet."""
+
+from __future__ import annotations
+
+import pybullet as p
+
+from worlds.pybullet_world import PyBulletWorld
+from worlds.robot import FINGER_LINKS
+
+
+def touching(world: PyBulletWorld, a: str, b: str, distance: float = 0.001) -> bool:
+    """Whether bodies `a` and `b` ("robot" for the robot) are within `distance`."""
+    ids = [world.robot if n == "robot" else world.bodies[n] for n in (a, b)]
+    return bool(p.getClosestPoints(ids[0], ids[1], distance, physicsClientId=world.client))
+
+
+def grasped(world: PyBulletWorld, name: str) -> bool:
+    """Whether either finger touches body `name`."""
+    body = world.bodies[name]
+    for link in FINGER_LINKS:
+        index = world.robot_links[link]
+        if p.getClosestPoints(
+            world.robot, body, 0.001, linkIndexA=index, physicsClientId=world.client
+        ):
+            return True
+    return False

@@ -1,0 +1,84 @@
+"""Coffee Preparation: mug onto the machine, lid open; drawer open; pod in, lid closed (mimicgen)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+from tamp.kinematics._streams import PreActionSpec
+from worlds.pose import Pose
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks._task import TaskDefinition
+from worlds.tasks.coffee.task import HOLDER, LID_PUSH, pod_in_machine
+
+MUG_SPOT = Pose((0.11, 0.0, 0.0201))
+"""The mug on the machine's base, in front of the holder, in the machine frame."""
+
+LID_LIFT = Pose.from_rpy((0.085, 0.0, 0.02), (math.pi, 0.0, 0.0))
+"""Where the hand starts lifting a closed lid: above its front edge, in the lid's frame."""
+
+KNOB = Pose.from_rpy((-0.097, 0.0, 0.045), (0.0, math.pi / 2, 0.0))
+"""The drawer's knob, approached from the front: the grasp frame in the drawer link's frame,
+its z axis into the drawer."""
+
+
+def mug_placed(world: PyBulletWorld) -> bool:
+    mug = world.pose("machine").inverse() @ world.pose("mug")
+    upright = mug.rotation()[2, 2] > math.cos(math.radians(15))
+    return upright and math.hypot(mug.xyz[0] - MUG_SPOT.xyz[0], mug.xyz[1] - MUG_SPOT.xyz[1]) < 0.03
+
+
+def success(world: PyBulletWorld) -> bool:
+    """tasks.md: Coffee's success (lid closed, pod in the holder) and the mug placed."""
+    return (
+        world.joint("machine", "lid_joint") < math.radians(15)
+        and pod_in_machine(world)
+        and mug_placed(world)
+    )
+
+
+DEFINITION = TaskDefinition(
+    name="coffee_preparation",
+    folder=Path(__file__).parent,
+    goal=(
+        "(and (Stacked mug machine place-policy) (DrawerOpen cabinet drawer-policy)"
+        " (Inserted pod machine insert-policy) (Closed machine close-policy))"
+    ),
+    description="place the mug on the machine and open the lid, open the drawer, insert the pod, close the lid",
+    learned=("place-on", "open-lid", "open-drawer", "insert", "close"),
+    success=success,
+    static_facts=(
+        "(Stacks mug machine)",
+        "(Lidded machine)",
+        "(Inserts pod machine)",
+        "(Drawer cabinet)",
+        "(InDrawer pod cabinet)",
+        # Opening the lid follows placing the mug, closing follows inserting: merged sections.
+        "(PreOpenLid machine p0-machine qhat open-policy)",
+        "(PreClose machine p0-machine qhat close-policy)",
+    ),
+    pre_actions={
+        "place-on": PreActionSpec(
+            MUG_SPOT, height=(0.02, 0.04), radius=0.005, yaw_noise=math.pi, outcome=MUG_SPOT
+        ),
+        "open-lid": PreActionSpec(LID_LIFT, height=(0.0, 0.02), link="lid", holding=False),
+        "open-drawer": PreActionSpec(
+            KNOB, height=(0.0, 0.005), radius=0.002, link="drawer", holding=False
+        ),
+        "insert": PreActionSpec(
+            HOLDER, height=(0.07, 0.09), radius=0.003, yaw_noise=math.pi, outcome=HOLDER
+        ),
+        "close": PreActionSpec(LID_PUSH, height=(0.0, 0.02), link="lid", holding=False),
+    },
+    grasp_parts={"mug": "body"},
+    pick_ignores={"pod": ("cabinet",)},
+    fluent_joints={"lidopen": ("lid_joint", 1.7), "draweropen": ("drawer_joint", 0.12)},
+    pre_streams={
+        "sample-pre-place": "place-on",
+        "sample-pre-open-lid": "open-lid",
+        "sample-pre-open-drawer": "open-drawer",
+        "sample-pre-insert": "insert",
+        "sample-pre-close": "close",
+    },
+    outcome_streams={"predict-placing": "place-on", "predict-insertion": "insert"},
+)

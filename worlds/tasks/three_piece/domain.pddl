@@ -1,0 +1,53 @@
+; Three Piece (mimicgen ThreePieceAssembly): insert piece 1 into the base, then put piece 2 on
+; piece 1. Both are learned actions (two handoff sections); the rest is planned.
+(define (domain three_piece)
+  (:requirements :strips :typing :negative-preconditions)
+  (:types obj pose grasp conf traj policy)
+  (:constants qhat - conf insert-policy stack-policy - policy)
+  (:predicates
+    ; certified by streams
+    (Pose ?o - obj ?p - pose) (Grasp ?o - obj ?g - grasp) (Conf ?q - conf) (Traj ?t - traj)
+    (Kin ?q - conf ?o - obj ?g - grasp ?p - pose)
+    (FreeMotion ?q1 - conf ?t - traj ?q2 - conf)
+    (HoldingMotion ?q1 - conf ?t - traj ?q2 - conf ?o - obj ?g - grasp)
+    ; static
+    (Movable ?o - obj) (Placement ?o - obj ?p - pose)
+    ; fluent
+    (AtConf ?q - conf) (HandEmpty) (CanMove) (AtPose ?o - obj ?p - pose) (AtGrasp ?o - obj ?g - grasp)
+    (PreInsert ?o - obj ?g - grasp ?q - conf ?h - obj ?ph - pose ?pi - policy)
+    (Insertion ?o - obj ?h - obj ?ph - pose ?p - pose) (Inserts ?o - obj ?h - obj)
+    (Inserted ?o - obj ?h - obj ?pi - policy)
+    (PreStack ?o - obj ?g - grasp ?q - conf ?h - obj ?ph - pose ?pi - policy)
+    (Stacking ?o - obj ?h - obj ?ph - pose ?p - pose) (Stacks ?o - obj ?h - obj)
+    (Stacked ?o - obj ?h - obj ?pi - policy))
+
+  (:action move
+    :parameters (?q1 - conf ?t - traj ?q2 - conf)
+    :precondition (and (FreeMotion ?q1 ?t ?q2) (AtConf ?q1) (HandEmpty) (CanMove))
+    :effect (and (AtConf ?q2) (not (AtConf ?q1)) (not (CanMove))))
+  (:action move_holding
+    :parameters (?q1 - conf ?t - traj ?q2 - conf ?o - obj ?g - grasp)
+    :precondition (and (HoldingMotion ?q1 ?t ?q2 ?o ?g) (AtConf ?q1) (AtGrasp ?o ?g) (CanMove))
+    :effect (and (AtConf ?q2) (not (AtConf ?q1)) (not (CanMove))))
+  (:action pick
+    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf)
+    :precondition (and (Kin ?q ?o ?g ?p) (AtPose ?o ?p) (HandEmpty) (AtConf ?q))
+    :effect (and (AtGrasp ?o ?g) (CanMove) (not (AtPose ?o ?p)) (not (HandEmpty))))
+  (:action place
+    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf)
+    :precondition (and (Kin ?q ?o ?g ?p) (Placement ?o ?p) (AtGrasp ?o ?g) (AtConf ?q))
+    :effect (and (AtPose ?o ?p) (HandEmpty) (CanMove) (not (AtGrasp ?o ?g))))
+  ; learned: from PreInsert states to Inserted states; the object ends at its nominal pose
+  (:action insert
+    :parameters (?o - obj ?g - grasp ?q1 - conf ?h - obj ?ph - pose ?p - pose ?pi - policy)
+    :precondition (and (PreInsert ?o ?g ?q1 ?h ?ph ?pi) (Insertion ?o ?h ?ph ?p) (Inserts ?o ?h)
+                       (AtPose ?h ?ph) (AtGrasp ?o ?g) (AtConf ?q1))
+    :effect (and (Inserted ?o ?h ?pi) (AtPose ?o ?p) (HandEmpty) (AtConf qhat) (CanMove)
+                 (not (AtGrasp ?o ?g)) (not (AtConf ?q1))))
+  ; learned: from PreStack states to Stacked states; the object ends at its nominal pose
+  (:action place-on
+    :parameters (?o - obj ?g - grasp ?q1 - conf ?h - obj ?ph - pose ?p - pose ?pi - policy)
+    :precondition (and (PreStack ?o ?g ?q1 ?h ?ph ?pi) (Stacking ?o ?h ?ph ?p) (Stacks ?o ?h)
+                       (AtPose ?h ?ph) (AtGrasp ?o ?g) (AtConf ?q1))
+    :effect (and (Stacked ?o ?h ?pi) (AtPose ?o ?p) (HandEmpty) (AtConf qhat) (CanMove)
+                 (not (AtGrasp ?o ?g)) (not (AtConf ?q1)))))

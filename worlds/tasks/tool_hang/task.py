@@ -1,0 +1,82 @@
+"""Tool Hang: insert the frame into the stand, then hang the tool on the frame (robosuite)."""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+from tamp.kinematics._streams import PreActionSpec
+from worlds.pose import Pose
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks._success import grasped, touching
+from worlds.tasks._task import TaskDefinition
+
+SOCKET = Pose((0.0, 0.0, 0.162), (math.cos(-math.pi / 4), 0.0, math.sin(-math.pi / 4), 0.0))
+"""The frame in the stand's frame once inserted: its bar's end in the socket, the bar upright
+(the frame's x axis turned up), the arm along the stand's y axis."""
+
+# The tool on the arm, 60 % of the way out: its ring's axis along the arm (the frame's y), its
+# handle hanging down (the frame's -x, once the frame stands in the stand).
+_HUNG_ROTATION = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]])
+HUNG = Pose.from_matrix(
+    np.block(
+        [
+            [_HUNG_ROTATION, np.array([[0.18], [0.057], [0.00375]])],
+            [np.zeros((1, 3)), np.ones((1, 1))],
+        ]
+    )
+)
+"""The tool in the frame's frame once hung."""
+
+PRE_HANG = Pose(HUNG.xyz[:1] + (0.13,) + HUNG.xyz[2:], HUNG.wxyz)
+"""The tool just beyond the arm's tip, its ring lined up with the arm."""
+
+ARM_START, ARM_END = np.array([0.18, 0.0, 0.00375]), np.array([0.18, 0.095, 0.00375])
+"""The arm's axis, in the frame's frame."""
+
+RING_INNER, FRAME_THICKNESS = 0.0105, 0.0075
+
+
+def success(world: PyBulletWorld) -> bool:
+    """tasks.md: the stand tilted less than 10 degrees; the frame's end within 5 cm of the stand
+    base, between the socket's walls; the tool not touching the gripper, its hole touching the
+    arm, its centre within (r_inner - t/2) of the arm's line, 5-100 % of the way along it."""
+    stand, frame, tool = (world.pose(n) for n in ("stand", "frame", "tool"))
+    if stand.rotation()[2, 2] < math.cos(math.radians(10)):
+        return False
+    end = stand.inverse() @ frame
+    if (
+        math.dist(end.xyz, (0.0, 0.0, 0.0)) > 0.05 + 0.162
+        or max(abs(end.xyz[0]), abs(end.xyz[1])) > 0.006
+    ):
+        return False
+    if grasped(world, "tool") or not touching(world, "tool", "frame"):
+        return False
+    X_frame_tool = frame.inverse() @ tool
+    centre = np.array(X_frame_tool.xyz)
+    axis = ARM_END - ARM_START
+    along = float((centre - ARM_START) @ axis / (axis @ axis))
+    distance = float(np.linalg.norm(centre - ARM_START - along * axis))
+    return distance < RING_INNER - FRAME_THICKNESS / 2 and 0.05 <= along <= 1.0
+
+
+DEFINITION = TaskDefinition(
+    name="tool_hang",
+    folder=Path(__file__).parent,
+    goal="(and (Inserted frame stand insert-policy) (Hung tool frame hang-policy))",
+    description="insert the frame into the stand, then hang the tool on the frame's arm",
+    learned=("insert", "hang"),
+    success=success,
+    static_facts=("(Inserts frame stand)", "(Hangs tool frame)"),
+    pre_actions={
+        "insert": PreActionSpec(SOCKET, height=(0.02, 0.04), radius=0.003, outcome=SOCKET),
+        "hang": PreActionSpec(
+            PRE_HANG, height=(0.0, 0.01), radius=0.003, yaw_noise=0.02, outcome=HUNG
+        ),
+    },
+    grasp_parts={"frame": "bar", "tool": "handle"},
+    pre_streams={"sample-pre-insert": "insert", "sample-pre-hang": "hang"},
+    outcome_streams={"predict-insertion": "insert", "predict-hanging": "hang"},
+)
