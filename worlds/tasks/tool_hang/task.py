@@ -30,7 +30,7 @@ HUNG = Pose.from_matrix(
 )
 """The tool in the frame's frame once hung."""
 
-PRE_HANG = Pose(HUNG.xyz[:1] + (0.13,) + HUNG.xyz[2:], HUNG.wxyz)
+PRE_HANG = Pose((HUNG.xyz[0], 0.13, HUNG.xyz[2]), HUNG.wxyz)
 """The tool just beyond the arm's tip, its ring lined up with the arm."""
 
 ARM_START, ARM_END = np.array([0.18, 0.0, 0.00375]), np.array([0.18, 0.095, 0.00375])
