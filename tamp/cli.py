@@ -4,6 +4,8 @@
                              [--plan-file F] [--json] [--strict]
     tamp solve TASKDIR [--algorithm adaptive|focused|incremental] [--timeout S] [--seed N]
                        [--json] [--strict]
+    tamp tasks
+    tamp show TASK [--variant default|broad] [--seed N] [--out scene.png]
 
 Exit status: 0 solved, 1 no plan (unsolvable or timed out, with the reason), 2 bad input.
 """
@@ -69,7 +71,52 @@ def _parser() -> argparse.ArgumentParser:
         "--json", action="store_true", help="print one JSON object, with the trace"
     )
     solve_parser.add_argument("--strict", action="store_true")
+    commands.add_parser("tasks", help="list the robot tasks")
+    show = commands.add_parser("show", help="render a task's sampled initial scene to a PNG")
+    show.add_argument("task")
+    show.add_argument("--variant", default="default", help="default or broad")
+    show.add_argument("--seed", type=int, default=0)
+    show.add_argument("--out", type=Path, default=Path("scene.png"))
+    show.add_argument("--width", type=int, default=640)
+    show.add_argument("--height", type=int, default=480)
     return parser
+
+
+def _tasks(_: argparse.Namespace) -> int:
+    from worlds.tasks import TASKS
+
+    width = max(len(name) for name in TASKS)
+    for name, definition in TASKS.items():
+        sections = ", ".join(definition.learned)
+        print(
+            f"{name:{width}s}  {definition.description} (learned: {sections}; variants: default, broad)"
+        )
+    return EXIT_SOLVED
+
+
+def _show(args: argparse.Namespace) -> int:
+    import imageio.v3 as iio
+
+    from tamp.errors import SpecError
+    from worlds.pybullet_world import Camera, PyBulletWorld
+    from worlds.tasks import TASKS, sample_task
+
+    definition = TASKS.get(args.task)
+    if definition is None:
+        print(f"error: no task '{args.task}'; tasks: {', '.join(TASKS)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        instance = sample_task(definition, args.seed, args.variant)
+    except SpecError as error:
+        print(f"error: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    with PyBulletWorld(instance.spec) as world:
+        for name, pose in instance.poses.items():
+            world.set_pose(name, pose)
+        image = world.render(Camera(width=args.width, height=args.height))
+    iio.imwrite(args.out, image)
+    print(f"{args.out}: {instance.spec.name}, seed {args.seed}")
+    return EXIT_SOLVED
 
 
 def _solve(args: argparse.Namespace) -> int:
@@ -163,6 +210,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _plan(args)
     if args.command == "solve":
         return _solve(args)
+    if args.command == "tasks":
+        return _tasks(args)
+    if args.command == "show":
+        return _show(args)
     raise AssertionError(args.command)
 
 

@@ -8,7 +8,7 @@ from worlds.pybullet_world import PyBulletWorld
 from worlds.robot import FINGER_LINKS
 
 
-def touching(world: PyBulletWorld, a: str, b: str, distance: float = 0.001) -> bool:
+def touching(world: PyBulletWorld, a: str, b: str, distance: float = 0.002) -> bool:
     """Whether bodies `a` and `b` ("robot" for the robot) are within `distance`."""
     ids = [world.robot if n == "robot" else world.bodies[n] for n in (a, b)]
     return bool(p.getClosestPoints(ids[0], ids[1], distance, physicsClientId=world.client))

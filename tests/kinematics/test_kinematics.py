@@ -1,0 +1,127 @@
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from tamp.kinematics import Attachment, CollisionChecker, IkConfig, Kinematics
+from tamp.kinematics._grasps import sample_grasps
+from tamp.kinematics._placements import resting_pose, sample_placements
+from worlds.drake_world import DrakeWorld
+from worlds.pose import Pose
+from worlds.robot import MAX_FINGER_WIDTH
+from worlds.spec import parse_world
+
+SPEC = parse_world("""
+name: kinematics
+robot: {base: {xyz: [-0.5, 0, 0]}}
+fixtures:
+  wall:
+    pose: {xyz: [0.1, 0.25, 0.15]}
+    parts: [{box: [0.2, 0.01, 0.15]}]
+objects:
+  block:
+    mass: 0.1
+    region: {x: [-0.1, 0.1], y: [-0.2, -0.1], yaw: [-3.14, 3.14]}
+    parts: [{box: [0.02, 0.03, 0.025], at: {xyz: [0, 0, 0.025]}}]
+  can:
+    mass: 0.1
+    region: {x: [0.0, 0.1], y: [0.0, 0.1]}
+    parts: [{cylinder: [0.03, 0.05], at: {xyz: [0, 0, 0.05]}}]
+""")
+
+
+@pytest.fixture(scope="module")
+def kinematics() -> Kinematics:
+    world = DrakeWorld(SPEC)
+    world.set_pose("block", resting_pose(SPEC.body("block"), 0.0, -0.15, 0.3))
+    world.set_pose("can", resting_pose(SPEC.body("can"), 0.05, 0.05, 0.0))
+    return Kinematics(CollisionChecker(world))
+
+
+DOWN = (math.pi, 0.0, 0.0)
+
+
+def test_ik_reaches_targets_and_fk_agrees(kinematics: Kinematics) -> None:
+    rng = np.random.default_rng(0)
+    for xyz in [(0.0, -0.15, 0.2), (0.15, 0.0, 0.3), (-0.1, 0.1, 0.15)]:
+        target = Pose.from_rpy(xyz, DOWN)
+        result = kinematics.solve(target, rng)
+        assert result.solved, xyz
+        reached = kinematics.forward(result.q)
+        assert reached.distance_to(target) < 2e-3 and reached.angle_to(target) < 0.02
+        assert all(
+            lo - 1e-6 <= v <= hi + 1e-6
+            for v, lo, hi in zip(result.q, kinematics.lower, kinematics.upper, strict=True)
+        )
+
+
+def test_unreachable_targets_give_no_solution_after_the_restarts(kinematics: Kinematics) -> None:
+    rng = np.random.default_rng(1)
+    result = kinematics.solve(
+        Pose.from_rpy((1.5, 0.0, 0.3), DOWN), rng, config=IkConfig(restarts=4)
+    )
+    assert not result.solved and result.q == () and result.attempts == 5
+    inside_wall = kinematics.solve(
+        Pose.from_rpy((0.1, 0.25, 0.15), DOWN), rng, config=IkConfig(restarts=4)
+    )
+    assert not inside_wall.solved
+
+
+def test_solving_leaves_the_world_as_it_was(kinematics: Kinematics) -> None:
+    world = kinematics.world
+    before = world.plant.GetPositions(world.plant_context).copy()
+    kinematics.solve(
+        Pose.from_rpy((0.0, -0.15, 0.2), DOWN),
+        np.random.default_rng(2),
+        attachment=Attachment("block", Pose((0, 0, 0.05))),
+    )
+    assert np.array_equal(before, world.plant.GetPositions(world.plant_context))
+
+
+def test_collision_checks_with_and_without_a_held_object(kinematics: Kinematics) -> None:
+    checker = kinematics.checker
+    home = SPEC.robot.home
+    with kinematics.world.preserved():
+        assert not checker.colliding(home)
+        into_table = kinematics.solve(
+            Pose.from_rpy((0.2, -0.1, 0.08), DOWN), np.random.default_rng(3)
+        )
+        assert into_table.solved
+        assert not checker.colliding(into_table.q)
+        # Held 10 cm below the fingertips, the block goes through the table.
+        held = Attachment("block", Pose((0.0, 0.0, 0.1)))
+        with checker.holding(held):
+            assert checker.colliding(into_table.q, held)
+        with checker.holding(Attachment("block", Pose((0.0, 0.0, 0.01)))):
+            assert not checker.colliding(into_table.q, Attachment("block", Pose((0.0, 0.0, 0.01))))
+        assert checker.colliding(into_table.q, padding=0.1)  # the table is within 10 cm
+
+
+def test_grasps_fit_the_gripper_and_point_into_the_object() -> None:
+    rng = np.random.default_rng(4)
+    for name in ("block", "can"):
+        body = SPEC.body(name)
+        for grasp, _ in zip(sample_grasps(body, rng, kind="any"), range(30), strict=False):
+            assert 0 < grasp.width <= MAX_FINGER_WIDTH
+            X_OG = grasp.X_GO.inverse()
+            # The grasp frame sits inside the object's bounding box, approaching it along G's z.
+            assert all(abs(v) < 0.06 for v in X_OG.xyz[:2]) and -0.01 < X_OG.xyz[2] < 0.1
+    wide = parse_world(
+        "name: w\nobjects:\n  slab:\n    mass: 1\n    region: {x: [0, 0], y: [0, 0]}\n    parts: [{box: [0.2, 0.2, 0.02]}]\n"
+    )
+    assert next(sample_grasps(wide.body("slab"), rng, kind="top"), None) is None
+
+
+def test_placements_rest_on_their_surface() -> None:
+    body = SPEC.body("can")
+    region = body.region
+    assert region is not None
+    for pose, _ in zip(
+        sample_placements(body, region, np.random.default_rng(5)), range(20), strict=False
+    ):
+        assert (
+            region.x[0] <= pose.xyz[0] <= region.x[1] and region.y[0] <= pose.xyz[1] <= region.y[1]
+        )
+        assert pose.xyz[2] == pytest.approx(1e-4)

@@ -1,0 +1,88 @@
+"""Every task samples collision-free scenes from a seed, plans with real values, and its success
+test answers from the physics state."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from tamp.kinematics._grasps import Grasp
+from tamp.streams import SolveConfig, solve
+from worlds.pose import Pose
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks import TASKS, sample_task
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_initial_states_are_seeded_and_free(name: str) -> None:
+    first = sample_task(TASKS[name], 7)
+    again = sample_task(TASKS[name], 7)
+    other = sample_task(TASKS[name], 8)
+    assert first.poses == again.poses and first.poses != other.poses
+    with PyBulletWorld(first.spec) as world:
+        for body, pose in first.poses.items():
+            world.set_pose(body, pose)
+        for body in first.poses:
+            assert all(
+                d > -0.002
+                for other, d in world.body_distances(body, 0.0).items()
+                if other != "table"
+            ), body
+
+
+@pytest.mark.parametrize("variant", ["default", "broad"])
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_every_task_plans_with_real_grasps_configurations_and_poses(
+    name: str, variant: str
+) -> None:
+    instance = sample_task(TASKS[name], 0, variant)
+    result = solve(instance.stream_problem(instance.scene()), SolveConfig(max_time=60, seed=0))
+    assert result.solved, result.reason
+    names = [a.name for a in result.plan]
+    for learned in TASKS[name].learned:
+        assert learned in names
+    for action in result.plan:
+        for value in action.values:
+            assert not (isinstance(value, str) and value.startswith("#"))
+        if action.name == "pick":
+            _, pose, grasp, q = action.values
+            assert isinstance(pose, Pose) and isinstance(grasp, Grasp) and len(q) == 7
+
+
+def _goal_state(name: str, world: PyBulletWorld) -> None:
+    """Put the objects where the task's goal has them (the nominal end states)."""
+    definition = TASKS[name]
+    specs = definition.pre_actions
+    if name == "square":
+        world.set_pose("nut", world.pose("peg") @ specs["insert"].outcome)  # type: ignore[operator]
+    elif name == "three_piece":
+        one = world.pose("base") @ specs["insert"].outcome  # type: ignore[operator]
+        world.set_pose("piece_1", one)
+        world.set_pose("piece_2", one @ specs["place-on"].outcome)  # type: ignore[operator]
+    elif name == "tool_hang":
+        frame = world.pose("stand") @ specs["insert"].outcome  # type: ignore[operator]
+        world.set_pose("frame", frame)
+        world.set_pose("tool", frame @ specs["hang"].outcome)  # type: ignore[operator]
+        # hang the ring on the arm: its top touching the arm's top
+        world.set_pose("tool", world.pose("tool") @ Pose((-(0.0105 - 0.00375 - 0.0005), 0.0, 0.0)))
+    elif name in ("coffee", "coffee_preparation"):
+        world.set_pose("pod", world.pose("machine") @ specs["insert"].outcome)  # type: ignore[operator]
+        world.set_joint("machine", "lid_joint", 0.0)
+        if name == "coffee_preparation":
+            world.set_pose("mug", world.pose("machine") @ specs["place-on"].outcome)  # type: ignore[operator]
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_success_is_false_at_the_start_and_true_at_the_goal(name: str) -> None:
+    instance = sample_task(TASKS[name], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for body, pose in instance.poses.items():
+            world.set_pose(body, pose)
+        assert not TASKS[name].success(world)
+        _goal_state(name, world)
+        world.set_arm((0.0, -1.2, 0.0, -2.8, 0.0, 1.6, 0.785))  # out of the way
+        assert TASKS[name].success(world)
+        if name in ("coffee", "coffee_preparation"):
+            world.set_joint("machine", "lid_joint", math.radians(40))
+            assert not TASKS[name].success(world)
