@@ -69,6 +69,15 @@ class DrakeWorld:
         self.plant_context: Context = plant.GetMyMutableContextFromRoot(self.context)
         self.arm_joints = [plant.GetJointByName(n, self.robot) for n in ARM_JOINTS]
         self.finger_joints = [plant.GetJointByName(n, self.robot) for n in FINGER_JOINTS]
+        # The robot's positions as one vector (setting them at once is a third faster than joint
+        # by joint, which the collision checker notices), and where the arm's sit in it.
+        starts = sorted(
+            plant.get_joint(j).position_start()
+            for j in plant.GetJointIndices(self.robot)
+            if plant.get_joint(j).num_positions()
+        )
+        self._arm_slots = [starts.index(j.position_start()) for j in self.arm_joints]
+        self._query_port = plant.get_geometry_query_input_port()
         self._filter_robot_contacts()
         for body in spec.fixtures:
             for link in body.links[1:]:
@@ -105,8 +114,9 @@ class DrakeWorld:
         return [j.position_start() for j in self.arm_joints]
 
     def set_arm(self, q: Sequence[float]) -> None:
-        for joint, value in zip(self.arm_joints, q, strict=True):
-            joint.set_angle(self.plant_context, float(value))
+        positions = self.plant.GetPositions(self.plant_context, self.robot)
+        positions[self._arm_slots] = q
+        self.plant.SetPositions(self.plant_context, self.robot, positions)
 
     def arm_positions(self) -> tuple[float, ...]:
         return tuple(float(j.get_angle(self.plant_context)) for j in self.arm_joints)
@@ -135,7 +145,7 @@ class DrakeWorld:
     # -- collisions --
 
     def query(self) -> QueryObject:
-        return self.plant.get_geometry_query_input_port().Eval(self.plant_context)
+        return self._query_port.Eval(self.plant_context)
 
     def _owner(self, query: QueryObject, geometry: object) -> str:
         inspector = query.inspector()

@@ -1,0 +1,123 @@
+"""Kinematics figures on the task scenes: IK, collision checks, grasp and placement samples.
+
+    python benchmarks/kinematics.py [--targets 200] [--out benchmarks/results/kinematics.json]
+
+- IK: targets are the grasp-frame poses of random collision-free arm configurations (so every
+  target is reachable); each is solved from the home configuration with the minimum-distance
+  constraint and up to 8 random restarts. Success rate, median and 90th percentile time.
+- Collision checks: random arm configurations against each task's scene, one core; checks/s.
+- Samplers: grasps and stable placements of every movable object, samples/s.
+Goals (issue 4): IK >= 99 % success, median under 10 ms with the collision constraint; >= 25k
+collision checks/s for the arm against a task scene.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import platform
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from tamp.kinematics import IkConfig
+from tamp.kinematics._grasps import sample_grasps
+from tamp.kinematics._placements import sample_placements
+from worlds.tasks import TASKS, sample_task
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(
+        description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter
+    )
+    parser.add_argument("--targets", type=int, default=200, help="IK targets per task")
+    parser.add_argument("--checks", type=int, default=20000, help="collision checks per task")
+    parser.add_argument(
+        "--out", type=Path, default=ROOT / "benchmarks" / "results" / "kinematics.json"
+    )
+    args = parser.parse_args()
+    rows = []
+    for name, definition in TASKS.items():
+        instance = sample_task(definition, 0)
+        scene = instance.scene()
+        kinematics, checker, world = scene.kinematics, scene.checker, scene.world
+        rng = np.random.default_rng(0)
+        home = instance.spec.robot.home
+        # Collision checks: random configurations, the same ones for every repetition.
+        configurations = [
+            rng.uniform(kinematics.lower, kinematics.upper) for _ in range(args.checks)
+        ]
+        with world.preserved():
+            start = time.perf_counter()
+            colliding = sum(checker.colliding(q) for q in configurations)
+            check_seconds = time.perf_counter() - start
+        # IK targets from collision-free configurations whose hand is above the table.
+        targets = []
+        with world.preserved():
+            for q in configurations:
+                if len(targets) == args.targets:
+                    break
+                X_WG = checker.grasp_pose(q)
+                # Reachable with the clearance IK demands (2 mm): 5 mm clear at the source.
+                if X_WG.xyz[2] > 0.03 and not checker.colliding(q, padding=0.005):
+                    targets.append(X_WG)
+        times, solved = [], 0
+        for target in targets:
+            result = kinematics.solve(target, rng, seed=home, config=IkConfig())
+            times.append(result.seconds)
+            solved += result.solved
+        times_sorted = sorted(times)
+        # Samplers.
+        grasp_count = placement_count = 0
+        start = time.perf_counter()
+        for body in instance.spec.objects:
+            for _, _ in zip(
+                sample_grasps(body, rng, kind="top", part=definition.grasp_parts.get(body.name)),
+                range(500),
+                strict=False,
+            ):
+                grasp_count += 1
+        grasp_seconds = time.perf_counter() - start
+        start = time.perf_counter()
+        for body in instance.spec.objects:
+            assert body.region is not None
+            for _, _ in zip(sample_placements(body, body.region, rng), range(500), strict=False):
+                placement_count += 1
+        placement_seconds = time.perf_counter() - start
+        row = {
+            "task": name,
+            "ik_targets": len(targets),
+            "ik_success_rate": solved / max(1, len(targets)),
+            "ik_median_ms": round(1000 * statistics.median(times), 3),
+            "ik_p90_ms": round(1000 * times_sorted[int(0.9 * (len(times_sorted) - 1))], 3),
+            "collision_checks_per_second": round(args.checks / check_seconds),
+            "colliding_fraction": round(colliding / args.checks, 3),
+            "grasps_per_second": round(grasp_count / grasp_seconds),
+            "placements_per_second": round(placement_count / placement_seconds),
+        }
+        rows.append(row)
+        print(row, flush=True)
+    goals = {
+        "ik_success_at_least_99_percent": all(r["ik_success_rate"] >= 0.99 for r in rows),
+        "ik_median_under_10_ms": all(r["ik_median_ms"] < 10 for r in rows),
+        "collision_checks_at_least_25k_per_second": all(
+            r["collision_checks_per_second"] >= 25000 for r in rows
+        ),
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    result = {
+        "benchmark": "kinematics",
+        "machine": {"python": platform.python_version()},
+        "goals": goals,
+        "tasks": rows,
+    }
+    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(goals, indent=2))
+
+
+if __name__ == "__main__":
+    main()
