@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -26,8 +27,8 @@ def _mesh(file: str, scale: float) -> tuple[float, NDArray[np.float64], NDArray[
     """Volume, centroid and unit-density inertia (about the centroid) of a mesh, via trimesh."""
     import trimesh
 
-    mesh = trimesh.load(file, force="mesh")
-    mesh.apply_scale(scale)
+    mesh = cast(trimesh.Trimesh, trimesh.load(file, force="mesh"))
+    mesh.apply_scale(scale)  # type: ignore[no-untyped-call]
     if not mesh.is_watertight:
         mesh = mesh.convex_hull  # an open mesh has no volume: its hull is the usual stand-in
     return (
@@ -79,11 +80,9 @@ def mass_properties(link: Link, mass: float | None = None) -> MassProperties:
         rotation = part.pose.rotation()
         d = c - center
         inertia += m * (rotation @ unit @ rotation.T) + m * (d @ d * np.eye(3) - np.outer(d, d))
-    return MassProperties(
-        total,
-        tuple(float(v) for v in center),
-        tuple(tuple(float(v) for v in row) for row in inertia),  # type: ignore[arg-type]
-    )
+    cx, cy, cz = (float(v) for v in center)
+    rows = tuple((float(r[0]), float(r[1]), float(r[2])) for r in inertia)
+    return MassProperties(total, (cx, cy, cz), rows)
 
 
 def lowest_point(parts: tuple[Part, ...]) -> float:
@@ -110,6 +109,6 @@ def _corners(part: Part) -> list[NDArray[np.float64]]:
     else:
         import trimesh
 
-        mesh = trimesh.load(shape.file, force="mesh")
+        mesh = cast(trimesh.Trimesh, trimesh.load(shape.file, force="mesh"))
         points = [tuple(v) for v in mesh.vertices * shape.scale]
     return [part.pose.transform(p) for p in points]

@@ -127,8 +127,11 @@ class Pose:
         point = -(Pose((0, 0, 0), conjugate).rotation() @ np.array(self.xyz))
         return Pose(tuple(float(v) for v in point), conjugate)  # type: ignore[arg-type]
 
-    def transform(self, point: Sequence[float]) -> NDArray[np.float64]:
-        return self.rotation() @ np.asarray(point, dtype=float) + np.array(self.xyz)
+    def transform(self, point: Sequence[float] | NDArray[np.float64]) -> NDArray[np.float64]:
+        result: NDArray[np.float64] = self.rotation() @ np.asarray(point, dtype=float) + np.array(
+            self.xyz
+        )
+        return result
 
     def rpy(self) -> Vector:
         """Roll, pitch, yaw (the inverse of `from_rpy`), as URDF writes rotations."""

@@ -13,7 +13,13 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 
-from pydrake.geometry import CollisionFilterDeclaration, GeometryId, GeometrySet, Role
+from pydrake.geometry import (
+    CollisionFilterDeclaration,
+    CollisionFilterManager,
+    GeometryId,
+    GeometrySet,
+    Role,
+)
 from pydrake.multibody.tree import BodyIndex
 
 from worlds.drake_world import DrakeWorld
@@ -53,7 +59,7 @@ class CollisionChecker:
         environment = GeometrySet([g for ids in self._geometries.values() for g in ids])
         self._manager().Apply(CollisionFilterDeclaration().ExcludeWithin(environment))
 
-    def _manager(self):  # type: ignore[no-untyped-def]
+    def _manager(self) -> CollisionFilterManager:
         context = self.world.scene_graph.GetMyMutableContextFromRoot(self.world.context)
         return self.world.scene_graph.collision_filter_manager(context)
 

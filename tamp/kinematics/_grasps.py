@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Iterator
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 
@@ -130,8 +131,8 @@ def _antipodal_grasps(part: Part, rng: np.random.Generator) -> Iterator[Grasp]:
     import trimesh
 
     assert isinstance(part.shape, Mesh)
-    mesh = trimesh.load(part.shape.file, force="mesh")
-    mesh.apply_scale(part.shape.scale)
+    mesh = cast(trimesh.Trimesh, trimesh.load(part.shape.file, force="mesh"))
+    mesh.apply_scale(part.shape.scale)  # type: ignore[no-untyped-call]
     for _ in range(2000):
         points, faces = trimesh.sample.sample_surface(mesh, 1, seed=int(rng.integers(2**31)))
         normal = mesh.face_normals[faces[0]]

@@ -113,22 +113,22 @@ class TaskInstance:
         )
         streams = load_streams(str(folder / "stream.pddl"), domain)
         robot = RobotStreams(scene)
-        bindings: dict[str, object] = {
+        bindings: dict[str, Binding] = {
             "sample-grasp": from_gen_fn(robot.sample_grasp),
             "inverse-kinematics": from_fn(robot.inverse_kinematics),
             "plan-free-motion": from_fn(robot.plan_free_motion),
             "plan-holding-motion": from_fn(robot.plan_holding_motion),
             "predict-slide": from_fn(robot.predict_slide),
         }
-        for stream, action in self.definition.pre_streams.items():
-            bindings[stream] = from_gen_fn(robot.pre_action(action))
-        for stream, action in self.definition.outcome_streams.items():
-            bindings[stream] = from_fn(robot.outcome(action))
+        for name, action in self.definition.pre_streams.items():
+            bindings[name] = from_gen_fn(robot.pre_action(action))
+        for name, action in self.definition.outcome_streams.items():
+            bindings[name] = from_fn(robot.outcome(action))
         for stream in streams.streams:  # fluent streams see the fixtures as the plan left them
             if stream.fluents and stream.name in bindings:
                 bindings[stream.name] = _with_fluents(
                     bindings[stream.name], scene, self.definition.fluent_joints
-                )  # type: ignore[arg-type]
+                )
         declared = {s.name for s in streams.streams}
         values: dict[str, object] = {f"p0-{b.name}": b.pose for b in self.spec.fixtures}
         values.update({f"p0-{name}": pose for name, pose in self.poses.items()})

@@ -21,7 +21,10 @@ def success(world: PyBulletWorld) -> bool:
     """tasks.md: piece 1 within 2 cm of the base in xy and not grasped; piece 2 within 2 cm of
     piece 1 in xy, |z - (base_z + 4 * 0.02)| < 2 cm, and not grasped."""
     base, one, two = (world.pose(n).xyz for n in ("base", "piece_1", "piece_2"))
-    near = lambda a, b: abs(a[0] - b[0]) < 0.02 and abs(a[1] - b[1]) < 0.02  # noqa: E731
+
+    def near(a: tuple[float, ...], b: tuple[float, ...]) -> bool:
+        return abs(a[0] - b[0]) < 0.02 and abs(a[1] - b[1]) < 0.02
+
     return (
         near(one, base)
         and not grasped(world, "piece_1")
