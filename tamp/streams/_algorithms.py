@@ -198,7 +198,10 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             skeleton.trace.attempts += 1
             processed += 1
             reached = skeleton.trace.bound
-            child, alive = advance(context, binding)
+            if binding.complete:  # nothing to sample: the optimistic plan was real already
+                child, alive = binding, False
+            else:
+                child, alive = advance(context, binding)
             if skeleton.trace.bound > reached:
                 skeleton.progressed_at = skeleton.trace.attempts
             elif (

@@ -269,3 +269,10 @@ def test_function_values_from_bindings_set_the_cost() -> None:
         1 for a in result.plan if a.name != "drive"
     )
     assert result.cost == pytest.approx(expected)
+
+
+@pytest.mark.parametrize("algorithm", ALGORITHMS)
+def test_a_goal_that_holds_gives_an_empty_plan(algorithm: str) -> None:
+    problem = spots_problem({}, goal="(Item box)")
+    result = solve(problem, SolveConfig(algorithm=algorithm, max_time=5))
+    assert result.solved and result.plan == () and result.cost == 0

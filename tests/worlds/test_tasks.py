@@ -71,6 +71,7 @@ def _goal_state(name: str, world: PyBulletWorld) -> None:
         world.set_joint("machine", "lid_joint", 0.0)
         if name == "coffee_preparation":
             world.set_pose("mug", world.pose("machine") @ specs["place-on"].outcome)  # type: ignore[operator]
+            world.set_joint("cabinet", "drawer_joint", 0.12)
 
 
 @pytest.mark.parametrize("name", sorted(TASKS))
@@ -86,3 +87,40 @@ def test_success_is_false_at_the_start_and_true_at_the_goal(name: str) -> None:
         if name in ("coffee", "coffee_preparation"):
             world.set_joint("machine", "lid_joint", math.radians(40))
             assert not TASKS[name].success(world)
+
+
+@pytest.mark.parametrize("name", sorted(TASKS))
+def test_the_symbolic_state_is_read_back_from_physics(name: str) -> None:
+    instance = sample_task(TASKS[name], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for body, pose in instance.poses.items():
+            world.set_pose(body, pose)
+        start = instance.observe(world)
+        assert start.held is None and start.achieved == ()
+        assert start.conf == pytest.approx(instance.spec.robot.home, abs=1e-6)
+        for body, pose in instance.poses.items():
+            assert start.poses[body].distance_to(pose) < 1e-5
+        _goal_state(name, world)
+        world.set_arm((0.0, -1.2, 0.0, -2.8, 0.0, 1.6, 0.785))
+        done = instance.observe(world)
+        assert set(done.achieved) >= {f for f in TASKS[name].achievements if f in TASKS[name].goal}
+    # From the goal state the plan is empty: the goal already holds.
+    result = solve(instance.stream_problem(instance.scene(), done), SolveConfig(max_time=10))
+    assert result.solved and result.plan == ()
+
+
+def test_a_held_object_is_read_as_a_grasp() -> None:
+    instance = sample_task(TASKS["square"], 0)
+    scene = instance.scene()
+    plan = solve(instance.stream_problem(scene), SolveConfig(max_time=30)).plan
+    pick = next(a for a in plan if a.name == "pick")
+    _, X_WO, grasp, q = pick.values
+    with PyBulletWorld(instance.spec) as world:
+        world.set_arm(q)
+        world.set_gripper(grasp.width)
+        world.set_pose("nut", X_WO)
+        state = instance.observe(world)
+    assert state.held is not None and state.held[0] == "nut"
+    assert state.held[1].X_GO.distance_to(grasp.X_GO) < 2e-3
+    replanned = solve(instance.stream_problem(instance.scene(), state), SolveConfig(max_time=30))
+    assert replanned.solved and replanned.plan[0].name == "move_holding"

@@ -24,3 +24,18 @@ def grasped(world: PyBulletWorld, name: str) -> bool:
         ):
             return True
     return False
+
+
+def pinched(world: PyBulletWorld, name: str, distance: float = 0.002) -> bool:
+    """Whether both fingers touch body `name`: it is held."""
+    body = world.bodies[name]
+    return all(
+        p.getClosestPoints(
+            world.robot,
+            body,
+            distance,
+            linkIndexA=world.robot_links[link],
+            physicsClientId=world.client,
+        )
+        for link in FINGER_LINKS
+    )

@@ -17,6 +17,7 @@ import numpy as np
 
 from tamp.errors import SpecError
 from tamp.kinematics import IkConfig
+from tamp.kinematics._grasps import Grasp
 from tamp.kinematics._placements import sample_placements
 from tamp.kinematics._streams import UNKNOWN_CONF, PreActionSpec, RobotStreams, Scene
 from tamp.language import Task, load_domain, load_streams, parse_problem
@@ -24,7 +25,9 @@ from tamp.streams import Binding, StreamProblem, from_fn, from_gen_fn
 from tamp.streams._bindings import Kind
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
+from worlds.robot import HAND_LINK, X_HandGrasp
 from worlds.spec import WorldSpec, load_world
+from worlds.tasks._success import pinched
 
 Success = Callable[[PyBulletWorld], bool]
 
@@ -45,6 +48,9 @@ class TaskDefinition:
     pre_actions: Mapping[str, PreActionSpec] = field(default_factory=dict)
     grasp_parts: Mapping[str, str] = field(default_factory=dict)
     pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
+    achievements: Mapping[str, Success] = field(default_factory=dict)
+    """Facts the learned actions achieve, each with its test on the physics state (read back by
+    `TaskInstance.observe` when replanning)."""
     fluent_joints: Mapping[str, tuple[str, float]] = field(default_factory=dict)
     """For fluent streams: a fact of this predicate about a fixture puts its joint (name) at
     this position in the kinematic model, e.g. ``LidOpen`` -> ``("lid_joint", 1.7)``."""
@@ -57,6 +63,18 @@ class TaskDefinition:
         return load_world(self.folder / "world.yaml").variant(variant)
 
 
+@dataclass(frozen=True)
+class SymbolicState:
+    """The state of a task as the planner sees it: the arm's configuration, where the objects
+    are, what the hand holds, and which of the learned actions' facts hold."""
+
+    conf: tuple[float, ...]
+    poses: Mapping[str, Pose]
+    """X_WO of every movable object not held."""
+    held: tuple[str, Grasp] | None = None
+    achieved: tuple[str, ...] = ()
+
+
 @dataclass
 class TaskInstance:
     definition: TaskDefinition
@@ -65,30 +83,59 @@ class TaskInstance:
     poses: dict[str, Pose]
     """X_WO of every movable object at the start."""
 
-    def problem_text(self) -> str:
+    def initial_state(self) -> SymbolicState:
+        return SymbolicState(tuple(self.spec.robot.home), dict(self.poses))
+
+    def observe(self, world: PyBulletWorld) -> SymbolicState:
+        """The symbolic state of the physics state: the true facts, read from PyBullet."""
+        held = None
+        poses = {}
+        X_WG = world.link_pose(HAND_LINK) @ X_HandGrasp
+        for body in self.spec.objects:
+            X_WO = world.pose(body.name)
+            if held is None and pinched(world, body.name):
+                grasp = Grasp((X_WG.inverse() @ X_WO).rounded(), world.gripper_width(), "observed")
+                held = (body.name, grasp)
+            else:
+                poses[body.name] = X_WO.rounded()
+        achieved = tuple(fact for fact, test in self.definition.achievements.items() if test(world))
+        return SymbolicState(world.arm_positions(), poses, held, achieved)
+
+    def problem_text(self, state: SymbolicState | None = None) -> str:
+        state = state or self.initial_state()
         spec = self.spec
         bodies = [b.name for b in spec.bodies]
         init = [
             "(AtConf q0)",
             "(Conf q0)",
             f"(Conf {UNKNOWN_CONF})",
-            "(HandEmpty)",
             "(CanMove)",
             *self.definition.static_facts,
+            *state.achieved,
         ]
-        for name in bodies:
-            init += [f"(Pose {name} p0-{name})", f"(AtPose {name} p0-{name})"]
+        objects = [
+            f"{' '.join(bodies)} - obj",
+            "q0 - conf",
+            f"{' '.join(f'p0-{n}' for n in bodies)} - pose",
+        ]
+        init += [f"(Pose {name} p0-{name})" for name in bodies]
+        placed = [b.name for b in spec.fixtures] + list(state.poses)
+        init += [f"(AtPose {name} p0-{name})" for name in placed]
+        if state.held is None:
+            init.append("(HandEmpty)")
+        else:
+            init += [f"(Grasp {state.held[0]} g0)", f"(AtGrasp {state.held[0]} g0)"]
+            objects.append("g0 - grasp")
         init += [f"(Movable {b.name})" for b in spec.objects]
         # An object on the table can go back where it was (not one that started in a drawer).
         init += [
             f"(Placement {b.name} p0-{b.name})"
             for b in spec.objects
-            if b.region is None or b.region.z == 0
+            if b.name in state.poses and (b.region is None or b.region.z == 0)
         ]
         return (
             f"(define (problem {spec.name}-{self.seed}) (:domain {self.definition.name})\n"
-            f"  (:objects {' '.join(bodies)} - obj\n"
-            f"            {' '.join(f'p0-{n}' for n in bodies)} - pose q0 - conf)\n"
+            f"  (:objects {' '.join(objects)})\n"
             f"  (:init {' '.join(init)})\n"
             f"  (:goal {self.definition.goal}))\n"
         )
@@ -104,13 +151,16 @@ class TaskInstance:
         scene.set_poses(self.poses)
         return scene
 
-    def stream_problem(self, scene: Scene) -> StreamProblem:
+    def stream_problem(self, scene: Scene, state: SymbolicState | None = None) -> StreamProblem:
+        """The planning problem from `state` (the initial state by default), its streams bound to
+        `scene`, whose Drake model is put in that state."""
+        state = state or self.initial_state()
+        scene.set_poses(state.poses)
+        scene.world.set_arm(state.conf)
         folder = self.definition.folder
         domain = load_domain(folder / "domain.pddl")
-        task = Task(
-            domain,
-            parse_problem(self.problem_text(), domain, f"<{self.spec.name} seed {self.seed}>"),
-        )
+        name = f"<{self.spec.name} seed {self.seed}>"
+        task = Task(domain, parse_problem(self.problem_text(state), domain, name))
         streams = load_streams(str(folder / "stream.pddl"), domain)
         robot = RobotStreams(scene)
         bindings: dict[str, Binding] = {
@@ -132,7 +182,10 @@ class TaskInstance:
         declared = {s.name for s in streams.streams}
         values: dict[str, object] = {f"p0-{b.name}": b.pose for b in self.spec.fixtures}
         values.update({f"p0-{name}": pose for name, pose in self.poses.items()})
-        values["q0"] = tuple(self.spec.robot.home)
+        values.update({f"p0-{name}": pose for name, pose in state.poses.items()})
+        values["q0"] = tuple(state.conf)
+        if state.held is not None:
+            values["g0"] = state.held[1]
         return StreamProblem.create(
             task, streams, {k: v for k, v in bindings.items() if k in declared}, values=values
         )

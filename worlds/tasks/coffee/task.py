@@ -63,6 +63,10 @@ DEFINITION = TaskDefinition(
         "close": PreActionSpec(LID_PUSH, height=(0.0, 0.02), link="lid", holding=False),
     },
     grasp_parts={},
+    achievements={
+        "(Inserted pod machine insert-policy)": pod_in_machine,
+        "(Closed machine close-policy)": success,
+    },
     pre_streams={"sample-pre-insert": "insert", "sample-pre-close": "close"},
     outcome_streams={"predict-insertion": "insert"},
 )

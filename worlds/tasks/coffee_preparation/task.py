@@ -28,6 +28,18 @@ def mug_placed(world: PyBulletWorld) -> bool:
     return upright and math.hypot(mug.xyz[0] - MUG_SPOT.xyz[0], mug.xyz[1] - MUG_SPOT.xyz[1]) < 0.03
 
 
+def lid_open(world: PyBulletWorld) -> bool:
+    return world.joint("machine", "lid_joint") > math.radians(60)
+
+
+def drawer_open(world: PyBulletWorld) -> bool:
+    return world.joint("cabinet", "drawer_joint") > 0.1
+
+
+def lid_closed_on_pod(world: PyBulletWorld) -> bool:
+    return world.joint("machine", "lid_joint") < math.radians(15) and pod_in_machine(world)
+
+
 def success(world: PyBulletWorld) -> bool:
     """tasks.md: Coffee's success (lid closed, pod in the holder) and the mug placed."""
     return (
@@ -72,6 +84,13 @@ DEFINITION = TaskDefinition(
     },
     grasp_parts={"mug": "body"},
     pick_ignores={"pod": ("cabinet",)},
+    achievements={
+        "(Stacked mug machine place-policy)": mug_placed,
+        "(LidOpen machine open-policy)": lid_open,
+        "(DrawerOpen cabinet drawer-policy)": drawer_open,
+        "(Inserted pod machine insert-policy)": pod_in_machine,
+        "(Closed machine close-policy)": lid_closed_on_pod,
+    },
     fluent_joints={"lidopen": ("lid_joint", 1.7), "draweropen": ("drawer_joint", 0.12)},
     pre_streams={
         "sample-pre-place": "place-on",

@@ -17,6 +17,15 @@ STACKED = Pose((0.0, 0.0, 0.0681))
 """Piece 2 across the top of piece 1, in piece 1's frame."""
 
 
+def piece_1_inserted(world: PyBulletWorld) -> bool:
+    base, one = world.pose("base").xyz, world.pose("piece_1").xyz
+    return (
+        abs(one[0] - base[0]) < 0.02
+        and abs(one[1] - base[1]) < 0.02
+        and not grasped(world, "piece_1")
+    )
+
+
 def success(world: PyBulletWorld) -> bool:
     """tasks.md: piece 1 within 2 cm of the base in xy and not grasped; piece 2 within 2 cm of
     piece 1 in xy, |z - (base_z + 4 * 0.02)| < 2 cm, and not grasped."""
@@ -51,6 +60,10 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"piece_1": "top"},
+    achievements={
+        "(Inserted piece_1 base insert-policy)": piece_1_inserted,
+        "(Stacked piece_2 piece_1 stack-policy)": success,
+    },
     pre_streams={"sample-pre-insert": "insert", "sample-pre-stack": "place-on"},
     outcome_streams={"predict-insertion": "insert", "predict-stacking": "place-on"},
 )

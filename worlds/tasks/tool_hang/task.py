@@ -39,6 +39,15 @@ ARM_START, ARM_END = np.array([0.18, 0.0, 0.00375]), np.array([0.18, 0.095, 0.00
 RING_INNER, FRAME_THICKNESS = 0.0105, 0.0075
 
 
+def frame_inserted(world: PyBulletWorld) -> bool:
+    """The stand upright and the frame's end in its socket (the first half of `success`)."""
+    stand, frame = world.pose("stand"), world.pose("frame")
+    if stand.rotation()[2, 2] < math.cos(math.radians(10)):
+        return False
+    end = stand.inverse() @ frame
+    return abs(end.xyz[2] - SOCKET.xyz[2]) < 0.05 and max(abs(end.xyz[0]), abs(end.xyz[1])) <= 0.006
+
+
 def success(world: PyBulletWorld) -> bool:
     """tasks.md: the stand tilted less than 10 degrees; the frame's end within 5 cm of the stand
     base, between the socket's walls; the tool not touching the gripper, its hole touching the
@@ -77,6 +86,10 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"frame": "bar", "tool": "handle"},
+    achievements={
+        "(Inserted frame stand insert-policy)": frame_inserted,
+        "(Hung tool frame hang-policy)": success,
+    },
     pre_streams={"sample-pre-insert": "insert", "sample-pre-hang": "hang"},
     outcome_streams={"predict-insertion": "insert", "predict-hanging": "hang"},
 )
