@@ -198,6 +198,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             skeleton.trace.attempts += 1
             processed += 1
             reached = skeleton.trace.bound
+            child: PartialBinding | None
             if binding.complete:  # nothing to sample: the optimistic plan was real already
                 child, alive = binding, False
             else:
