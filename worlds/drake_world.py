@@ -58,7 +58,9 @@ class DrakeWorld:
         )
         self.instances: dict[str, ModelInstanceIndex] = {}
         for body in (table_body(spec.table), *spec.bodies):
-            (instance,) = parser.AddModelsFromString(body_urdf(body), "urdf")
+            (instance,) = parser.AddModelsFromString(
+                body_urdf(body, lambda path: f"file://{path}"), "urdf"
+            )
             self.instances[body.name] = instance
             if not body.movable:
                 base = plant.GetFrameByName(body.base.name, instance)

@@ -53,6 +53,9 @@ class Mesh:
     file: str
     """An absolute path to an .obj file."""
     scale: float = 1.0
+    decompose: bool = False
+    """Collide with a convex decomposition instead of the convex hull (both engines otherwise
+    use the hull): for non-convex meshes such as a mug with its handle."""
 
 
 Shape = Box | Cylinder | Mesh
@@ -271,7 +274,9 @@ class _Reader:
         return Pose.from_rpy(xyz, rpy)
 
     def part(self, node: _Node, folder: Path) -> Part:
-        keys = self.mapping(node, (), ("box", "cylinder", "mesh", "scale", "at", "name", "color"))
+        keys = self.mapping(
+            node, (), ("box", "cylinder", "mesh", "scale", "decompose", "at", "name", "color")
+        )
         shapes = [k for k in ("box", "cylinder", "mesh") if k in keys]
         if len(shapes) != 1:
             raise self.fail(node, "a part needs exactly one of box, cylinder or mesh")
@@ -296,9 +301,13 @@ class _Reader:
             if file.suffix.lower() != ".obj":
                 raise self.fail(keys["mesh"], "meshes must be .obj files (both engines read them)")
             scale = self.positive(keys["scale"]) if "scale" in keys else 1.0
-            shape = Mesh(str(file.resolve()), scale)
-        if "scale" in keys and kind != "mesh":
-            raise self.fail(keys["scale"], "only meshes take a scale")
+            decompose = keys["decompose"].value if "decompose" in keys else False
+            if not isinstance(decompose, bool):
+                raise self.fail(keys["decompose"], "expected true or false")
+            shape = Mesh(str(file.resolve()), scale, decompose)
+        for key in ("scale", "decompose"):
+            if key in keys and kind != "mesh":
+                raise self.fail(keys[key], f"only meshes take '{key}'")
         color = self.numbers(keys["color"], 4) if "color" in keys else (0.6, 0.6, 0.6, 1.0)
         return Part(
             shape,

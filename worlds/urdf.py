@@ -8,11 +8,13 @@ from the string. The geometry both engines see is therefore the same by construc
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from xml.sax.saxutils import quoteattr
 
+from worlds.decomposition import convex_pieces
 from worlds.mass import mass_properties
 from worlds.pose import Pose
-from worlds.spec import Body, Box, Cylinder, Link, Part, Table
+from worlds.spec import Body, Box, Cylinder, Link, Mesh, Part, Table
 
 _MOVING_FIXTURE_MASS = 0.5
 """Mass of an articulated fixture's moving link when the spec gives none (a lid, a drawer)."""
@@ -24,7 +26,7 @@ def _origin(pose: Pose) -> str:
     return f'<origin xyz="{xyz}" rpy="{rpy}"/>'
 
 
-def _geometry(part: Part) -> str:
+def _geometry(part: Part, uri: Callable[[str], str] = str) -> str:
     shape = part.shape
     if isinstance(shape, Box):
         size = " ".join(f"{2 * h:.9g}" for h in shape.half_extents)
@@ -32,10 +34,10 @@ def _geometry(part: Part) -> str:
     if isinstance(shape, Cylinder):
         return f'<geometry><cylinder radius="{shape.radius:.9g}" length="{2 * shape.half_height:.9g}"/></geometry>'
     scale = f"{shape.scale:.9g}"
-    return f'<geometry><mesh filename={quoteattr(shape.file)} scale="{scale} {scale} {scale}"/></geometry>'
+    return f'<geometry><mesh filename={quoteattr(uri(shape.file))} scale="{scale} {scale} {scale}"/></geometry>'
 
 
-def _link(link: Link, body: Body) -> str:
+def _link(link: Link, body: Body, uri: Callable[[str], str]) -> str:
     mass = link.mass
     if mass <= 0 and (body.movable or link.joint is not None):
         mass = _MOVING_FIXTURE_MASS
@@ -56,12 +58,25 @@ def _link(link: Link, body: Body) -> str:
         name = quoteattr(part.name or f"{link.name}_{index}")
         rgba = " ".join(f"{c:.4g}" for c in part.color)
         lines.append(
-            f"    <visual name={name}>{_origin(part.pose)}{_geometry(part)}"
+            f"    <visual name={name}>{_origin(part.pose)}{_geometry(part, uri)}"
             f'<material name="{body.name}_{link.name}_{index}"><color rgba="{rgba}"/></material></visual>'
         )
-        lines.append(
-            f"    <collision name={name}>{_origin(part.pose)}{_geometry(part)}</collision>"
-        )
+        if isinstance(part.shape, Mesh) and part.shape.decompose:
+            hulls = [
+                Part(Mesh(piece, part.shape.scale), part.pose)
+                for piece in convex_pieces(part.shape.file)
+            ]
+        else:
+            hulls = [part]
+        for index_in_part, hull in enumerate(hulls):
+            label = (
+                name
+                if len(hulls) == 1
+                else quoteattr(f"{part.name or link.name}_{index}_{index_in_part}")
+            )
+            lines.append(
+                f"    <collision name={label}>{_origin(part.pose)}{_geometry(hull, uri)}</collision>"
+            )
     lines.append("  </link>")
     return "\n".join(lines)
 
@@ -78,9 +93,11 @@ def _joint(link: Link) -> str:
     )
 
 
-def body_urdf(body: Body) -> str:
+def body_urdf(body: Body, uri: Callable[[str], str] = str) -> str:
+    """`body` as URDF; `uri` turns a mesh's path into what the reader wants (Drake, reading a
+    string, wants ``file://`` URIs; PyBullet wants paths)."""
     parts = [f'<?xml version="1.0"?>\n<robot name={quoteattr(body.name)}>']
-    parts += [_link(link, body) for link in body.links]
+    parts += [_link(link, body, uri) for link in body.links]
     parts += [_joint(link) for link in body.links[1:]]
     parts.append("</robot>\n")
     return "\n".join(parts)

@@ -127,25 +127,44 @@ def _cylinder_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterato
             return
 
 
+def _ray_hits(origin: np.ndarray, direction: np.ndarray, triangles: np.ndarray) -> np.ndarray:
+    """Distances along the ray to every triangle it crosses (Moller-Trumbore, all at once)."""
+    v0, v1, v2 = triangles[:, 0], triangles[:, 1], triangles[:, 2]
+    e1, e2 = v1 - v0, v2 - v0
+    p = np.cross(direction, e2)
+    det = np.einsum("ij,ij->i", e1, p)
+    ok = np.abs(det) > 1e-12
+    inverse = np.where(ok, 1.0 / np.where(ok, det, 1.0), 0.0)
+    t_vec = origin - v0
+    u = np.einsum("ij,ij->i", t_vec, p) * inverse
+    q = np.cross(t_vec, e1)
+    v = (q @ direction) * inverse
+    t = np.einsum("ij,ij->i", e2, q) * inverse
+    hit = ok & (u >= 0) & (v >= 0) & (u + v <= 1) & (t > 1e-6)
+    hits: np.ndarray = t[hit]
+    return hits
+
+
 def _antipodal_grasps(part: Part, rng: np.random.Generator) -> Iterator[Grasp]:
     import trimesh
 
     assert isinstance(part.shape, Mesh)
     mesh = cast(trimesh.Trimesh, trimesh.load(part.shape.file, force="mesh"))
     mesh.apply_scale(part.shape.scale)  # type: ignore[no-untyped-call]
+    triangles = np.asarray(mesh.triangles)
     for _ in range(2000):
         points, faces = trimesh.sample.sample_surface(mesh, 1, seed=int(rng.integers(2**31)))
-        normal = mesh.face_normals[faces[0]]
-        origin = points[0] - normal * 1e-4
-        hits, _, _ = mesh.ray.intersects_location([origin], [-normal])
-        if not len(hits):
+        normal = np.asarray(mesh.face_normals[faces[0]])
+        start = np.asarray(points[0])
+        distances = _ray_hits(start - normal * 1e-5, -normal, triangles)
+        if not len(distances):
             continue
-        other = hits[np.argmax(np.linalg.norm(hits - points[0], axis=1))]
-        width = float(np.linalg.norm(other - points[0]))
+        width = float(distances.min())  # the first wall the ray leaves through
         if width > _FIT or width < 0.002:
             continue
-        center = (points[0] + other) / 2
-        y = (other - points[0]) / width
+        other = start - normal * width
+        center = (start + other) / 2
+        y = -normal
         # Approach from above where possible: the z axis orthogonal to the closing direction.
         z = np.array([0.0, 0.0, -1.0]) - y * y[2]
         if np.linalg.norm(z) < 0.1:
