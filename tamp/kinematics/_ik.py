@@ -10,6 +10,7 @@ object attached, which the optimisation does not move).
 from __future__ import annotations
 
 import enum
+import math
 import time
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -71,6 +72,7 @@ class Kinematics:
         self.lower = np.array([lower[i] for i in self._arm])
         self.upper = np.array([upper[i] for i in self._arm])
         self._solver = SnoptSolver()
+        self._X_BW = self.world.spec.robot.base.inverse()
 
     def forward(self, q: Sequence[float]) -> Pose:
         """X_WG: the grasp frame at arm configuration `q` (world state restored)."""
@@ -98,23 +100,43 @@ class Kinematics:
             initial = np.array(seed if seed is not None else current[self._arm], dtype=float)
             for attempt in range(config.restarts + 1):
                 guess = current.copy()
-                guess[self._arm] = initial if attempt == 0 else rng.uniform(self.lower, self.upper)
+                guess[self._arm] = initial if attempt == 0 else self._restart(X_WG, attempt, rng)
                 # The optimiser cannot carry the held object: it ignores it, and the check after
                 # carries it along.
-                with self.checker.without(held), self.checker.holding(None, ignore):
-                    q = self._attempt(X_WG, current, guess, config)
-                if q is not None:
+                # The distance constraint sometimes stalls SNOPT from a colliding guess where the
+                # plain problem converges to a free solution; the checker judges that one.
+                for min_distance in dict.fromkeys((config.min_distance, None)):
+                    with self.checker.without(held), self.checker.holding(None, ignore):
+                        q = self._attempt(X_WG, current, guess, config, min_distance)
+                    plant.SetPositions(world.plant_context, current)
+                    if q is None:
+                        continue
                     with self.checker.holding(attachment, ignore):
                         free = not self.checker.colliding(q, attachment, config.padding)
+                    plant.SetPositions(world.plant_context, current)
                     if free:
                         return IkResult(
                             IkStatus.SOLVED, q, attempt + 1, time.perf_counter() - start
                         )
-                plant.SetPositions(world.plant_context, current)
         return IkResult(IkStatus.NO_SOLUTION, (), config.restarts + 1, time.perf_counter() - start)
 
+    def _restart(self, X_WG: Pose, attempt: int, rng: np.random.Generator) -> np.ndarray:
+        """A random guess; every other one turns the base joint towards the target, where
+        uniform guesses rarely look for targets behind the robot."""
+        guess = rng.uniform(self.lower, self.upper)
+        if attempt % 2 == 1:
+            x, y, _ = self._X_BW.transform(X_WG.xyz)
+            azimuth = math.atan2(y, x) + rng.normal(0.0, 0.2)
+            guess[0] = float(np.clip(azimuth, self.lower[0], self.upper[0]))
+        return guess
+
     def _attempt(
-        self, X_WG: Pose, current: np.ndarray, guess: np.ndarray, config: IkConfig
+        self,
+        X_WG: Pose,
+        current: np.ndarray,
+        guess: np.ndarray,
+        config: IkConfig,
+        min_distance: float | None,
     ) -> tuple[float, ...] | None:
         world, plant = self.world, self.world.plant
         ik = InverseKinematics(plant, world.plant_context, with_joint_limits=True)
@@ -135,8 +157,8 @@ class Kinematics:
             RotationMatrix(X_WG.rotation()),
             config.angle_tolerance,
         )
-        if config.min_distance is not None:
-            ik.AddMinimumDistanceLowerBoundConstraint(config.min_distance, 0.01)
+        if min_distance is not None:
+            ik.AddMinimumDistanceLowerBoundConstraint(min_distance, 0.01)
         program = ik.get_mutable_prog()
         others = [i for i in range(len(current)) if i not in self._arm]
         if others:  # everything but the arm stays where it is
