@@ -69,7 +69,9 @@ def main() -> None:
                     targets.append(X_WG)
         times, solved = [], 0
         for target in targets:
-            result = kinematics.solve(target, rng, seed=home, config=IkConfig(restarts=args.restarts))
+            result = kinematics.solve(
+                target, rng, seed=home, config=IkConfig(restarts=args.restarts)
+            )
             times.append(result.seconds)
             solved += result.solved
         times_sorted = sorted(times)
