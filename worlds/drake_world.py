@@ -13,6 +13,7 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 
 import numpy as np
+from numpy.typing import NDArray
 from pydrake.common.eigen_geometry import Quaternion
 from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, QueryObject
 from pydrake.math import RigidTransform
@@ -115,7 +116,7 @@ class DrakeWorld:
         """Where the arm joints sit in the plant's position vector."""
         return [j.position_start() for j in self.arm_joints]
 
-    def set_arm(self, q: Sequence[float]) -> None:
+    def set_arm(self, q: Sequence[float] | NDArray[np.floating]) -> None:
         positions = self.plant.GetPositions(self.plant_context, self.robot)
         positions[self._arm_slots] = q
         self.plant.SetPositions(self.plant_context, self.robot, positions)

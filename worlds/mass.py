@@ -1,4 +1,5 @@
-"""Mass properties of a link from its parts: mass spread by volume, inertia about the centre."""
+"""Mass properties of a link from its parts (mass spread by volume, inertia about the centre),
+and the extents planners need (lowest point, bounding radius)."""
 
 from __future__ import annotations
 
@@ -92,6 +93,11 @@ def lowest_point(parts: tuple[Part, ...]) -> float:
         for corner in _corners(part):
             lowest = min(lowest, float(corner[2]))
     return lowest
+
+
+def bounding_radius(parts: tuple[Part, ...]) -> float:
+    """The largest distance of any point of the parts from the link frame's origin."""
+    return max(float(np.linalg.norm(c)) for part in parts for c in _corners(part))
 
 
 def _corners(part: Part) -> list[NDArray[np.float64]]:

@@ -13,6 +13,8 @@ from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 
+import numpy as np
+from numpy.typing import NDArray
 from pydrake.geometry import (
     CollisionFilterDeclaration,
     CollisionFilterManager,
@@ -25,6 +27,9 @@ from pydrake.multibody.tree import BodyIndex
 from worlds.drake_world import DrakeWorld
 from worlds.pose import Pose
 from worlds.robot import FINGER_LINKS, HAND_LINK, X_HandGrasp
+
+Joints = Sequence[float] | NDArray[np.floating]
+"""Arm joint positions, as a tuple or an array."""
 
 
 @dataclass(frozen=True)
@@ -122,13 +127,13 @@ class CollisionChecker:
             for declaration in reversed(ids):
                 manager.RemoveDeclaration(declaration)
 
-    def grasp_pose(self, q: Sequence[float]) -> Pose:
+    def grasp_pose(self, q: Joints) -> Pose:
         """X_WG at arm configuration `q` (the world's arm is left at `q`)."""
         self.world.set_arm(q)
         return self.world.link_pose(HAND_LINK) @ X_HandGrasp
 
     def colliding(
-        self, q: Sequence[float], attachment: Attachment | None = None, padding: float = 0.0
+        self, q: Joints, attachment: Attachment | None = None, padding: float = 0.0
     ) -> bool:
         """Whether the arm at `q` (holding `attachment`) touches anything or itself; the state
         to check under (filters from `holding`) is the caller's."""

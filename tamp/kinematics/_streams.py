@@ -10,19 +10,24 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable, Iterator, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from tamp.kinematics._grasps import Grasp, sample_grasps
 from tamp.kinematics._ik import IkConfig, Kinematics
+from tamp.kinematics._motion import arm_motion_problem
 from tamp.kinematics._placements import sample_above, sample_placements
+from tamp.motion import MotionConfig, MotionResult, plan_motion
 from worlds.drake_world import DrakeWorld
 from worlds.pose import IDENTITY, Pose
 from worlds.spec import Region, WorldSpec
 
 Conf = tuple[float, ...]
+
+_APPROACH_DEVIATION = 0.01
+"""Metres the gripper may stray from the straight approach line (sampled along the path)."""
 
 UNKNOWN_CONF = "qhat"
 """The configuration a learned action ends in, unknown until it runs (a PDDL constant)."""
@@ -30,8 +35,9 @@ UNKNOWN_CONF = "qhat"
 
 @dataclass(frozen=True)
 class Trajectory:
-    """A joint-space path; `unknown_start` when it leaves from a learned action's end, which
-    the executor replaces by the observed configuration when it replans."""
+    """A joint-space path, straight segments between its waypoints, verified collision-free;
+    `unknown_start` when it leaves from a learned action's end, which the executor never runs
+    (it replans from the observed configuration)."""
 
     path: tuple[Conf, ...]
     unknown_start: bool = False
@@ -75,6 +81,10 @@ class Scene:
     """Fixtures the gripper may touch when picking an object (a drawer holding it: its state in
     the kinematic model is the initial one, closed)."""
     ik: IkConfig = field(default_factory=IkConfig)
+    motion: MotionConfig = field(default_factory=lambda: MotionConfig(time_limit=2.0))
+    """Motion planning inside streams: a failed call costs its time limit, so it is short."""
+    approach: float = 0.1
+    """Metres the gripper backs off from a grasp along its approach axis."""
 
     @classmethod
     def build(cls, spec: WorldSpec, **options: object) -> Scene:
@@ -90,6 +100,8 @@ class Scene:
 class RobotStreams:
     def __init__(self, scene: Scene) -> None:
         self.scene = scene
+        self.motions: list[MotionResult] = []
+        """Every motion query's result, for statistics."""
 
     def sample_grasp(self, obj: str, rng: np.random.Generator) -> Iterator[tuple[Grasp]]:
         body = self.scene.spec.body(obj)
@@ -98,20 +110,75 @@ class RobotStreams:
 
     def inverse_kinematics(
         self, obj: str, X_WO: Pose, grasp: Grasp, rng: np.random.Generator
-    ) -> tuple[Conf] | None:
+    ) -> tuple[Conf, Trajectory] | None:
+        """The approach configuration (the gripper backed off along its approach axis) and the
+        straight joint path from it to the grasp configuration, for picking and placing.
+
+        The path is checked with the object where it lies and the fingers allowed to touch it;
+        a place runs it with the object in hand, down onto where it will rest."""
+        scene = self.scene
         X_WG = X_WO @ grasp.X_GO.inverse()
         # The fingers may touch what they grasp, and the table under a thin object.
-        ignore = (obj, "table", *self.scene.pick_ignores.get(obj, ()))
-        result = self.scene.kinematics.solve(X_WG, rng, ignore=ignore, config=self.scene.ik)
-        return (result.q,) if result.solved else None
+        ignore = (obj, "table", *scene.pick_ignores.get(obj, ()))
+        at_grasp = scene.kinematics.solve(X_WG, rng, ignore=ignore, config=scene.ik)
+        if not at_grasp.solved:
+            return None
+        X_WA = X_WG @ Pose((0.0, 0.0, -scene.approach))
+        # Seeded at the grasp so the joint path stays close to the straight Cartesian one.
+        at_approach = scene.kinematics.solve(
+            X_WA,
+            rng,
+            seed=at_grasp.q,
+            ignore=scene.pick_ignores.get(obj, ()),
+            config=replace(scene.ik, restarts=0),
+        )
+        if not at_approach.solved:
+            return None
+        with arm_motion_problem(scene.kinematics, ignore=ignore) as problem:
+            if not self._straight(at_approach.q, at_grasp.q, X_WA, X_WG):
+                return None  # the arm swung round: not a straight approach
+            if not problem.segment_valid(at_approach.q, at_grasp.q, scene.motion.verify_resolution):
+                return None
+        return at_approach.q, Trajectory((at_approach.q, at_grasp.q))
 
-    def plan_free_motion(self, q1: Conf | str, q2: Conf | str) -> tuple[Trajectory] | None:
-        return (_straight(q1, q2),)
+    def _straight(self, q1: Conf, q2: Conf, X_W1: Pose, X_W2: Pose) -> bool:
+        """Whether the joint path from `q1` to `q2` keeps the grasp frame within
+        `_APPROACH_DEVIATION` of the line between its ends."""
+        a, b = np.array(X_W1.xyz), np.array(X_W2.xyz)
+        for fraction in (0.25, 0.5, 0.75):
+            q = np.array(q1) + fraction * (np.array(q2) - np.array(q1))
+            point = np.array(self.scene.kinematics.forward(q).xyz)
+            if np.linalg.norm(point - (a + fraction * (b - a))) > _APPROACH_DEVIATION:
+                return False
+        return True
+
+    def plan_free_motion(
+        self, q1: Conf | str, q2: Conf | str, rng: np.random.Generator
+    ) -> tuple[Trajectory] | None:
+        return self._motion(q1, q2, None, rng)
 
     def plan_holding_motion(
-        self, q1: Conf | str, q2: Conf | str, obj: str, grasp: Grasp
+        self, q1: Conf | str, q2: Conf | str, obj: str, grasp: Grasp, rng: np.random.Generator
     ) -> tuple[Trajectory] | None:
-        return (_straight(q1, q2),)
+        return self._motion(q1, q2, Attachment(obj, grasp.X_GO), rng)
+
+    def _motion(
+        self,
+        q1: Conf | str,
+        q2: Conf | str,
+        attachment: Attachment | None,
+        rng: np.random.Generator,
+    ) -> tuple[Trajectory] | None:
+        """A verified collision-free path in the world as it stands (the fluent wrapper has
+        put the other objects where the plan has them); None when there is none."""
+        if isinstance(q1, str) or isinstance(q2, str):
+            # From a learned action's unknown end: the executor replans from where it ends.
+            return (Trajectory(tuple(q for q in (q1, q2) if not isinstance(q, str)), True),)
+        scene = self.scene
+        with arm_motion_problem(scene.kinematics, attachment=attachment) as problem:
+            result = plan_motion(problem, q1, q2, rng, scene.motion)
+        self.motions.append(result)
+        return (Trajectory(result.path),) if result.solved else None
 
     def sample_placement(
         self, obj: str, region: Region, rng: np.random.Generator
@@ -185,13 +252,6 @@ class RobotStreams:
             return ((X_WH @ X_HO).rounded(),)
 
         return predict
-
-
-def _straight(q1: Conf | str, q2: Conf | str) -> Trajectory:
-    """A straight-line placeholder until motion planning replaces it."""
-    start_unknown = isinstance(q1, str)
-    path = tuple(q for q in (q1, q2) if not isinstance(q, str))
-    return Trajectory(path, start_unknown)
 
 
 def yaw_symmetries(order: int) -> tuple[float, ...]:

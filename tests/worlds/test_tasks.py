@@ -46,8 +46,12 @@ def test_every_task_plans_with_real_grasps_configurations_and_poses(
         for value in action.values:
             assert not (isinstance(value, str) and value.startswith("#"))
         if action.name == "pick":
-            _, pose, grasp, q = action.values
+            _, pose, grasp, q, approach = action.values
             assert isinstance(pose, Pose) and isinstance(grasp, Grasp) and len(q) == 7
+            assert approach.path[0] == q and len(approach.path[-1]) == 7
+        if action.name in ("move", "move_holding") and not action.values[1].unknown_start:
+            q1, trajectory, q2 = action.values[:3]
+            assert trajectory.path[0] == q1 and trajectory.path[-1] == q2
 
 
 def _goal_state(name: str, world: PyBulletWorld) -> None:
@@ -114,11 +118,12 @@ def test_a_held_object_is_read_as_a_grasp() -> None:
     scene = instance.scene()
     plan = solve(instance.stream_problem(scene), SolveConfig(max_time=30)).plan
     pick = next(a for a in plan if a.name == "pick")
-    _, X_WO, grasp, q = pick.values
+    _, _, grasp, q, _ = pick.values
+    # As a pick leaves it: lifted back to the approach configuration, the nut in hand.
     with PyBulletWorld(instance.spec) as world:
         world.set_arm(q)
         world.set_gripper(grasp.width)
-        world.set_pose("nut", X_WO)
+        world.set_pose("nut", scene.kinematics.forward(q) @ grasp.X_GO)
         state = instance.observe(world)
     assert state.held is not None and state.held[0] == "nut"
     assert state.held[1].X_GO.distance_to(grasp.X_GO) < 2e-3

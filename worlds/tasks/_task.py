@@ -194,10 +194,13 @@ class TaskInstance:
 def _with_fluents(
     binding: Binding, scene: Scene, joints: Mapping[str, tuple[str, float]]
 ) -> Binding:
-    """`binding`, each call of it run with the fixture joints the fluent facts call for (a lid
-    the plan opened is open), the kinematic model restored afterwards."""
+    """`binding`, each call of it run with the objects where the fluent ``AtPose`` facts put
+    them and the fixture joints the others call for (a lid the plan opened is open), the
+    kinematic model restored afterwards."""
     function = binding.function
     wants_rng = binding.wants_rng
+
+    movable = {body.name for body in scene.spec.objects}
 
     @contextmanager
     def state(fluents: list[tuple[Any, ...]]) -> Iterator[None]:
@@ -206,6 +209,8 @@ def _with_fluents(
                 if fact[0] in joints:
                     joint, value = joints[fact[0]]
                     scene.world.set_joint(fact[1], joint, value)
+                elif fact[0] == "atpose" and fact[1] in movable:
+                    scene.world.set_pose(fact[1], fact[2])
             yield
 
     def keywords(rng: np.random.Generator) -> dict[str, Any]:

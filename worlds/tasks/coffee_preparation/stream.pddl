@@ -8,16 +8,18 @@
     :inputs (?o - obj ?p - pose ?g - grasp)
     :domain (and (Pose ?o ?p) (Grasp ?o ?g))
     :fluents (LidOpen DrawerOpen)
-    :outputs (?q - conf)
-    :certified (and (Conf ?q) (Kin ?q ?o ?g ?p)))
+    :outputs (?q - conf ?t - traj)
+    :certified (and (Conf ?q) (Traj ?t) (Kin ?q ?t ?o ?g ?p)))
   (:stream plan-free-motion
     :inputs (?q1 ?q2 - conf)
     :domain (and (Conf ?q1) (Conf ?q2))
+    :fluents (AtPose LidOpen DrawerOpen)
     :outputs (?t - traj)
     :certified (and (Traj ?t) (FreeMotion ?q1 ?t ?q2)))
   (:stream plan-holding-motion
     :inputs (?q1 ?q2 - conf ?o - obj ?g - grasp)
     :domain (and (Conf ?q1) (Conf ?q2) (Grasp ?o ?g))
+    :fluents (AtPose LidOpen DrawerOpen)
     :outputs (?t - traj)
     :certified (and (Traj ?t) (HoldingMotion ?q1 ?t ?q2 ?o ?g)))
   (:stream sample-pre-place

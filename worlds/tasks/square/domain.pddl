@@ -9,7 +9,7 @@
   (:predicates
     ; certified by streams
     (Pose ?o - obj ?p - pose) (Grasp ?o - obj ?g - grasp) (Conf ?q - conf) (Traj ?t - traj)
-    (Kin ?q - conf ?o - obj ?g - grasp ?p - pose)
+    (Kin ?q - conf ?t - traj ?o - obj ?g - grasp ?p - pose)
     (FreeMotion ?q1 - conf ?t - traj ?q2 - conf)
     (HoldingMotion ?q1 - conf ?t - traj ?q2 - conf ?o - obj ?g - grasp)
     (PreInsert ?o - obj ?g - grasp ?q - conf ?h - obj ?ph - pose ?pi - policy)
@@ -29,12 +29,12 @@
     :precondition (and (HoldingMotion ?q1 ?t ?q2 ?o ?g) (AtConf ?q1) (AtGrasp ?o ?g) (CanMove))
     :effect (and (AtConf ?q2) (not (AtConf ?q1)) (not (CanMove))))
   (:action pick
-    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf)
-    :precondition (and (Kin ?q ?o ?g ?p) (AtPose ?o ?p) (HandEmpty) (AtConf ?q))
+    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf ?t - traj)
+    :precondition (and (Kin ?q ?t ?o ?g ?p) (AtPose ?o ?p) (HandEmpty) (AtConf ?q))
     :effect (and (AtGrasp ?o ?g) (CanMove) (not (AtPose ?o ?p)) (not (HandEmpty))))
   (:action place
-    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf)
-    :precondition (and (Kin ?q ?o ?g ?p) (Placement ?o ?p) (AtGrasp ?o ?g) (AtConf ?q))
+    :parameters (?o - obj ?p - pose ?g - grasp ?q - conf ?t - traj)
+    :precondition (and (Kin ?q ?t ?o ?g ?p) (Placement ?o ?p) (AtGrasp ?o ?g) (AtConf ?q))
     :effect (and (AtPose ?o ?p) (HandEmpty) (CanMove) (not (AtGrasp ?o ?g))))
   ; learned: from PreInsert states to Inserted states; the nut ends at its nominal insertion pose
   (:action insert

@@ -1,0 +1,55 @@
+"""Options of `plan_motion`."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+PLANNERS = (
+    "rrt-connect",
+    "rrt",
+    "rrt-star",
+    "informed-rrt-star",
+    "bit-star",
+    "prm",
+    "prm-star",
+    "kpiece",
+    "bkpiece",
+    "lbkpiece",
+    "fmt",
+    "bfmt",
+    "plain-rrt-connect",
+)
+"""Planner names: OMPL's (through the ``ompl`` wheel) and ``plain-rrt-connect``, this package's
+own RRT-Connect in NumPy over the same injected functions (the comparison baseline, and the
+backend to use for bit-reproducible runs)."""
+
+
+@dataclass(frozen=True)
+class MotionConfig:
+    planner: str = "rrt-connect"
+    """One of `PLANNERS`."""
+    time_limit: float = 5.0
+    """Seconds for the whole query, planning and post-processing."""
+    range: float | None = 0.5
+    """The planner's longest extension, in metres of sweep (None for the planner's default)."""
+    resolution: float = 0.02
+    """Checking step while planning and shortcutting, metres of sweep: fast, not exact."""
+    verify_resolution: float = 0.01
+    """Checking step of the final re-validation, metres of sweep: no robot point moves further
+    between two checks, so nothing thicker is tunnelled through."""
+    try_direct: bool = True
+    """Try the straight segment before calling the planner (most tabletop queries are one)."""
+    shortcuts: int = 40
+    """Random shortcut attempts after planning (0 for the planner's raw path)."""
+
+    def __post_init__(self) -> None:
+        if self.planner not in PLANNERS:
+            raise ValueError(
+                f"unknown motion planner {self.planner!r}; known: {', '.join(PLANNERS)}"
+            )
+        if self.time_limit <= 0:
+            raise ValueError(f"time_limit must be positive, got {self.time_limit}")
+        if self.resolution <= 0 or self.verify_resolution <= 0:
+            raise ValueError("checking resolutions must be positive")
+        if self.range is not None and self.range <= 0:
+            raise ValueError(f"range must be positive, got {self.range}")

@@ -1,0 +1,129 @@
+"""`plan_motion`: a verified, shortcut joint path between two configurations.
+
+The pipeline: check the query (bounds, start and goal free), try the straight segment, else run
+the configured planner; shortcut the raw path; re-validate the whole path at the fine
+resolution. A path that fails re-validation is never returned: the planner is run again at the
+fine resolution with the time that is left.
+"""
+
+from __future__ import annotations
+
+import enum
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+
+from tamp.motion._backends import backend
+from tamp.motion._config import MotionConfig
+from tamp.motion._smoothing import shortcut
+from tamp.motion._space import Array, Conf, MotionProblem, Point, path_sweep
+
+
+class MotionStatus(enum.Enum):
+    SOLVED = "solved"
+    NO_MOTION = "no motion"
+    """No verified path: the start or goal is invalid, or none was found in the time limit
+    (`MotionResult.reason` says which)."""
+
+
+@dataclass(frozen=True)
+class MotionResult:
+    status: MotionStatus
+    path: tuple[Conf, ...]
+    """Waypoints from start to goal, straight segments between them (empty without a path)."""
+    reason: str
+    """Why there is no path ("" when solved)."""
+    planner: str
+    seconds: float
+    checks: int
+    """Validity checks spent, verification included."""
+    raw_length: float
+    """The planner's path length before shortcutting, metres of sweep (0 without a path)."""
+    length: float
+    """The returned path's length, metres of sweep."""
+    direct: bool = False
+    """Whether the straight segment did, without the planner."""
+
+    @property
+    def solved(self) -> bool:
+        return self.status is MotionStatus.SOLVED
+
+
+def plan_motion(
+    problem: MotionProblem,
+    start: Point,
+    goal: Point,
+    rng: np.random.Generator,
+    config: MotionConfig | None = None,
+) -> MotionResult:
+    config = config or MotionConfig()
+    begin = time.perf_counter()
+    deadline = begin + config.time_limit
+    checks_before = problem.checks
+    q_start, q_goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
+
+    def result(
+        status: MotionStatus,
+        path: Sequence[Array] = (),
+        reason: str = "",
+        raw: float = 0.0,
+        direct: bool = False,
+    ) -> MotionResult:
+        conf_path = tuple(tuple(float(v) for v in q) for q in path)
+        return MotionResult(
+            status,
+            conf_path,
+            reason,
+            config.planner,
+            time.perf_counter() - begin,
+            problem.checks - checks_before,
+            raw,
+            path_sweep(problem.space, conf_path) if conf_path else 0.0,
+            direct,
+        )
+
+    for name, q in (("start", q_start), ("goal", q_goal)):
+        if q.shape != (problem.space.dimension,):
+            raise ValueError(
+                f"{name} configuration has shape {q.shape}, not ({problem.space.dimension},)"
+            )
+        if not problem.space.within(q):
+            return result(MotionStatus.NO_MOTION, reason=f"{name} outside the joint limits")
+        if not problem.valid(q):
+            return result(MotionStatus.NO_MOTION, reason=f"{name} in collision")
+    if config.try_direct and problem.segment_valid(q_start, q_goal, config.verify_resolution):
+        path = [q_start, q_goal]
+        return result(MotionStatus.SOLVED, path, raw=path_sweep(problem.space, path), direct=True)
+    plan = backend(config.planner)
+    for resolution in dict.fromkeys((config.resolution, config.verify_resolution)):
+        seconds = deadline - time.perf_counter()
+        if seconds <= 0:
+            break
+        raw = plan(
+            problem,
+            q_start,
+            q_goal,
+            seconds=seconds,
+            max_step=config.range,
+            resolution=resolution,
+            rng=rng,
+        )
+        if raw is None:
+            continue
+        raw_length = path_sweep(problem.space, raw)
+        path = shortcut(
+            problem,
+            raw,
+            rng,
+            attempts=config.shortcuts,
+            resolution=resolution,
+            deadline=deadline,
+        )
+        if problem.first_invalid_segment(path, config.verify_resolution) is None:
+            return result(MotionStatus.SOLVED, path, raw=raw_length)
+    return result(
+        MotionStatus.NO_MOTION,
+        reason=f"no verified path within {config.time_limit:g} s ({config.planner})",
+    )

@@ -1,0 +1,104 @@
+"""A joint space with a metric in metres, and the motion problem planners see.
+
+The weights make joint-space distances physical: `weights[i]` bounds, in metres per radian, how
+far any point of the robot (and what it holds) moves when joint i turns. Their weighted L1 norm
+of a joint step (`sweep`) therefore bounds every point's displacement, which is what makes a
+checking resolution mean something: checking a segment every `resolution` metres of sweep, no
+point of the robot jumps further than that between two checks, so no obstacle thicker than it
+can be tunnelled through.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+Conf = tuple[float, ...]
+Array = NDArray[np.float64]
+Point = Sequence[float] | NDArray[np.floating]
+"""A configuration as callers give it: a tuple or an array."""
+
+
+@dataclass(frozen=True)
+class JointSpace:
+    lower: Conf
+    upper: Conf
+    weights: Conf
+    """Metres per radian: a bound on any robot point's motion per unit of each joint."""
+
+    def __post_init__(self) -> None:
+        if not len(self.lower) == len(self.upper) == len(self.weights):
+            raise ValueError("joint space bounds and weights differ in length")
+        if any(lo > hi for lo, hi in zip(self.lower, self.upper, strict=True)):
+            raise ValueError(f"joint space lower bounds {self.lower} exceed the upper ones")
+        if any(w <= 0 for w in self.weights):
+            raise ValueError(f"joint space weights must be positive: {self.weights}")
+
+    @property
+    def dimension(self) -> int:
+        return len(self.lower)
+
+    def sample(self, rng: np.random.Generator) -> Array:
+        return rng.uniform(self.lower, self.upper)
+
+    def within(self, q: Point) -> bool:
+        return all(
+            lo - 1e-9 <= v <= hi + 1e-9 for lo, v, hi in zip(self.lower, q, self.upper, strict=True)
+        )
+
+    def distance(self, a: Point, b: Point) -> float:
+        """Weighted Euclidean distance: the planners' nearest-neighbour metric."""
+        d = (np.asarray(a) - np.asarray(b)) * self.weights
+        return float(math.sqrt(float(d @ d)))
+
+    def sweep(self, a: Point, b: Point) -> float:
+        """Weighted L1 distance: a bound on how far any robot point moves from `a` to `b`."""
+        return float(np.abs((np.asarray(a) - np.asarray(b)) * self.weights).sum())
+
+    def steps(self, a: Point, b: Point, resolution: float) -> Array:
+        """Configurations from `a` to `b`, both included, consecutive ones at most `resolution`
+        apart in sweep."""
+        count = max(1, math.ceil(self.sweep(a, b) / resolution))
+        fractions = np.linspace(0.0, 1.0, count + 1)[:, None]
+        start = np.asarray(a, dtype=float)
+        points: Array = start + fractions * (np.asarray(b, dtype=float) - start)
+        return points
+
+
+@dataclass
+class MotionProblem:
+    """What a planner sees: the space and a validity function (True when a configuration is
+    free). Every validity call is counted."""
+
+    space: JointSpace
+    validity: Callable[[Array], bool]
+    checks: int = field(default=0, init=False)
+
+    def valid(self, q: Array) -> bool:
+        self.checks += 1
+        return bool(self.validity(q))
+
+    def segment_valid(self, a: Point, b: Point, resolution: float) -> bool:
+        """Whether the straight segment is free, checked every `resolution` of sweep (from the
+        end after `a`; `a` itself is the caller's)."""
+        return all(self.valid(q) for q in self.space.steps(a, b, resolution)[1:])
+
+    def first_invalid_segment(self, path: Sequence[Point], resolution: float) -> int | None:
+        """The index of the first segment of `path` that is not free (checked from its first
+        configuration on), or None when the whole path is."""
+        if not self.valid(np.asarray(path[0], dtype=float)):
+            return 0
+        for index in range(len(path) - 1):
+            if not self.segment_valid(path[index], path[index + 1], resolution):
+                return index
+        return None
+
+
+def path_sweep(space: JointSpace, path: Sequence[Point]) -> float:
+    """The path's length in sweep (metres)."""
+    return sum(space.sweep(a, b) for a, b in itertools.pairwise(path))

@@ -1,0 +1,145 @@
+"""Motion planning on small 2-D problems whose geometry is known exactly."""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+import pytest
+
+from tamp.motion import (
+    PLANNERS,
+    JointLimits,
+    JointSpace,
+    MotionConfig,
+    MotionProblem,
+    MotionStatus,
+    plan_motion,
+    retime,
+)
+
+SPACE = JointSpace((0.0, 0.0), (1.0, 1.0), (1.0, 1.0))
+
+
+def wall(thickness: float, gap_above: float = 0.9) -> MotionProblem:
+    """A vertical wall at x = 0.5, open above `gap_above`."""
+
+    def free(q: np.ndarray) -> bool:
+        return not (abs(q[0] - 0.5) <= thickness / 2 and q[1] < gap_above)
+
+    return MotionProblem(SPACE, free)
+
+
+def crosses_wall(path: tuple[tuple[float, ...], ...], thickness: float) -> bool:
+    """Whether the path, followed densely, goes through the wall of `wall(thickness)`.
+
+    The verification checks every `verify_resolution` of sweep, so a path may graze a corner
+    by less than half of it (the deepest a point can be between two free checks); it may not
+    go through."""
+    grazing = MotionConfig().verify_resolution / 2
+    return any(
+        abs(q[0] - 0.5) <= thickness / 2 - grazing and q[1] < 0.9 - grazing
+        for a, b in itertools.pairwise(path)
+        for q in SPACE.steps(a, b, 1e-4)
+    )
+
+
+def test_a_coarse_step_tunnels_and_the_fine_one_does_not() -> None:
+    problem = wall(0.02)
+    straight = [(0.13, 0.5), (0.93, 0.5)]  # checked at x = 0.48 and 0.53 with a 5 cm step
+    assert problem.first_invalid_segment(straight, resolution=0.05) is None  # tunnels
+    assert problem.first_invalid_segment(straight, resolution=0.01) == 0
+
+
+@pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
+def test_the_path_around_a_thin_wall_never_crosses_it(planner: str) -> None:
+    problem = wall(0.02)
+    # A coarse planning step lets the planner tunnel; the verification must catch it.
+    config = MotionConfig(planner=planner, resolution=0.1, range=0.2, time_limit=5.0)
+    for seed in range(5):
+        result = plan_motion(problem, (0.1, 0.5), (0.9, 0.5), np.random.default_rng(seed), config)
+        assert result.status is MotionStatus.SOLVED, result.reason
+        assert result.path[0] == (0.1, 0.5) and result.path[-1] == (0.9, 0.5)
+        assert not crosses_wall(result.path, 0.02)
+        assert max(q[1] for q in result.path) >= 0.9  # it went over the wall
+        assert result.length <= result.raw_length + 1e-9
+
+
+def test_a_free_straight_segment_skips_the_planner() -> None:
+    result = plan_motion(wall(0.02), (0.1, 0.1), (0.3, 0.8), np.random.default_rng(0))
+    assert result.solved and result.direct and len(result.path) == 2
+
+
+@pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
+def test_a_goal_in_collision_is_no_motion_at_once(planner: str) -> None:
+    result = plan_motion(
+        wall(0.02), (0.1, 0.5), (0.5, 0.5), np.random.default_rng(0), MotionConfig(planner=planner)
+    )
+    assert result.status is MotionStatus.NO_MOTION
+    assert result.reason == "goal in collision"
+
+
+@pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
+def test_an_enclosed_goal_is_no_motion_within_the_time_limit(planner: str) -> None:
+    def free(q: np.ndarray) -> bool:  # a closed box around the goal
+        return not (0.05 >= max(abs(q[0] - 0.8), abs(q[1] - 0.8)) >= 0.03)
+
+    config = MotionConfig(planner=planner, time_limit=0.5)
+    result = plan_motion(
+        MotionProblem(SPACE, free), (0.1, 0.1), (0.8, 0.8), np.random.default_rng(0), config
+    )
+    assert result.status is MotionStatus.NO_MOTION
+    assert "no verified path" in result.reason
+    assert result.seconds < config.time_limit + 1.0  # gives up, never hangs
+
+
+def test_outside_the_limits_is_no_motion_and_a_wrong_shape_is_an_error() -> None:
+    problem = wall(0.02)
+    result = plan_motion(problem, (0.1, 0.5), (1.5, 0.5), np.random.default_rng(0))
+    assert result.reason == "goal outside the joint limits"
+    with pytest.raises(ValueError, match="shape"):
+        plan_motion(problem, (0.1, 0.5, 0.0), (0.9, 0.5), np.random.default_rng(0))
+
+
+def test_bad_options_are_rejected() -> None:
+    with pytest.raises(ValueError, match="unknown motion planner"):
+        MotionConfig(planner="a-star")
+    with pytest.raises(ValueError, match="time_limit"):
+        MotionConfig(time_limit=0)
+    with pytest.raises(ValueError, match="weights"):
+        JointSpace((0.0,), (1.0,), (0.0,))
+
+
+@pytest.mark.parametrize("planner", [p for p in PLANNERS if p != "plain-rrt-connect"])
+def test_every_ompl_planner_runs(planner: str) -> None:
+    config = MotionConfig(planner=planner, time_limit=1.0, try_direct=False, resolution=0.01)
+    result = plan_motion(wall(0.02), (0.1, 0.5), (0.9, 0.5), np.random.default_rng(0), config)
+    if result.solved:  # an optimising planner may use its whole budget; none may cross the wall
+        assert not crosses_wall(result.path, 0.02)
+
+
+@pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
+def test_the_same_seed_gives_the_same_path(planner: str) -> None:
+    config = MotionConfig(planner=planner)
+    paths = [
+        plan_motion(wall(0.02), (0.1, 0.5), (0.9, 0.5), np.random.default_rng(7), config).path
+        for _ in range(2)
+    ]
+    assert paths[0] == paths[1]
+
+
+def test_retiming_respects_the_limits_and_passes_through_the_waypoints() -> None:
+    path = [(0.0, 0.0), (1.0, 0.2), (1.0, 0.21), (0.0, 1.0)]
+    limits = JointLimits(velocity=(1.0, 2.0), acceleration=(4.0, 1.0), scale=0.5)
+    trajectory = retime(path, limits)
+    for k, t in enumerate(trajectory.times):
+        q, v = trajectory.sample(t)
+        assert np.allclose(q, path[k]) and np.allclose(v, 0.0)  # rest at every waypoint
+    dt = 1e-3
+    positions, velocities = trajectory.at_rate(1 / dt)
+    assert np.allclose(positions[-1], path[-1])
+    assert (np.abs(velocities) <= np.array([0.5, 1.0]) + 1e-9).all()
+    accelerations = np.diff(velocities, axis=0) / dt
+    assert (np.abs(accelerations) <= np.array([2.0, 0.5]) * 1.05 + 1e-6).all()
+    # Finite differences of the positions agree with the velocities.
+    assert np.allclose(np.diff(positions, axis=0)[:-1] / dt, velocities[:-2], atol=2e-3)
