@@ -6,6 +6,7 @@
                        [--json] [--strict]
     tamp tasks
     tamp show TASK [--variant default|broad] [--seed N] [--out scene.png]
+    tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
 
 Exit status: 0 solved, 1 no plan (unsolvable or timed out, with the reason), 2 bad input.
 """
@@ -79,7 +80,71 @@ def _parser() -> argparse.ArgumentParser:
     show.add_argument("--out", type=Path, default=Path("scene.png"))
     show.add_argument("--width", type=int, default=640)
     show.add_argument("--height", type=int, default=480)
+    bench = commands.add_parser("bench", help="run a benchmark that ships with the package")
+    bench.add_argument("name", choices=("motion",))
+    bench.add_argument(
+        "--queries", type=int, default=50, help="queries of each kind (free, holding)"
+    )
+    bench.add_argument(
+        "--planners",
+        default="rrt-connect,plain-rrt-connect",
+        help="comma-separated planner names, run side by side on the same queries",
+    )
+    bench.add_argument("--tasks", default="", help="comma-separated task names (default: all)")
+    bench.add_argument("--time-limit", type=float, default=5.0, help="seconds per query")
+    bench.add_argument("--seed", type=int, default=0)
+    bench.add_argument("--json", action="store_true", help="print the whole result as JSON")
+    bench.add_argument("--out", type=Path, default=None, help="also write the JSON here")
     return parser
+
+
+def _bench(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
+    from tamp.bench import MotionBenchConfig, motion_benchmark
+    from tamp.motion import MotionConfig
+    from worlds.tasks import TASKS
+
+    tasks = tuple(t for t in args.tasks.split(",") if t)
+    unknown = [t for t in tasks if t not in TASKS]
+    if unknown or args.queries < 1:
+        problem = f"no task {unknown[0]!r}" if unknown else "--queries must be at least 1"
+        print(f"tamp bench: {problem}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    try:
+        planners = tuple(p for p in args.planners.split(",") if p)
+        for planner in planners:
+            MotionConfig(planner=planner)
+        default = MotionBenchConfig()
+        config = replace(
+            default,
+            queries=args.queries,
+            planners=planners,
+            tasks=tasks,
+            seed=args.seed,
+            motion=replace(default.motion, time_limit=args.time_limit),
+        )
+    except ValueError as error:
+        print(f"tamp bench: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    result = motion_benchmark(config)
+    text = json.dumps(result, indent=2)
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(text + "\n")
+    if args.json:
+        print(text)
+    else:
+        print(f"{args.queries} free and {args.queries} holding queries, {args.time_limit:g} s each")
+        for planner, kinds in result["planners"].items():
+            for kind, row in kinds.items():
+                print(
+                    f"{planner:18s} {kind:8s} solved {row['solved']}/{row['queries']}"
+                    f"  median {row['median_seconds']:.3f} s  max {row['max_seconds']:.3f} s"
+                    f"  length {row['median_raw_length']:.2f} -> {row['median_length']:.2f} m"
+                    f"  {row['checks_per_second']} checks/s  in collision {row['in_collision']}"
+                )
+    return EXIT_SOLVED
 
 
 def _tasks(_: argparse.Namespace) -> int:
@@ -214,6 +279,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _tasks(args)
     if args.command == "show":
         return _show(args)
+    if args.command == "bench":
+        return _bench(args)
     raise AssertionError(args.command)
 
 

@@ -17,9 +17,12 @@ import pybullet as p
 from numpy.typing import NDArray
 
 from worlds.pose import Pose
-from worlds.robot import ARM_JOINTS, FINGER_JOINTS, panda_model
+from worlds.robot import ARM_JOINTS, FINGER_JOINTS, FINGER_LINKS, panda_model
 from worlds.spec import WorldSpec
 from worlds.urdf import body_urdf, table_body
+
+FINGER_FRICTION = 1.5
+"""The fingertips' friction coefficient (Bullet's default of 0.5 lets a 0.2 kg nut slip)."""
 
 
 @dataclass(frozen=True)
@@ -76,14 +79,25 @@ class PyBulletWorld:
             for link in body.links[1:]:
                 assert link.joint is not None
                 self.set_joint(body.name, f"{link.name}_joint", link.joint.initial)
+        for finger in FINGER_LINKS:  # rubber fingertips: objects are held by friction
+            p.changeDynamics(
+                self.robot,
+                self._links[self.robot][finger],
+                lateralFriction=FINGER_FRICTION,
+                spinningFriction=0.01,
+                physicsClientId=c,
+            )
         self.set_arm(spec.robot.home)
         self.set_gripper(0.08)
 
     # -- state --
 
-    def set_arm(self, q: Sequence[float]) -> None:
-        for index, value in zip(self.arm, q, strict=True):
-            p.resetJointState(self.robot, index, float(value), physicsClientId=self.client)
+    def set_arm(self, q: Sequence[float], velocities: Sequence[float] | None = None) -> None:
+        speeds = velocities if velocities is not None else [0.0] * len(self.arm)
+        for index, value, speed in zip(self.arm, q, speeds, strict=True):
+            p.resetJointState(
+                self.robot, index, float(value), float(speed), physicsClientId=self.client
+            )
 
     def arm_positions(self) -> tuple[float, ...]:
         states = p.getJointStates(self.robot, self.arm, physicsClientId=self.client)
@@ -142,6 +156,47 @@ class PyBulletWorld:
     @property
     def robot_links(self) -> Mapping[str, int]:
         return self._links[self.robot]
+
+    # -- control --
+
+    def arm_velocities(self) -> tuple[float, ...]:
+        states = p.getJointStates(self.robot, self.arm, physicsClientId=self.client)
+        return tuple(float(s[1]) for s in states)
+
+    def drive_arm(
+        self,
+        q: Sequence[float],
+        qd: Sequence[float],
+        *,
+        position_gain: float,
+        velocity_gain: float,
+        forces: Sequence[float],
+    ) -> None:
+        """Command the arm's motors (position control with a velocity feed-forward) until the
+        next command; `step` advances the physics."""
+        p.setJointMotorControlArray(
+            self.robot,
+            self.arm,
+            p.POSITION_CONTROL,
+            targetPositions=[float(v) for v in q],
+            targetVelocities=[float(v) for v in qd],
+            positionGains=[position_gain] * len(self.arm),
+            velocityGains=[velocity_gain] * len(self.arm),
+            forces=[float(f) for f in forces],
+            physicsClientId=self.client,
+        )
+
+    def drive_gripper(self, width: float, force: float) -> None:
+        """Command both fingers towards an opening of `width`, pushing with at most `force`
+        newtons each (closing on an object stalls them against it)."""
+        p.setJointMotorControlArray(
+            self.robot,
+            self.fingers,
+            p.POSITION_CONTROL,
+            targetPositions=[width / 2] * 2,
+            forces=[force] * 2,
+            physicsClientId=self.client,
+        )
 
     # -- collisions --
 

@@ -26,6 +26,10 @@ from worlds.spec import Body, Box, Cylinder, Mesh, Part
 _FIT = MAX_FINGER_WIDTH - 0.005
 """Widest span the fingers can close on, with a margin."""
 
+OPEN_MARGIN = 0.02
+"""Metres the fingers open beyond a grasp's width before closing on the object: the opening
+IK plans the approach with and the executor uses."""
+
 _DEPTH = 0.015
 """How far the fingertips reach past the top of what they grasp."""
 
@@ -37,6 +41,11 @@ class Grasp:
     """The finger opening that just fits the object, in metres."""
     kind: str = "top"
     """top, side, handle or antipodal."""
+
+    @property
+    def opening(self) -> float:
+        """The finger opening to approach with."""
+        return min(MAX_FINGER_WIDTH, self.width + OPEN_MARGIN)
 
 
 def _frame(z_axis: np.ndarray, y_axis: np.ndarray, origin: np.ndarray) -> Pose:

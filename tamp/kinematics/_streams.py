@@ -22,6 +22,7 @@ from tamp.kinematics._placements import sample_above, sample_placements
 from tamp.motion import MotionConfig, MotionResult, plan_motion
 from worlds.drake_world import DrakeWorld
 from worlds.pose import IDENTITY, Pose
+from worlds.robot import MAX_FINGER_WIDTH
 from worlds.spec import Region, WorldSpec
 
 Conf = tuple[float, ...]
@@ -117,6 +118,14 @@ class RobotStreams:
         The path is checked with the object where it lies and the fingers allowed to touch it;
         a place runs it with the object in hand, down onto where it will rest."""
         scene = self.scene
+        with scene.world.preserved():
+            scene.world.set_gripper(grasp.opening)  # as the executor will approach
+            return self._pick_path(obj, X_WO, grasp, rng)
+
+    def _pick_path(
+        self, obj: str, X_WO: Pose, grasp: Grasp, rng: np.random.Generator
+    ) -> tuple[Conf, Trajectory] | None:
+        scene = self.scene
         X_WG = X_WO @ grasp.X_GO.inverse()
         # The fingers may touch what they grasp, and the table under a thin object.
         ignore = (obj, "table", *scene.pick_ignores.get(obj, ()))
@@ -155,28 +164,35 @@ class RobotStreams:
     def plan_free_motion(
         self, q1: Conf | str, q2: Conf | str, rng: np.random.Generator
     ) -> tuple[Trajectory] | None:
-        return self._motion(q1, q2, None, rng)
+        return self._motion(q1, q2, "", None, rng)
 
     def plan_holding_motion(
         self, q1: Conf | str, q2: Conf | str, obj: str, grasp: Grasp, rng: np.random.Generator
     ) -> tuple[Trajectory] | None:
-        return self._motion(q1, q2, Attachment(obj, grasp.X_GO), rng)
+        return self._motion(q1, q2, obj, grasp, rng)
 
     def _motion(
         self,
         q1: Conf | str,
         q2: Conf | str,
-        attachment: Attachment | None,
+        obj: str,
+        grasp: Grasp | None,
         rng: np.random.Generator,
     ) -> tuple[Trajectory] | None:
         """A verified collision-free path in the world as it stands (the fluent wrapper has
         put the other objects where the plan has them); None when there is none."""
-        if isinstance(q1, str) or isinstance(q2, str):
+        if isinstance(q2, str):
+            return None  # nothing can aim for a configuration no one knows
+        if isinstance(q1, str):
             # From a learned action's unknown end: the executor replans from where it ends.
-            return (Trajectory(tuple(q for q in (q1, q2) if not isinstance(q, str)), True),)
+            return (Trajectory((q2,), unknown_start=True),)
         scene = self.scene
-        with arm_motion_problem(scene.kinematics, attachment=attachment) as problem:
-            result = plan_motion(problem, q1, q2, rng, scene.motion)
+        with scene.world.preserved():
+            # The fingers as the executor has them: closed on what they hold, or wide open.
+            scene.world.set_gripper(MAX_FINGER_WIDTH if grasp is None else grasp.width)
+            attachment = None if grasp is None else Attachment(obj, grasp.X_GO)
+            with arm_motion_problem(scene.kinematics, attachment=attachment) as problem:
+                result = plan_motion(problem, q1, q2, rng, scene.motion)
         self.motions.append(result)
         return (Trajectory(result.path),) if result.solved else None
 

@@ -1,5 +1,6 @@
-"""Post-processing of a raw path: random shortcuts, then dropping waypoints that a straight
-segment can skip. Both only ever replace a piece of path by a segment that was checked."""
+"""Post-processing of a raw path: dropping waypoints that a straight segment can skip, random
+shortcuts, and dropping waypoints again. Each only ever replaces a piece of path by segments
+that were checked."""
 
 from __future__ import annotations
 
@@ -23,7 +24,13 @@ def shortcut(
     """Random shortcuts: join two random points of the path (anywhere on its segments) by a
     straight segment when it is free."""
     space = problem.space
-    path = [np.asarray(q, dtype=float) for q in path]
+    # Skipping waypoints first: a nearly straight raw path collapses at once.
+    path = drop_waypoints(
+        problem,
+        [np.asarray(q, dtype=float) for q in path],
+        resolution=resolution,
+        deadline=deadline,
+    )
     for _ in range(attempts):
         if len(path) < 3 or time.perf_counter() > deadline:
             break
@@ -41,7 +48,7 @@ def shortcut(
         a = _point(path, cumulative, lengths, i, u)
         b = _point(path, cumulative, lengths, j, v)
         # The pieces left of the two cut segments are checked anew: their checks fall elsewhere.
-        pieces = ((path[i], a), (a, b), (b, path[j + 1]))
+        pieces = ((a, b), (path[i], a), (b, path[j + 1]))  # the one likeliest to fail first
         if all(problem.segment_valid(p, q, resolution) for p, q in pieces):
             path = [*path[: i + 1], a, b, *path[j + 1 :]]
     return drop_waypoints(problem, path, resolution=resolution, deadline=deadline)

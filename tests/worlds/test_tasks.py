@@ -75,7 +75,7 @@ def _goal_state(name: str, world: PyBulletWorld) -> None:
         world.set_joint("machine", "lid_joint", 0.0)
         if name == "coffee_preparation":
             world.set_pose("mug", world.pose("machine") @ specs["place-on"].outcome)  # type: ignore[operator]
-            world.set_joint("cabinet", "drawer_joint", 0.12)
+            world.set_joint("cabinet", "drawer_joint", 0.16)
 
 
 @pytest.mark.parametrize("name", sorted(TASKS))

@@ -52,8 +52,9 @@ class TaskDefinition:
     """Facts the learned actions achieve, each with its test on the physics state (read back by
     `TaskInstance.observe` when replanning)."""
     fluent_joints: Mapping[str, tuple[str, float]] = field(default_factory=dict)
-    """For fluent streams: a fact of this predicate about a fixture puts its joint (name) at
-    this position in the kinematic model, e.g. ``LidOpen`` -> ``("lid_joint", 1.7)``."""
+    """A fact of this predicate about a fixture means its joint (name) is at this position,
+    e.g. ``LidOpen`` -> ``("lid_joint", 1.7)``: fluent streams see the kinematic model so, and
+    a learned action's nominal outcome sets it."""
     pre_streams: Mapping[str, str] = field(default_factory=dict)
     """Stream name -> the learned action whose start configurations it samples."""
     outcome_streams: Mapping[str, str] = field(default_factory=dict)

@@ -1,8 +1,9 @@
 ; Coffee (mimicgen Coffee): put the pod into the machine's holder and close the lid. Inserting
 ; and closing are learned; they follow each other and form one handoff section (closing may
-; start from wherever inserting ended: (PreClose machine p0-machine qhat close-policy)).
+; start from wherever inserting ended, qhat, right after inserting).
 (define (domain coffee)
-  (:requirements :strips :typing :negative-preconditions)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
+                 :existential-preconditions :equality)
   (:types obj pose grasp conf traj policy)
   (:constants qhat - conf insert-policy close-policy - policy)
   (:predicates
@@ -46,5 +47,8 @@
   ; learned, hand empty: from PreClose states to Closed states
   (:action close
     :parameters (?h - obj ?ph - pose ?q1 - conf ?pi - policy)
-    :precondition (and (PreClose ?h ?ph ?q1 ?pi) (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
+    ; from a sampled start, or straight after inserting (one section)
+    :precondition (and (or (PreClose ?h ?ph ?q1 ?pi)
+                           (and (= ?q1 qhat) (exists (?o - obj) (Inserted ?o ?h insert-policy))))
+                       (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
     :effect (and (Closed ?h ?pi) (AtConf qhat) (CanMove) (not (AtConf ?q1)))))

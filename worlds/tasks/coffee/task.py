@@ -45,11 +45,11 @@ DEFINITION = TaskDefinition(
     description="insert the pod into the machine's holder and close the lid",
     learned=("insert", "close"),
     success=success,
+    fluent_joints={"closed": ("lid_joint", 0.0)},
     # Closing follows inserting, from wherever it ended: the two form one handoff section.
     static_facts=(
         "(Inserts pod machine)",
         "(Lidded machine)",
-        "(PreClose machine p0-machine qhat close-policy)",
     ),
     pre_actions={
         "insert": PreActionSpec(

@@ -2,7 +2,8 @@
 ; (section 1), open the drawer (section 2), pick the pod out of it, insert it and close the lid
 ; (section 3). The placing, opening, inserting and closing are learned.
 (define (domain coffee_preparation)
-  (:requirements :strips :typing :negative-preconditions)
+  (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
+                 :existential-preconditions :universal-preconditions :equality)
   (:types obj pose grasp conf traj policy)
   (:constants qhat - conf place-policy open-policy drawer-policy insert-policy close-policy - policy)
   (:predicates
@@ -36,7 +37,9 @@
     :effect (and (AtConf ?q2) (not (AtConf ?q1)) (not (CanMove))))
   (:action pick
     :parameters (?o - obj ?p - pose ?g - grasp ?q - conf ?t - traj)
-    :precondition (and (Kin ?q ?t ?o ?g ?p) (AtPose ?o ?p) (HandEmpty) (AtConf ?q))
+    ; nothing comes out of a closed drawer
+    :precondition (and (Kin ?q ?t ?o ?g ?p) (AtPose ?o ?p) (HandEmpty) (AtConf ?q)
+                       (forall (?h - obj) (imply (InDrawer ?o ?h) (DrawerOpen ?h drawer-policy))))
     :effect (and (AtGrasp ?o ?g) (CanMove) (not (AtPose ?o ?p)) (not (HandEmpty))))
   (:action place
     :parameters (?o - obj ?p - pose ?g - grasp ?q - conf ?t - traj)
@@ -52,12 +55,19 @@
   ; learned, hand empty: from PreOpenLid states to LidOpen states
   (:action open-lid
     :parameters (?h - obj ?ph - pose ?q1 - conf ?pi - policy)
-    :precondition (and (PreOpenLid ?h ?ph ?q1 ?pi) (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
+    ; from a sampled start, or straight after placing the mug (one section)
+    :precondition (and (or (PreOpenLid ?h ?ph ?q1 ?pi)
+                           (and (= ?q1 qhat) (exists (?o - obj) (Stacked ?o ?h place-policy))
+                                (not (Closed ?h close-policy))))
+                       (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
     :effect (and (LidOpen ?h ?pi) (AtConf qhat) (CanMove) (not (AtConf ?q1)) (not (Closed ?h close-policy))))
   ; learned, hand empty: from PreClose states to Closed states
   (:action close
     :parameters (?h - obj ?ph - pose ?q1 - conf ?pi - policy)
-    :precondition (and (PreClose ?h ?ph ?q1 ?pi) (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
+    ; from a sampled start, or straight after inserting (one section)
+    :precondition (and (or (PreClose ?h ?ph ?q1 ?pi)
+                           (and (= ?q1 qhat) (exists (?o - obj) (Inserted ?o ?h insert-policy))))
+                       (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
     :effect (and (Closed ?h ?pi) (AtConf qhat) (CanMove) (not (AtConf ?q1)) (not (LidOpen ?h open-policy))))
   ; learned, hand empty: open the drawer; what is in it slides out with it
   (:action open-drawer

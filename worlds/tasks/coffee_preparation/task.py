@@ -65,9 +65,6 @@ DEFINITION = TaskDefinition(
         "(Inserts pod machine)",
         "(Drawer cabinet)",
         "(InDrawer pod cabinet)",
-        # Opening the lid follows placing the mug, closing follows inserting: merged sections.
-        "(PreOpenLid machine p0-machine qhat open-policy)",
-        "(PreClose machine p0-machine qhat close-policy)",
     ),
     pre_actions={
         "place-on": PreActionSpec(
@@ -83,7 +80,6 @@ DEFINITION = TaskDefinition(
         "close": PreActionSpec(LID_PUSH, height=(0.0, 0.02), link="lid", holding=False),
     },
     grasp_parts={"mug": "body"},
-    pick_ignores={"pod": ("cabinet",)},
     achievements={
         "(Stacked mug machine place-policy)": mug_placed,
         "(LidOpen machine open-policy)": lid_open,
@@ -91,7 +87,11 @@ DEFINITION = TaskDefinition(
         "(Inserted pod machine insert-policy)": pod_in_machine,
         "(Closed machine close-policy)": lid_closed_on_pod,
     },
-    fluent_joints={"lidopen": ("lid_joint", 1.7), "draweropen": ("drawer_joint", 0.12)},
+    fluent_joints={
+        "lidopen": ("lid_joint", 1.7),
+        "closed": ("lid_joint", 0.0),
+        "draweropen": ("drawer_joint", 0.16),
+    },
     pre_streams={
         "sample-pre-place": "place-on",
         "sample-pre-open-lid": "open-lid",

@@ -24,7 +24,7 @@ fixtures:
         parts:
           - {name: lid, box: [0.05, 0.045, 0.005], at: {xyz: [0.05, 0, 0.005]}, color: [0.6, 0.15, 0.1, 1]}
   cabinet:
-    # The drawer slides out along the cabinet's -x axis, towards the robot, up to 12 cm.
+    # The drawer slides out along the cabinet's -x axis, towards the robot, up to 16 cm.
     pose: {xyz: [0.05, 0.25, 0.0]}
     links:
       shell:
@@ -36,7 +36,7 @@ fixtures:
           - {box: [0.005, 0.08, 0.045], at: {xyz: [0.085, 0, 0.05]}, color: [0.55, 0.4, 0.25, 1]}
       drawer:
         parent: shell
-        joint: {type: prismatic, axis: [-1, 0, 0], origin: {xyz: [0, 0, 0.012]}, range: [0.0, 0.12], initial: 0.0}
+        joint: {type: prismatic, axis: [-1, 0, 0], origin: {xyz: [0, 0, 0.012]}, range: [0.0, 0.16], initial: 0.0}
         parts:
           - {name: floor, box: [0.075, 0.065, 0.002], at: {xyz: [0, 0, 0.0]}, color: [0.7, 0.55, 0.35, 1]}
           - {box: [0.075, 0.003, 0.03], at: {xyz: [0, 0.062, 0.03]}, color: [0.7, 0.55, 0.35, 1]}
@@ -53,11 +53,12 @@ objects:
       - {name: handle, box: [0.012, 0.004, 0.025], at: {xyz: [0.045, 0, 0.05]}, color: [0.85, 0.85, 0.8, 1]}
   pod:
     mass: 0.02
-    # In the closed drawer: the drawer floor's top is at z = 0.014 in the cabinet frame.
-    region: {x: [0.03, 0.07], y: [0.23, 0.27], yaw: [-3.1416, 3.1416], z: 0.014}
+    # Near the front of the closed drawer (the floor's top is at z = 0.014): opened 16 cm, the
+    # drawer brings it out from under the cabinet's top with room for the fingers around it.
+    region: {x: [0.025, 0.035], y: [0.245, 0.255], yaw: [-3.1416, 3.1416], z: 0.014}
     parts:
       - {cylinder: [0.0243, 0.0231], at: {xyz: [0, 0, 0.0231]}, color: [0.45, 0.3, 0.15, 1]}
 variants:
   broad:
     mug: {x: [-0.25, -0.08], y: [-0.12, 0.1], yaw: [-3.1416, 3.1416]}
-    pod: {x: [0.01, 0.09], y: [0.21, 0.29], yaw: [-3.1416, 3.1416], z: 0.014}
+    pod: {x: [0.022, 0.038], y: [0.24, 0.26], yaw: [-3.1416, 3.1416], z: 0.014}

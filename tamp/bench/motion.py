@@ -1,0 +1,192 @@
+"""The motion benchmark: free and holding queries drawn from the task scenes, run by OMPL's
+RRT-Connect and by the plain RRT-Connect over the same injected functions, side by side.
+
+A free query joins two configurations the planner really asks for: the home configuration
+or an approach configuration of one object, and an approach configuration of another. A
+holding query carries an object from where it is picked to where it is placed (a placement
+sampled in its region), the grasp attached. Each path the pipeline returns is checked again at
+`recheck_resolution` (2 mm of sweep by default) by a check of its own.
+"""
+
+from __future__ import annotations
+
+import statistics
+import time
+from collections.abc import Iterator
+from dataclasses import dataclass, field, replace
+from typing import Any
+
+import numpy as np
+
+from tamp.kinematics import Attachment
+from tamp.kinematics._motion import arm_motion_problem
+from tamp.kinematics._streams import Conf, RobotStreams, Scene
+from tamp.motion import MotionConfig, MotionResult, plan_motion
+
+
+@dataclass(frozen=True)
+class MotionBenchConfig:
+    queries: int = 50
+    """Queries of each kind (free, holding)."""
+    planners: tuple[str, ...] = ("rrt-connect", "plain-rrt-connect")
+    """Run on the same queries, one after the other."""
+    motion: MotionConfig = field(default_factory=lambda: MotionConfig(try_direct=False))
+    """Options of every run (the planner field is replaced by each of `planners`). The
+    straight-segment shortcut is off so that the planners plan every query: it would answer
+    most tabletop queries alone (how many is reported as ``straight_free``)."""
+    recheck_resolution: float = 0.002
+    """Metres of sweep between the checks of the independent re-check."""
+    tasks: tuple[str, ...] = ()
+    """Task names to draw from (all when empty)."""
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class Query:
+    task: str
+    kind: str
+    """free or holding"""
+    start: Conf
+    goal: Conf
+    attachment: Attachment | None
+    scene: Scene = field(repr=False)
+
+
+def _queries(config: MotionBenchConfig) -> Iterator[Query]:
+    from worlds.tasks import TASKS, sample_task
+
+    names = config.tasks or tuple(TASKS)
+    rng = np.random.default_rng(config.seed)
+    seed = 0
+    while True:
+        for name in names:
+            instance = sample_task(TASKS[name], seed)
+            scene = instance.scene()
+            robot = RobotStreams(scene)
+            home = tuple(instance.spec.robot.home)
+            approaches: list[tuple[str, Any, Conf]] = []
+            for obj in instance.poses:
+                for (grasp,), _ in zip(robot.sample_grasp(obj, rng), range(4), strict=False):
+                    found = robot.inverse_kinematics(obj, instance.poses[obj], grasp, rng)
+                    if found is not None:
+                        approaches.append((obj, grasp, found[0]))
+                        break
+            if not approaches:
+                continue
+            first = approaches[int(rng.integers(len(approaches)))]
+            yield Query(name, "free", home, first[2], None, scene)
+            if len(approaches) > 1:
+                a, b = rng.choice(len(approaches), 2, replace=False)
+                yield Query(name, "free", approaches[a][2], approaches[b][2], None, scene)
+            obj, grasp, start = first
+            body = instance.spec.body(obj)
+            assert body.region is not None
+            for (X_WO,), _ in zip(
+                robot.sample_placement(obj, body.region, rng), range(20), strict=False
+            ):
+                placed = robot.inverse_kinematics(obj, X_WO, grasp, rng)
+                if placed is not None:
+                    yield Query(
+                        name, "holding", start, placed[0], Attachment(obj, grasp.X_GO), scene
+                    )
+                    break
+        seed += 1
+
+
+def draw_queries(config: MotionBenchConfig) -> list[Query]:
+    free: list[Query] = []
+    holding: list[Query] = []
+    for query in _queries(config):
+        chosen = free if query.kind == "free" else holding
+        if len(chosen) < config.queries:
+            chosen.append(query)
+        if len(free) == len(holding) == config.queries:
+            return free + holding
+    raise AssertionError("unreachable")
+
+
+def _run(
+    query: Query, planner: str, config: MotionBenchConfig, rng: np.random.Generator
+) -> dict[str, Any]:
+    motion = replace(config.motion, planner=planner)
+    with arm_motion_problem(query.scene.kinematics, attachment=query.attachment) as problem:
+        result: MotionResult = plan_motion(problem, query.start, query.goal, rng, motion)
+    in_collision = False
+    if result.solved:
+        with arm_motion_problem(query.scene.kinematics, attachment=query.attachment) as problem:
+            in_collision = (
+                problem.first_invalid_segment(result.path, config.recheck_resolution) is not None
+            )
+    return {
+        "task": query.task,
+        "kind": query.kind,
+        "solved": result.solved,
+        "reason": result.reason,
+        "direct": result.direct,
+        "seconds": result.seconds,
+        "checks": result.checks,
+        "raw_length": result.raw_length,
+        "length": result.length,
+        "waypoints": len(result.path),
+        "in_collision": in_collision,
+    }
+
+
+def _median(values: list[float]) -> float | None:
+    return statistics.median(values) if values else None
+
+
+def _summary(runs: list[dict[str, Any]], time_limit: float) -> dict[str, Any]:
+    solved = [r for r in runs if r["solved"]]
+    seconds = [r["seconds"] for r in runs]
+    checks = sum(r["checks"] for r in runs)
+    return {
+        "queries": len(runs),
+        "solved": len(solved),
+        "solved_within_limit": sum(r["seconds"] <= time_limit for r in solved),
+        "median_seconds": _median(seconds),
+        "max_seconds": max(seconds) if seconds else None,
+        "median_raw_length": _median([r["raw_length"] for r in solved]),
+        "median_length": _median([r["length"] for r in solved]),
+        "checks_per_second": round(checks / max(sum(seconds), 1e-9)),
+        "in_collision": sum(r["in_collision"] for r in runs),
+    }
+
+
+def motion_benchmark(config: MotionBenchConfig | None = None) -> dict[str, Any]:
+    """Per planner: queries, solved, median and max planning time (s), path lengths (metres of
+    sweep) before and after shortcutting, checks per second, and paths found in collision."""
+    config = config or MotionBenchConfig()
+    start = time.perf_counter()
+    queries = draw_queries(config)
+    drawing = time.perf_counter() - start
+    runs: dict[str, list[dict[str, Any]]] = {p: [] for p in config.planners}
+    rng = np.random.default_rng(config.seed)
+    straight_free = {"free": 0, "holding": 0}
+    for query in queries:  # planners alternate per query, so machine load hits both alike
+        with arm_motion_problem(query.scene.kinematics, attachment=query.attachment) as problem:
+            segment = [query.start, query.goal]
+            if problem.first_invalid_segment(segment, config.motion.verify_resolution) is None:
+                straight_free[query.kind] += 1
+        for planner in config.planners:
+            runs[planner].append(_run(query, planner, config, rng))
+    planners = {}
+    for planner, rows in runs.items():
+        planners[planner] = {
+            "all": _summary(rows, config.motion.time_limit),
+            "free": _summary([r for r in rows if r["kind"] == "free"], config.motion.time_limit),
+            "holding": _summary(
+                [r for r in rows if r["kind"] == "holding"], config.motion.time_limit
+            ),
+        }
+    return {
+        "benchmark": "motion",
+        "queries_per_kind": config.queries,
+        "time_limit": config.motion.time_limit,
+        "verify_resolution": config.motion.verify_resolution,
+        "recheck_resolution": config.recheck_resolution,
+        "seconds_drawing_queries": round(drawing, 2),
+        "straight_free": straight_free,
+        "planners": planners,
+        "runs": runs,
+    }

@@ -1,0 +1,45 @@
+"""Execution in PyBullet: trajectories followed under position control, grasps by friction,
+and the loop of the paper's Algorithm 1 (plan, run classical actions, hand off learned ones,
+replan).
+
+    with PyBulletWorld(instance.spec) as world:
+        for name, pose in instance.poses.items():
+            world.set_pose(name, pose)
+        report = run_episode(world, instance, nominal_outcomes(instance))
+"""
+
+from tamp.execution._actions import (
+    CLASSICAL,
+    ExecutionConfig,
+    StepReport,
+    StepStatus,
+    execute_classical,
+)
+from tamp.execution._controller import ControllerConfig, Tracking, follow
+from tamp.execution._loop import (
+    Handoff,
+    LearnedHandler,
+    Outcome,
+    RunConfig,
+    RunReport,
+    nominal_outcomes,
+    run_episode,
+)
+
+__all__ = [
+    "CLASSICAL",
+    "ControllerConfig",
+    "ExecutionConfig",
+    "Handoff",
+    "LearnedHandler",
+    "Outcome",
+    "RunConfig",
+    "RunReport",
+    "StepReport",
+    "StepStatus",
+    "Tracking",
+    "execute_classical",
+    "follow",
+    "nominal_outcomes",
+    "run_episode",
+]

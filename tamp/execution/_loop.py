@@ -1,0 +1,149 @@
+"""The execution loop of the paper's Algorithm 1: observe, plan, run the classical actions up to
+the first learned one, hand that one off, then observe and plan again."""
+
+from __future__ import annotations
+
+import enum
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
+from tamp.execution._controller import hold
+from tamp.language import load_domain
+from tamp.streams import PlanAction, SolveConfig, solve
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks._task import TaskInstance
+
+LearnedHandler = Callable[[PyBulletWorld, PlanAction], bool]
+"""Runs a learned action in the world; True when it reports success (the replan that follows
+reads what really happened either way)."""
+
+
+class Outcome(enum.Enum):
+    SUCCESS = "success"
+    """The task's success test holds."""
+    NO_PLAN = "no plan"
+    ACTION_FAILED = "action failed"
+    """A classical action failed (its report says why)."""
+    REPLAN_LIMIT = "replan limit"
+    TIME_LIMIT = "time limit"
+
+
+@dataclass(frozen=True)
+class RunConfig:
+    solve: SolveConfig = field(default_factory=lambda: SolveConfig(max_time=60.0))
+    """Each (re)plan's options."""
+    execution: ExecutionConfig = field(default_factory=ExecutionConfig)
+    max_plans: int = 10
+    """Plans in one episode (the first and the replans)."""
+    max_seconds: float = 600.0
+    """Wall-clock seconds for the episode."""
+
+
+@dataclass(frozen=True)
+class Handoff:
+    action: str
+    args: tuple[str, ...]
+    reported_success: bool
+
+
+@dataclass
+class RunReport:
+    outcome: Outcome = Outcome.NO_PLAN
+    reason: str = ""
+    steps: list[StepReport] = field(default_factory=list)
+    handoffs: list[Handoff] = field(default_factory=list)
+    plans: list[tuple[str, ...]] = field(default_factory=list)
+    """Each plan's action names."""
+    planning_seconds: list[float] = field(default_factory=list)
+    seconds: float = 0.0
+
+    @property
+    def replans(self) -> int:
+        return max(0, len(self.plans) - 1)
+
+
+def run_episode(
+    world: PyBulletWorld,
+    instance: TaskInstance,
+    learned: LearnedHandler,
+    config: RunConfig | None = None,
+) -> RunReport:
+    """Run `instance`'s task in `world` (already in the instance's initial state) to success,
+    failure or a limit."""
+    config = config or RunConfig()
+    start = time.perf_counter()
+    report = RunReport()
+    definition = instance.definition
+    scene = instance.scene()
+    controller = config.execution.controller
+    hold(world, controller, 1, (world.gripper_width(), controller.grip_force))
+    while True:
+        if definition.success(world):
+            report.outcome = Outcome.SUCCESS
+            break
+        if len(report.plans) >= config.max_plans:
+            report.outcome, report.reason = Outcome.REPLAN_LIMIT, f"{config.max_plans} plans made"
+            break
+        remaining = config.max_seconds - (time.perf_counter() - start)
+        if remaining <= 0:
+            report.outcome, report.reason = Outcome.TIME_LIMIT, f"{config.max_seconds:g} s spent"
+            break
+        state = instance.observe(world)
+        planning = time.perf_counter()
+        solve_config = config.solve
+        if solve_config.max_time > remaining:
+            from dataclasses import replace
+
+            solve_config = replace(solve_config, max_time=remaining)
+        result = solve(instance.stream_problem(scene, state), solve_config)
+        report.planning_seconds.append(time.perf_counter() - planning)
+        if not result.solved:
+            report.outcome, report.reason = Outcome.NO_PLAN, result.reason
+            break
+        report.plans.append(tuple(a.name for a in result.plan))
+        if not result.plan:  # the goal facts hold but the physics test does not
+            report.outcome = Outcome.NO_PLAN
+            report.reason = "the plan is empty yet the success test fails"
+            break
+        failed = False
+        for index, action in enumerate(result.plan):
+            if action.name not in CLASSICAL:
+                # Learned actions in a row are one section (insert then close): all of it runs
+                # before the replan that reads what it did.
+                for following in result.plan[index:]:
+                    if following.name in CLASSICAL:
+                        break
+                    success = learned(world, following)
+                    report.handoffs.append(Handoff(following.name, following.args, success))
+                break
+            step = execute_classical(world, action, config.execution)
+            report.steps.append(step)
+            if not step.done:
+                report.outcome, report.reason = (
+                    Outcome.ACTION_FAILED,
+                    f"{action.name}: {step.reason}",
+                )
+                failed = True
+                break
+        if failed:
+            break
+    report.seconds = time.perf_counter() - start
+    return report
+
+
+def nominal_outcomes(
+    instance: TaskInstance, config: ExecutionConfig | None = None
+) -> LearnedHandler:
+    """A handler that skips each learned action by setting its nominal outcome."""
+    from tamp.execution._nominal import apply_nominal_outcome
+
+    domain = load_domain(instance.definition.folder / "domain.pddl")
+    controller = (config or ExecutionConfig()).controller
+
+    def handle(world: PyBulletWorld, action: PlanAction) -> bool:
+        apply_nominal_outcome(world, instance, domain, action, controller)
+        return True
+
+    return handle

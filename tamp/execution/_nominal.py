@@ -1,0 +1,73 @@
+"""A learned action's nominal outcome, set directly in the world: the stand-in for a skill
+while none is trained (measuring the classical part alone), read off the action's PDDL effects.
+
+Added ``AtPose ?o ?p`` facts put the object at its predicted pose; added facts of a predicate
+the task maps to a fixture joint position (``LidOpen``, ``Closed``) put the joint there;
+the fingers open when the action leaves the hand empty. The arm goes back to its home
+configuration, out of the way of what moved (where a learned action ends is unknown to the
+planner anyway: ``qhat``).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from typing import Any
+
+from tamp.execution._controller import ControllerConfig, hold
+from tamp.language import Domain
+from tamp.language._syntax import (
+    AddEffect,
+    ConditionalEffect,
+    ConjunctiveEffect,
+    DeleteEffect,
+    Effect,
+    UniversalEffect,
+)
+from tamp.streams import PlanAction
+from worlds.pybullet_world import PyBulletWorld
+from worlds.robot import MAX_FINGER_WIDTH
+from worlds.tasks._task import TaskInstance
+
+
+def _literals(effect: Effect) -> Iterator[tuple[bool, str, tuple[str, ...]]]:
+    if isinstance(effect, AddEffect):
+        yield True, effect.atom.predicate.lower(), effect.atom.args
+    elif isinstance(effect, DeleteEffect):
+        yield False, effect.atom.predicate.lower(), effect.atom.args
+    elif isinstance(effect, ConjunctiveEffect):
+        for part in effect.effects:
+            yield from _literals(part)
+    elif isinstance(effect, ConditionalEffect | UniversalEffect):
+        raise ValueError("nominal outcomes read plain effects only")
+
+
+def apply_nominal_outcome(
+    world: PyBulletWorld,
+    instance: TaskInstance,
+    domain: Domain,
+    action: PlanAction,
+    controller: ControllerConfig,
+) -> None:
+    """Make `action`'s effects true in `world` as the plan predicted them."""
+    schema = next(a for a in domain.actions if a.name == action.name)
+    binding: dict[str, Any] = {
+        p.name: v for p, v in zip(schema.parameters, action.values, strict=True)
+    }
+    joints = instance.definition.fluent_joints
+    movable = {b.name for b in instance.spec.objects}
+    release = False
+    for added, predicate, args in _literals(schema.effect):
+        values = [binding.get(a, a) for a in args]
+        if predicate == "atpose" and added and values[0] in movable:
+            world.set_pose(values[0], values[1])
+        elif predicate in joints and added:
+            joint, position = joints[predicate]
+            world.set_joint(values[0], joint, position)
+        elif predicate == "handempty" and added:
+            release = True
+    world.set_arm(instance.spec.robot.home)
+    if release:
+        world.set_gripper(MAX_FINGER_WIDTH)
+    # Let what moved settle, the arm holding still.
+    gripper = (MAX_FINGER_WIDTH if release else world.gripper_width(), controller.grip_force)
+    hold(world, controller, controller.settle_steps, gripper)
