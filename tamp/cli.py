@@ -7,6 +7,7 @@
     tamp tasks
     tamp show TASK [--variant default|broad] [--seed N] [--out scene.png]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
+    tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
 
 Exit status: 0 solved, 1 no plan (unsolvable or timed out, with the reason), 2 bad input.
 """
@@ -19,6 +20,7 @@ import sys
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 from tamp.errors import BackendUnavailableError, PddlError, PlannerError
 from tamp.language import load_task
@@ -81,70 +83,102 @@ def _parser() -> argparse.ArgumentParser:
     show.add_argument("--width", type=int, default=640)
     show.add_argument("--height", type=int, default=480)
     bench = commands.add_parser("bench", help="run a benchmark that ships with the package")
-    bench.add_argument("name", choices=("motion",))
+    bench.add_argument("name", choices=("motion", "execution"))
     bench.add_argument(
-        "--queries", type=int, default=50, help="queries of each kind (free, holding)"
+        "--queries", type=int, default=50, help="motion: queries of each kind (free, holding)"
     )
     bench.add_argument(
         "--planners",
         default="rrt-connect,plain-rrt-connect",
-        help="comma-separated planner names, run side by side on the same queries",
+        help="motion: comma-separated planner names, run side by side on the same queries",
     )
+    bench.add_argument("--time-limit", type=float, default=5.0, help="motion: seconds per query")
+    bench.add_argument("--seeds", type=int, default=20, help="execution: episodes per task")
+    bench.add_argument("--variant", choices=("default", "broad"), default="default")
+    bench.add_argument("--workers", type=int, default=2, help="execution: processes")
     bench.add_argument("--tasks", default="", help="comma-separated task names (default: all)")
-    bench.add_argument("--time-limit", type=float, default=5.0, help="seconds per query")
-    bench.add_argument("--seed", type=int, default=0)
+    bench.add_argument("--seed", type=int, default=0, help="motion: the query sampler's seed")
     bench.add_argument("--json", action="store_true", help="print the whole result as JSON")
     bench.add_argument("--out", type=Path, default=None, help="also write the JSON here")
     return parser
 
 
 def _bench(args: argparse.Namespace) -> int:
-    from dataclasses import replace
-
-    from tamp.bench import MotionBenchConfig, motion_benchmark
-    from tamp.motion import MotionConfig
     from worlds.tasks import TASKS
 
     tasks = tuple(t for t in args.tasks.split(",") if t)
     unknown = [t for t in tasks if t not in TASKS]
-    if unknown or args.queries < 1:
-        problem = f"no task {unknown[0]!r}" if unknown else "--queries must be at least 1"
+    problem = f"no task {unknown[0]!r}" if unknown else ""
+    for option in ("queries", "seeds", "workers"):
+        if getattr(args, option) < 1:
+            problem = f"--{option} must be at least 1"
+    if args.time_limit <= 0:
+        problem = "--time-limit must be positive"
+    if problem:
         print(f"tamp bench: {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
-        planners = tuple(p for p in args.planners.split(",") if p)
-        for planner in planners:
-            MotionConfig(planner=planner)
-        default = MotionBenchConfig()
-        config = replace(
-            default,
-            queries=args.queries,
-            planners=planners,
-            tasks=tasks,
-            seed=args.seed,
-            motion=replace(default.motion, time_limit=args.time_limit),
-        )
+        result, lines = (_bench_motion if args.name == "motion" else _bench_execution)(args, tasks)
     except ValueError as error:
         print(f"tamp bench: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    result = motion_benchmark(config)
     text = json.dumps(result, indent=2)
     if args.out is not None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(text + "\n")
-    if args.json:
-        print(text)
-    else:
-        print(f"{args.queries} free and {args.queries} holding queries, {args.time_limit:g} s each")
-        for planner, kinds in result["planners"].items():
-            for kind, row in kinds.items():
-                print(
-                    f"{planner:18s} {kind:8s} solved {row['solved']}/{row['queries']}"
-                    f"  median {row['median_seconds']:.3f} s  max {row['max_seconds']:.3f} s"
-                    f"  length {row['median_raw_length']:.2f} -> {row['median_length']:.2f} m"
-                    f"  {row['checks_per_second']} checks/s  in collision {row['in_collision']}"
-                )
+    print(text if args.json else "\n".join(lines))
     return EXIT_SOLVED
+
+
+def _bench_motion(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[Any, list[str]]:
+    from dataclasses import replace
+
+    from tamp.bench import MotionBenchConfig, motion_benchmark
+    from tamp.motion import MotionConfig
+
+    planners = tuple(p for p in args.planners.split(",") if p)
+    for planner in planners:
+        MotionConfig(planner=planner)  # raises ValueError on a name no backend has
+    default = MotionBenchConfig()
+    config = replace(
+        default,
+        queries=args.queries,
+        planners=planners,
+        tasks=tasks,
+        seed=args.seed,
+        motion=replace(default.motion, time_limit=args.time_limit),
+    )
+    result = motion_benchmark(config)
+    lines = [f"{args.queries} free and {args.queries} holding queries, {args.time_limit:g} s each"]
+    for planner, kinds in result["planners"].items():
+        for kind, row in kinds.items():
+            lines.append(
+                f"{planner:18s} {kind:8s} solved {row['solved']}/{row['queries']}"
+                f"  median {row['median_seconds']:.3f} s  max {row['max_seconds']:.3f} s"
+                f"  length {row['median_raw_length']:.2f} -> {row['median_length']:.2f} m"
+                f"  {row['checks_per_second']} checks/s  in collision {row['in_collision']}"
+            )
+    return result, lines
+
+
+def _bench_execution(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[Any, list[str]]:
+    from tamp.bench import ExecutionBenchConfig, execution_benchmark
+
+    config = ExecutionBenchConfig(
+        seeds=args.seeds, tasks=tasks, variant=args.variant, workers=args.workers
+    )
+    result = execution_benchmark(config)
+    lines = [f"{args.seeds} seeds per task, learned actions skipped (nominal outcomes)"]
+    for task, row in result["tasks"].items():
+        lines.append(
+            f"{task:20s} success {row['success']}/{row['episodes']}"
+            f"  first plan median {row['median_first_plan_seconds']:.2f} s"
+            f"  max joint error {row['max_joint_error']:.4f} rad"
+            f"  max grasp-frame error {row['max_position_error'] * 1000:.1f} mm"
+        )
+        for failure in row["failures"]:
+            lines.append(f"    seed {failure['seed']}: {failure['outcome']}: {failure['reason']}")
+    return result, lines
 
 
 def _tasks(_: argparse.Namespace) -> int:

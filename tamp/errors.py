@@ -109,3 +109,8 @@ class BackendUnavailableError(PlannerError):
 
 class DeadlineExceeded(TampError):
     """A time limit ran out. Planners catch it and report a timeout status."""
+
+
+class SkillError(TampError):
+    """A skill cannot be found, registered or loaded: names the action (and the file, when a
+    policy is read from one)."""

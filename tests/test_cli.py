@@ -164,3 +164,47 @@ def test_solve_exit_codes_for_no_plan_and_bad_input(
     )
     code, _, err = run(capsys, "solve", folder)
     assert code == 2 and "stream.pddl:2:3: stream 'find-path' has no binding in STREAMS" in err
+
+
+def test_bench_motion_json_gives_each_planner_its_figures(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    out = tmp_path / "motion.json"
+    code, text, _ = run(
+        capsys, "bench", "motion", "--queries", "2", "--tasks", "square", "--json", "--out", out
+    )
+    assert code == 0
+    payload = json.loads(text)
+    assert json.loads(out.read_text()) == payload
+    for planner in ("rrt-connect", "plain-rrt-connect"):
+        row = payload["planners"][planner]["all"]
+        assert row["queries"] == 4 and row["solved"] == 4 and row["in_collision"] == 0
+        assert 0 < row["median_seconds"] <= row["max_seconds"] < 5
+
+
+def test_bench_execution_reports_each_episode(capsys: pytest.CaptureFixture[str]) -> None:
+    args = ("bench", "execution", "--seeds", "1", "--tasks", "square", "--workers", "1")
+    code, text, _ = run(capsys, *args, "--json")
+    assert code == 0
+    payload = json.loads(text)
+    assert payload["tasks"]["square"]["episodes"] == 1
+    (episode,) = payload["runs"]
+    assert episode["outcome"] == "success" and episode["handoffs"] == 1
+    assert episode["max_final_joint_error"] < 0.01
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("motion", "--tasks", "sqaure"), "no task 'sqaure'"),
+        (("motion", "--queries", "0"), "--queries must be at least 1"),
+        (("motion", "--planners", "nonsense"), "nonsense"),
+        (("execution", "--seeds", "0"), "--seeds must be at least 1"),
+        (("motion", "--time-limit", "-1"), "--time-limit must be positive"),
+    ],
+)
+def test_bench_bad_input_exits_2(
+    capsys: pytest.CaptureFixture[str], args: tuple[str, ...], message: str
+) -> None:
+    code, _, err = run(capsys, "bench", *args)
+    assert code == 2 and message in err

@@ -95,6 +95,11 @@ def lowest_point(parts: tuple[Part, ...]) -> float:
     return lowest
 
 
+def highest_point(parts: tuple[Part, ...]) -> float:
+    """The highest z of the parts in the link frame."""
+    return max(float(c[2]) for part in parts for c in _corners(part))
+
+
 def bounding_radius(parts: tuple[Part, ...]) -> float:
     """The largest distance of any point of the parts from the link frame's origin."""
     return max(float(np.linalg.norm(c)) for part in parts for c in _corners(part))

@@ -17,7 +17,14 @@ import pybullet as p
 from numpy.typing import NDArray
 
 from worlds.pose import Pose
-from worlds.robot import ARM_JOINTS, FINGER_JOINTS, FINGER_LINKS, panda_model
+from worlds.robot import (
+    ARM_JOINTS,
+    FINGER_JOINTS,
+    FINGER_LINKS,
+    HAND_LINK,
+    X_HandGrasp,
+    panda_model,
+)
 from worlds.spec import WorldSpec
 from worlds.urdf import body_urdf, table_body
 
@@ -87,6 +94,20 @@ class PyBulletWorld:
                 spinningFriction=0.01,
                 physicsClientId=c,
             )
+        # The Panda's fingers share one drive: without the coupling the first finger to touch a
+        # light object pushes it to the far finger's joint limit and pinches it off-centre.
+        coupling = p.createConstraint(
+            self.robot,
+            self.fingers[0],
+            self.robot,
+            self.fingers[1],
+            jointType=p.JOINT_GEAR,
+            jointAxis=(1, 0, 0),
+            parentFramePosition=(0, 0, 0),
+            childFramePosition=(0, 0, 0),
+            physicsClientId=c,
+        )
+        p.changeConstraint(coupling, gearRatio=-1, erp=0.1, maxForce=50, physicsClientId=c)
         self.set_arm(spec.robot.home)
         self.set_gripper(0.08)
 
@@ -107,9 +128,13 @@ class PyBulletWorld:
         for index in self.fingers:
             p.resetJointState(self.robot, index, width / 2, physicsClientId=self.client)
 
-    def gripper_width(self) -> float:
+    def finger_positions(self) -> tuple[float, float]:
+        """Each finger's travel from the centre, in metres."""
         states = p.getJointStates(self.robot, self.fingers, physicsClientId=self.client)
-        return float(sum(s[0] for s in states))
+        return float(states[0][0]), float(states[1][0])
+
+    def gripper_width(self) -> float:
+        return sum(self.finger_positions())
 
     def _com_offset(self, body_id: int) -> Pose:
         """X_LC: the base's centre-of-mass frame in its URDF link frame."""
@@ -156,6 +181,38 @@ class PyBulletWorld:
     @property
     def robot_links(self) -> Mapping[str, int]:
         return self._links[self.robot]
+
+    def grasp_pose(self) -> Pose:
+        """X_WG: the grasp frame between the fingertips."""
+        return self.link_pose(HAND_LINK) @ X_HandGrasp
+
+    def arm_limits(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """The arm joints' lower and upper limits (radians), from the URDF."""
+        infos = [p.getJointInfo(self.robot, i, physicsClientId=self.client) for i in self.arm]
+        return np.array([i[8] for i in infos]), np.array([i[9] for i in infos])
+
+    def grasp_jacobian(self) -> NDArray[np.float64]:
+        """6 x 7: the grasp frame's linear (rows 0-2) and angular (rows 3-5) velocity in the
+        world frame per unit velocity of each arm joint, at the current configuration."""
+        movable = [
+            i
+            for i in range(p.getNumJoints(self.robot, physicsClientId=self.client))
+            if p.getJointInfo(self.robot, i, physicsClientId=self.client)[2] != p.JOINT_FIXED
+        ]
+        states = p.getJointStates(self.robot, movable, physicsClientId=self.client)
+        positions = [float(s[0]) for s in states]
+        zeros = [0.0] * len(movable)
+        linear, angular = p.calculateJacobian(
+            self.robot,
+            self._links[self.robot][HAND_LINK],
+            list(X_HandGrasp.xyz),
+            positions,
+            zeros,
+            zeros,
+            physicsClientId=self.client,
+        )
+        columns = [movable.index(i) for i in self.arm]
+        return np.vstack([np.asarray(linear)[:, columns], np.asarray(angular)[:, columns]])
 
     # -- control --
 
@@ -212,6 +269,16 @@ class PyBulletWorld:
             if distances:
                 result[name] = min(distances)
         return result
+
+    def finger_contacts(self) -> set[str]:
+        """The bodies in contact with either finger."""
+        fingers = {self._links[self.robot][f] for f in FINGER_LINKS}
+        touching = set()
+        for name, body_id in self.bodies.items():
+            points = p.getContactPoints(self.robot, body_id, physicsClientId=self.client)
+            if any(point[3] in fingers for point in points):
+                touching.add(name)
+        return touching
 
     def robot_collisions(self, padding: float = 0.0) -> list[str]:
         """The bodies some moving robot link is within `padding` of (penetrating when 0)."""

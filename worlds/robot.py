@@ -19,6 +19,10 @@ X_HandGrasp = Pose((0.0, 0.0, 0.1034))
 """The grasp frame G between the fingertips, in the hand frame: a grasped object's pose in the
 gripper is given in G (z out of the palm, y along the finger motion)."""
 
+FINGERTIP_REACH = 0.0135
+"""How far the finger pads reach past G along its z (measured on the Panda's collision meshes):
+a grasp frame closer than this to the surface an object rests on drives the fingertips into it."""
+
 MAX_FINGER_WIDTH = 0.08
 """The widest the fingers open, in metres (each finger travels 0.04)."""
 

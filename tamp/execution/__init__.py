@@ -16,7 +16,9 @@ from tamp.execution._actions import (
     execute_classical,
 )
 from tamp.execution._controller import ControllerConfig, Tracking, follow
+from tamp.execution._effects import GroundEffect, ground_effects
 from tamp.execution._loop import (
+    Failure,
     Handoff,
     LearnedHandler,
     Outcome,
@@ -30,6 +32,8 @@ __all__ = [
     "CLASSICAL",
     "ControllerConfig",
     "ExecutionConfig",
+    "Failure",
+    "GroundEffect",
     "Handoff",
     "LearnedHandler",
     "Outcome",
@@ -40,6 +44,7 @@ __all__ = [
     "Tracking",
     "execute_classical",
     "follow",
+    "ground_effects",
     "nominal_outcomes",
     "run_episode",
 ]

@@ -4,7 +4,7 @@ places follow their approach paths and work the gripper, and each is checked aft
 from __future__ import annotations
 
 import enum
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import Any
 
 from tamp.execution._controller import ControllerConfig, Tracking, follow, hold
@@ -26,6 +26,9 @@ class StepStatus(enum.Enum):
 @dataclass(frozen=True)
 class ExecutionConfig:
     controller: ControllerConfig = field(default_factory=ControllerConfig)
+    holding_speed: float = 0.5
+    """Fraction of the controller's speed and acceleration for motions holding an object: a
+    friction grip on a long object (Tool Hang's frame) slips under fast turns."""
     max_final_error: float = 0.02
     """Radians: a trajectory whose end is missed by more than this on any joint failed."""
 
@@ -65,11 +68,16 @@ def _run(
     gripper: tuple[float, float],
     *,
     reverse: bool = False,
+    speed: float = 1.0,
 ) -> str:
     if trajectory.unknown_start:
         return "the trajectory starts where a learned action ended (replan from there)"
     path = trajectory.path[::-1] if reverse else trajectory.path
-    result = follow(world, path, config.controller, gripper=gripper)
+    controller = config.controller
+    if speed != 1.0:
+        limits = replace(controller.limits, scale=controller.limits.scale * speed)
+        controller = replace(controller, limits=limits)
+    result = follow(world, path, controller, gripper=gripper)
     tracking.append(result)
     if result.final_joint_error > config.max_final_error:
         return f"missed the trajectory's end by {result.final_joint_error:.3f} rad"
@@ -96,7 +104,7 @@ def _move_holding(
     world: PyBulletWorld, values: tuple[Any, ...], config: ExecutionConfig, tracking: list[Tracking]
 ) -> str:
     _, trajectory, _, obj, _ = values
-    reason = _run(world, trajectory, config, tracking, _closed(config))
+    reason = _run(world, trajectory, config, tracking, _closed(config), speed=config.holding_speed)
     if not reason and not pinched(world, obj):
         return f"dropped {obj}"
     return reason

@@ -15,17 +15,13 @@ from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks._task import TaskInstance
 
-LearnedHandler = Callable[[PyBulletWorld, PlanAction], bool]
-"""Runs a learned action in the world; True when it reports success (the replan that follows
-reads what really happened either way)."""
-
 
 class Outcome(enum.Enum):
     SUCCESS = "success"
     """The task's success test holds."""
     NO_PLAN = "no plan"
     ACTION_FAILED = "action failed"
-    """A classical action failed (its report says why)."""
+    """A classical action failed and `RunConfig.replan_after_failure` is off."""
     REPLAN_LIMIT = "replan limit"
     TIME_LIMIT = "time limit"
 
@@ -37,15 +33,42 @@ class RunConfig:
     execution: ExecutionConfig = field(default_factory=ExecutionConfig)
     max_plans: int = 10
     """Plans in one episode (the first and the replans)."""
+    replan_after_failure: bool = True
+    """A classical action that fails (a dropped object) ends in a replan from the observed
+    state, as a learned one does; off, it ends the episode."""
     max_seconds: float = 600.0
     """Wall-clock seconds for the episode."""
 
 
 @dataclass(frozen=True)
 class Handoff:
+    """What became of one learned action."""
+
     action: str
     args: tuple[str, ...]
-    reported_success: bool
+    success: bool
+    """Its effects held when it stopped."""
+    steps: int = 0
+    """Control steps it ran (0 for a nominal outcome)."""
+    reason: str = ""
+    """Why it stopped short (the step limit, a policy error)."""
+
+
+@dataclass(frozen=True)
+class Failure:
+    """An action that failed during an episode (each one leads to a replan)."""
+
+    action: str
+    reason: str
+    classical: bool
+
+    def __str__(self) -> str:
+        return f"{self.action}: {self.reason}"
+
+
+LearnedHandler = Callable[[PyBulletWorld, PlanAction], Handoff]
+"""Runs a learned action in the world and says how it went (the replan that follows reads what
+really happened either way)."""
 
 
 @dataclass
@@ -54,6 +77,8 @@ class RunReport:
     reason: str = ""
     steps: list[StepReport] = field(default_factory=list)
     handoffs: list[Handoff] = field(default_factory=list)
+    failures: list[Failure] = field(default_factory=list)
+    """Each failed action, in order."""
     plans: list[tuple[str, ...]] = field(default_factory=list)
     """Each plan's action names."""
     planning_seconds: list[float] = field(default_factory=list)
@@ -85,6 +110,8 @@ def run_episode(
             break
         if len(report.plans) >= config.max_plans:
             report.outcome, report.reason = Outcome.REPLAN_LIMIT, f"{config.max_plans} plans made"
+            if report.failures:
+                report.reason += f"; the last failure: {report.failures[-1]}"
             break
         remaining = config.max_seconds - (time.perf_counter() - start)
         if remaining <= 0:
@@ -107,30 +134,42 @@ def run_episode(
             report.outcome = Outcome.NO_PLAN
             report.reason = "the plan is empty yet the success test fails"
             break
-        failed = False
-        for index, action in enumerate(result.plan):
-            if action.name not in CLASSICAL:
-                # Learned actions in a row are one section (insert then close): all of it runs
-                # before the replan that reads what it did.
-                for following in result.plan[index:]:
-                    if following.name in CLASSICAL:
-                        break
-                    success = learned(world, following)
-                    report.handoffs.append(Handoff(following.name, following.args, success))
+        failure = _execute(world, result.plan, learned, config, report)
+        if failure is not None:
+            report.failures.append(failure)
+            if failure.classical and not config.replan_after_failure:
+                report.outcome, report.reason = Outcome.ACTION_FAILED, str(failure)
                 break
-            step = execute_classical(world, action, config.execution)
-            report.steps.append(step)
-            if not step.done:
-                report.outcome, report.reason = (
-                    Outcome.ACTION_FAILED,
-                    f"{action.name}: {step.reason}",
-                )
-                failed = True
-                break
-        if failed:
-            break
     report.seconds = time.perf_counter() - start
     return report
+
+
+def _execute(
+    world: PyBulletWorld,
+    plan: tuple[PlanAction, ...],
+    learned: LearnedHandler,
+    config: RunConfig,
+    report: RunReport,
+) -> Failure | None:
+    """Run `plan` up to and including its first learned section; the failure, if any."""
+    for index, action in enumerate(plan):
+        if action.name not in CLASSICAL:
+            # Learned actions in a row are one section (insert then close): all of it runs
+            # before the replan that reads what it did, unless a part fails.
+            for following in plan[index:]:
+                if following.name in CLASSICAL:
+                    break
+                handoff = learned(world, following)
+                report.handoffs.append(handoff)
+                if not handoff.success:
+                    reason = handoff.reason or "its effects do not hold"
+                    return Failure(following.name, reason, classical=False)
+            return None
+        step = execute_classical(world, action, config.execution)
+        report.steps.append(step)
+        if not step.done:
+            return Failure(action.name, step.reason, classical=True)
+    return None
 
 
 def nominal_outcomes(
@@ -142,8 +181,8 @@ def nominal_outcomes(
     domain = load_domain(instance.definition.folder / "domain.pddl")
     controller = (config or ExecutionConfig()).controller
 
-    def handle(world: PyBulletWorld, action: PlanAction) -> bool:
+    def handle(world: PyBulletWorld, action: PlanAction) -> Handoff:
         apply_nominal_outcome(world, instance, domain, action, controller)
-        return True
+        return Handoff(action.name, action.args, True)
 
     return handle

@@ -10,35 +10,13 @@ planner anyway: ``qhat``).
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-from typing import Any
-
 from tamp.execution._controller import ControllerConfig, hold
+from tamp.execution._effects import ground_effects
 from tamp.language import Domain
-from tamp.language._syntax import (
-    AddEffect,
-    ConditionalEffect,
-    ConjunctiveEffect,
-    DeleteEffect,
-    Effect,
-    UniversalEffect,
-)
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
 from worlds.robot import MAX_FINGER_WIDTH
 from worlds.tasks._task import TaskInstance
-
-
-def _literals(effect: Effect) -> Iterator[tuple[bool, str, tuple[str, ...]]]:
-    if isinstance(effect, AddEffect):
-        yield True, effect.atom.predicate.lower(), effect.atom.args
-    elif isinstance(effect, DeleteEffect):
-        yield False, effect.atom.predicate.lower(), effect.atom.args
-    elif isinstance(effect, ConjunctiveEffect):
-        for part in effect.effects:
-            yield from _literals(part)
-    elif isinstance(effect, ConditionalEffect | UniversalEffect):
-        raise ValueError("nominal outcomes read plain effects only")
 
 
 def apply_nominal_outcome(
@@ -49,15 +27,11 @@ def apply_nominal_outcome(
     controller: ControllerConfig,
 ) -> None:
     """Make `action`'s effects true in `world` as the plan predicted them."""
-    schema = next(a for a in domain.actions if a.name == action.name)
-    binding: dict[str, Any] = {
-        p.name: v for p, v in zip(schema.parameters, action.values, strict=True)
-    }
     joints = instance.definition.fluent_joints
     movable = {b.name for b in instance.spec.objects}
     release = False
-    for added, predicate, args in _literals(schema.effect):
-        values = [binding.get(a, a) for a in args]
+    for effect in ground_effects(domain, action):
+        predicate, added, values = effect.predicate, effect.added, effect.values
         if predicate == "atpose" and added and values[0] in movable:
             world.set_pose(values[0], values[1])
         elif predicate in joints and added:

@@ -19,8 +19,9 @@ from typing import cast
 
 import numpy as np
 
+from worlds.mass import highest_point, lowest_point
 from worlds.pose import Pose
-from worlds.robot import MAX_FINGER_WIDTH
+from worlds.robot import FINGERTIP_REACH, MAX_FINGER_WIDTH
 from worlds.spec import Body, Box, Cylinder, Mesh, Part
 
 _FIT = MAX_FINGER_WIDTH - 0.005
@@ -32,6 +33,12 @@ IK plans the approach with and the executor uses."""
 
 _DEPTH = 0.015
 """How far the fingertips reach past the top of what they grasp."""
+
+_FLOOR_CLEARANCE = 0.001
+"""Gap kept between the fingertips and the surface the object rests on, in metres."""
+
+_MIN_CONTACT = 0.002
+"""The least height of the part the finger pads must cover, in metres."""
 
 
 @dataclass(frozen=True)
@@ -190,18 +197,36 @@ def sample_grasps(
     parts = [p for p in body.base.parts if part is None or p.name == part]
     if not parts:
         raise ValueError(f"{body.name} has no part named {part!r}")
+    floor = lowest_point(body.base.parts)
     generators = []
     for candidate in parts:
         if isinstance(candidate.shape, Box):
-            generators.append(_box_grasps(candidate, rng, kind))
+            grasps = _box_grasps(candidate, rng, kind)
         elif isinstance(candidate.shape, Cylinder):
-            generators.append(_cylinder_grasps(candidate, rng, kind))
+            grasps = _cylinder_grasps(candidate, rng, kind)
         else:
-            generators.append(_antipodal_grasps(candidate, rng))
+            grasps = _antipodal_grasps(candidate, rng)
+        top = highest_point((candidate,))
+        if top - floor - _FLOOR_CLEARANCE >= _MIN_CONTACT:  # else too thin to pinch off the table
+            generators.append((grasps, top))
     while generators:
-        generator = generators[int(rng.integers(len(generators)))]
-        grasp = next(generator, None)
+        grasps, top = generators[int(rng.integers(len(generators)))]
+        grasp = next(grasps, None)
         if grasp is None:
-            generators.remove(generator)
+            generators.remove((grasps, top))
             continue
-        yield grasp
+        yield _clear_of_floor(grasp, floor)
+
+
+def _clear_of_floor(grasp: Grasp, floor: float) -> Grasp:
+    """`grasp` raised so that the fingertips stay above the body's resting surface (z = `floor`
+    in the body frame). Only grasps approaching from above can reach it; the others pass."""
+    matrix = grasp.X_GO.inverse().matrix()
+    z_axis = matrix[:3, 2]
+    if z_axis[2] > -0.5:
+        return grasp
+    lift = floor + _FLOOR_CLEARANCE - (matrix[2, 3] + z_axis[2] * FINGERTIP_REACH)
+    if lift <= 0:
+        return grasp
+    matrix[2, 3] += lift
+    return Grasp(Pose.from_matrix(matrix).inverse(), grasp.width, grasp.kind)

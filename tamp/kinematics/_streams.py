@@ -127,8 +127,9 @@ class RobotStreams:
     ) -> tuple[Conf, Trajectory] | None:
         scene = self.scene
         X_WG = X_WO @ grasp.X_GO.inverse()
-        # The fingers may touch what they grasp, and the table under a thin object.
-        ignore = (obj, "table", *scene.pick_ignores.get(obj, ()))
+        # The fingers open wider than the grasp and stop above the table: nothing is ignored
+        # but what the task says the pick may brush.
+        ignore = scene.pick_ignores.get(obj, ())
         at_grasp = scene.kinematics.solve(X_WG, rng, ignore=ignore, config=scene.ik)
         if not at_grasp.solved:
             return None

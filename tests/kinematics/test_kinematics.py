@@ -10,7 +10,7 @@ from tamp.kinematics._grasps import sample_grasps
 from tamp.kinematics._placements import resting_pose, sample_placements
 from worlds.drake_world import DrakeWorld
 from worlds.pose import Pose
-from worlds.robot import MAX_FINGER_WIDTH
+from worlds.robot import FINGERTIP_REACH, MAX_FINGER_WIDTH
 from worlds.spec import parse_world
 
 SPEC = parse_world("""
@@ -125,3 +125,21 @@ def test_placements_rest_on_their_surface() -> None:
             region.x[0] <= pose.xyz[0] <= region.x[1] and region.y[0] <= pose.xyz[1] <= region.y[1]
         )
         assert pose.xyz[2] == pytest.approx(1e-4)
+
+
+def test_top_grasps_keep_the_fingertips_off_the_table() -> None:
+    thin = parse_world(
+        "name: w\nobjects:\n  plate:\n    mass: 0.05\n    region: {x: [0, 0], y: [0, 0]}\n"
+        "    parts: [{box: [0.08, 0.009, 0.003], at: {xyz: [0, 0, 0.003]}}]\n"
+    ).body("plate")
+    rng = np.random.default_rng(0)
+    for grasp, _ in zip(sample_grasps(thin, rng, kind="top"), range(20), strict=False):
+        X_OG = grasp.X_GO.inverse()
+        tip = X_OG.xyz[2] - FINGERTIP_REACH  # G's z points straight down for a top grasp
+        assert X_OG.rotation()[2, 2] == pytest.approx(-1.0)
+        assert 0.0 < tip < 0.006 - 0.002  # above the table, yet the pads still cover the plate
+    too_thin = parse_world(
+        "name: w\nobjects:\n  foil:\n    mass: 0.01\n    region: {x: [0, 0], y: [0, 0]}\n"
+        "    parts: [{box: [0.08, 0.009, 0.0005], at: {xyz: [0, 0, 0.0005]}}]\n"
+    ).body("foil")
+    assert next(sample_grasps(too_thin, rng, kind="top"), None) is None

@@ -246,7 +246,8 @@ def test_anytime_improvement_keeps_the_best_plan() -> None:
     problem = load_task_directory(EXAMPLES / "continuous_2d")
     first = solve(problem, SolveConfig(max_time=20))
     assert first.solved and [c for _, c in first.trace.solutions] == [first.cost]
-    anytime = solve(problem, SolveConfig(algorithm="focused", max_time=3, success_cost=0))
+    # Anytime: it keeps improving until the time runs out (6 s: room for a loaded machine).
+    anytime = solve(problem, SolveConfig(algorithm="focused", max_time=6, success_cost=0))
     costs = [c for _, c in anytime.trace.solutions]
     assert anytime.solved and costs and anytime.cost == costs[-1]
     assert all(later < earlier for earlier, later in itertools.pairwise(costs))

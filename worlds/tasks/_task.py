@@ -59,6 +59,8 @@ class TaskDefinition:
     """Stream name -> the learned action whose start configurations it samples."""
     outcome_streams: Mapping[str, str] = field(default_factory=dict)
     """Stream name -> the learned action whose nominal end pose it predicts."""
+    section_steps: Mapping[str, int] = field(default_factory=lambda: {"default": 100})
+    """Variant -> the step limit of a learned action (20 Hz control steps)."""
 
     def world(self, variant: str = "default") -> WorldSpec:
         return load_world(self.folder / "world.yaml").variant(variant)
@@ -83,6 +85,13 @@ class TaskInstance:
     seed: int
     poses: dict[str, Pose]
     """X_WO of every movable object at the start."""
+    variant: str = "default"
+
+    @property
+    def section_steps(self) -> int:
+        """The control steps a learned action may take in this variant."""
+        steps = self.definition.section_steps
+        return steps.get(self.variant, steps.get("default", 100))
 
     def initial_state(self) -> SymbolicState:
         return SymbolicState(tuple(self.spec.robot.home), dict(self.poses))
@@ -274,4 +283,4 @@ def sample_task(
                         f"no collision-free initial pose for '{body.name}' in its region",
                         key=body.name,
                     )
-    return TaskInstance(definition, spec, seed, poses)
+    return TaskInstance(definition, spec, seed, poses, variant)

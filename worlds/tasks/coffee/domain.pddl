@@ -40,8 +40,9 @@
   ; learned: from PreInsert states to Inserted states; the object ends at its nominal pose
   (:action insert
     :parameters (?o - obj ?g - grasp ?q1 - conf ?h - obj ?ph - pose ?p - pose ?pi - policy)
+    ; not through a closed lid
     :precondition (and (PreInsert ?o ?g ?q1 ?h ?ph ?pi) (Insertion ?o ?h ?ph ?p) (Inserts ?o ?h)
-                       (AtPose ?h ?ph) (AtGrasp ?o ?g) (AtConf ?q1))
+                       (AtPose ?h ?ph) (AtGrasp ?o ?g) (AtConf ?q1) (not (Closed ?h close-policy)))
     :effect (and (Inserted ?o ?h ?pi) (AtPose ?o ?p) (HandEmpty) (AtConf qhat) (CanMove)
                  (not (AtGrasp ?o ?g)) (not (AtConf ?q1))))
   ; learned, hand empty: from PreClose states to Closed states

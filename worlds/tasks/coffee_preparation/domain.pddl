@@ -61,13 +61,13 @@
                                 (not (Closed ?h close-policy))))
                        (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
     :effect (and (LidOpen ?h ?pi) (AtConf qhat) (CanMove) (not (AtConf ?q1)) (not (Closed ?h close-policy))))
-  ; learned, hand empty: from PreClose states to Closed states
+  ; learned, hand empty: from PreClose states to Closed states (an open lid)
   (:action close
     :parameters (?h - obj ?ph - pose ?q1 - conf ?pi - policy)
     ; from a sampled start, or straight after inserting (one section)
     :precondition (and (or (PreClose ?h ?ph ?q1 ?pi)
                            (and (= ?q1 qhat) (exists (?o - obj) (Inserted ?o ?h insert-policy))))
-                       (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
+                       (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1) (LidOpen ?h open-policy))
     :effect (and (Closed ?h ?pi) (AtConf qhat) (CanMove) (not (AtConf ?q1)) (not (LidOpen ?h open-policy))))
   ; learned, hand empty: open the drawer; what is in it slides out with it
   (:action open-drawer

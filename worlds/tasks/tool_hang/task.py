@@ -77,6 +77,7 @@ DEFINITION = TaskDefinition(
     goal="(and (Inserted frame stand insert-policy) (Hung tool frame hang-policy))",
     description="insert the frame into the stand, then hang the tool on the frame's arm",
     learned=("insert", "hang"),
+    section_steps={"default": 100, "broad": 200},
     success=success,
     static_facts=("(Inserts frame stand)", "(Hangs tool frame)"),
     pre_actions={

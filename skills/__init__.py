@@ -1,0 +1,34 @@
+"""Skills: the registry binding PDDL actions to skills, the 20 Hz end-effector control learned
+skills act through, their observations, handoff sections and scripted experts."""
+
+from skills.control import ACTION_DIM, ControlConfig, apply_action
+from skills.observation import Observation, ObservationSpec, observe
+from skills.registry import SkillRegistry
+from skills.section import Section
+from skills.skill import (
+    ClassicalSkill,
+    LearnedSkill,
+    Policy,
+    Recorder,
+    SectionResult,
+    SectionStatus,
+    Step,
+)
+
+__all__ = [
+    "ACTION_DIM",
+    "ClassicalSkill",
+    "ControlConfig",
+    "LearnedSkill",
+    "Observation",
+    "ObservationSpec",
+    "Policy",
+    "Recorder",
+    "Section",
+    "SectionResult",
+    "SectionStatus",
+    "SkillRegistry",
+    "Step",
+    "apply_action",
+    "observe",
+]

@@ -1,0 +1,131 @@
+"""The scripted expert of a learned action that moves a fixture's joint with the hand empty:
+open a lid, close it, pull a drawer out.
+
+The target is read off the action's PDDL effects: the added fact whose predicate the task maps
+to a joint position (`TaskDefinition.fluent_joints`: ``Closed`` -> the lid at 0). The contact
+is the spec's start frame on the moving link. The expert reaches it (from wherever the section
+starts: after an insertion, the hand is above the machine), then carries the contact point along
+the path it takes as the joint moves, a step ahead of the link: pushing (the point moves along
+the gripper's axis) with closed fingers pressed a little into the link, pulling (against the
+axis) with the fingers closed on the handle. Then it lets go and backs off.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+
+import numpy as np
+from numpy.typing import NDArray
+
+from skills.control import servo_action
+from skills.experts.servo import ExpertConfig
+from skills.observation import Observation
+from skills.section import Section
+from tamp.kinematics._streams import PreActionSpec
+from worlds.pose import Pose
+from worlds.pybullet_world import PyBulletWorld
+from worlds.spec import Joint
+
+_PRESS = 0.01
+"""Metres the pushing hand's target leads into the link."""
+
+
+def joint_motion(joint: Joint, delta: float) -> Pose:
+    """The child link's motion in its own frame when `joint` moves by `delta` (URDF: the axis
+    is given in the joint frame, which is the child's)."""
+    axis = np.array(joint.axis, dtype=float)
+    axis /= np.linalg.norm(axis)
+    if joint.kind == "prismatic":
+        return Pose(tuple(float(v) for v in axis * delta))  # type: ignore[arg-type]
+    half = delta / 2
+    return Pose((0.0, 0.0, 0.0), (math.cos(half), *(float(v) for v in axis * math.sin(half))))  # type: ignore[arg-type]
+
+
+class ArticulateExpert:
+    def __init__(
+        self,
+        spec: PreActionSpec,
+        fluent_joints: Mapping[str, tuple[str, float]],
+        config: ExpertConfig | None = None,
+    ) -> None:
+        if spec.holding:
+            raise ValueError("an articulation expert works with the hand empty")
+        self.spec = spec
+        self.fluent_joints = fluent_joints
+        self.config = config or ExpertConfig()
+        self.rng = np.random.default_rng(0)
+        self.phase = "reach"
+        self.counter = 0
+        self.contact: Pose | None = None
+        self.last: Pose | None = None
+
+    def reset(self, section: Section, rng: np.random.Generator) -> None:
+        self.section, self.rng = section, rng
+        self.fixture = section.bound["h"]
+        targets = [
+            self.fluent_joints[e.predicate]
+            for e in section.effects
+            if e.added and e.predicate in self.fluent_joints
+        ]
+        if not targets:
+            raise ValueError(f"'{section.name}' adds no fact mapped to a joint position")
+        joint_name, self.goal = targets[0]
+        body = section.instance.spec.body(self.fixture)
+        link = next(link for link in body.links if f"{link.name}_joint" == joint_name)
+        assert link.joint is not None
+        self.link, self.joint, self.joint_name = link.name, link.joint, joint_name
+        self.phase, self.counter, self.contact, self.last = "reach", 0, None, None
+
+    def _start(self, world: PyBulletWorld) -> Pose:
+        return world.link_pose(self.link, self.fixture) @ self.spec.X_HT
+
+    def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
+        config = self.config
+        X_WG = world.grasp_pose()
+        self.counter += 1
+        if self.phase == "reach":
+            # In from outside the link, along the gripper's axis, so as not to sweep into it.
+            start = self._start(world)
+            backed = np.array(start.xyz) - start.rotation()[:, 2] * 0.05
+            on_line = np.linalg.norm(np.array(X_WG.xyz) - backed) < 0.01 or self.counter > 40
+            goal = np.array(start.xyz) if on_line else backed
+            action = servo_action(world, goal, start.rotation(), 1.0, config.control)
+            if np.linalg.norm(np.array(X_WG.xyz) - np.array(start.xyz)) < 0.006:
+                self.phase, self.counter = "grip", 0
+        elif self.phase == "grip":
+            start = self._start(world)
+            action = servo_action(world, np.array(start.xyz), start.rotation(), 1.0, config.control)
+            if self.counter >= config.release_steps:
+                X_WL = world.link_pose(self.link, self.fixture)
+                self.contact = X_WL.inverse() @ world.grasp_pose()
+                self.phase, self.counter = "move", 0
+        elif self.phase == "move":
+            assert self.contact is not None
+            position = world.joint(self.fixture, self.joint_name)
+            step = 0.15 if self.joint.kind == "revolute" else 0.012
+            delta = float(np.clip(self.goal - position, -step, step))
+            X_WL = world.link_pose(self.link, self.fixture)
+            now = X_WL @ self.contact
+            ahead = X_WL @ joint_motion(self.joint, delta) @ self.contact
+            motion = np.array(ahead.xyz) - np.array(now.xyz)
+            pushing = float(motion @ now.rotation()[:, 2]) >= 0.0
+            press = now.rotation()[:, 2] * (_PRESS if pushing else 0.0)
+            action = servo_action(
+                world, np.array(ahead.xyz) + press, ahead.rotation(), 1.0, config.control
+            )
+            tolerance = 0.05 if self.joint.kind == "revolute" else 0.005
+            if abs(self.goal - position) < tolerance or self.counter > 60:
+                self.phase, self.counter = "release", 0
+        elif self.phase == "release":
+            action = np.zeros(7)
+            action[6] = -1.0
+            if self.counter >= config.release_steps:
+                self.phase, self.last = "back off", X_WG
+        else:
+            assert self.last is not None
+            goal = np.array(self.last.xyz) - self.last.rotation()[:, 2] * config.back_off
+            action = servo_action(world, goal, self.last.rotation(), -1.0, config.control)
+        noise = self.rng.normal(0.0, config.noise, 7)
+        noise[6] = 0.0
+        return np.asarray(action + noise)

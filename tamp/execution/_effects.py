@@ -1,0 +1,65 @@
+"""A plan action's effects, grounded: which facts it adds and deletes, with the objects' names
+and Python values (what a nominal outcome sets and what a learned action's success tests)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from dataclasses import dataclass
+from typing import Any
+
+from tamp.language import Domain
+from tamp.language._syntax import (
+    AddEffect,
+    ConditionalEffect,
+    ConjunctiveEffect,
+    DeleteEffect,
+    Effect,
+    UniversalEffect,
+)
+from tamp.streams import PlanAction
+
+
+@dataclass(frozen=True)
+class GroundEffect:
+    added: bool
+    predicate: str
+    """Lower case."""
+    args: tuple[str, ...]
+    """Object names."""
+    values: tuple[Any, ...]
+    """The objects' Python values (the name where an object has none)."""
+
+    @property
+    def fact(self) -> str:
+        """The fact as PDDL text, lower case: ``(inserted nut peg insert-policy)``."""
+        return f"({' '.join((self.predicate, *self.args))})".lower()
+
+
+def _literals(effect: Effect) -> Iterator[tuple[bool, str, tuple[str, ...]]]:
+    if isinstance(effect, AddEffect):
+        yield True, effect.atom.predicate.lower(), effect.atom.args
+    elif isinstance(effect, DeleteEffect):
+        yield False, effect.atom.predicate.lower(), effect.atom.args
+    elif isinstance(effect, ConjunctiveEffect):
+        for part in effect.effects:
+            yield from _literals(part)
+    elif isinstance(effect, ConditionalEffect | UniversalEffect):
+        raise ValueError("only plain effects are read (no when, no forall)")
+
+
+def ground_effects(domain: Domain, action: PlanAction) -> tuple[GroundEffect, ...]:
+    """`action`'s add and delete effects with its arguments substituted."""
+    schema = next((a for a in domain.actions if a.name == action.name), None)
+    if schema is None:
+        raise ValueError(f"domain {domain.name!r} has no action {action.name!r}")
+    names = {p.name: n for p, n in zip(schema.parameters, action.args, strict=True)}
+    values = {p.name: v for p, v in zip(schema.parameters, action.values, strict=True)}
+    return tuple(
+        GroundEffect(
+            added,
+            predicate,
+            tuple(names.get(a, a) for a in args),
+            tuple(values.get(a, a) for a in args),
+        )
+        for added, predicate, args in _literals(schema.effect)
+    )

@@ -1,0 +1,122 @@
+"""Execution in PyBullet: the controller tracks a trajectory, the fingers pinch by friction, the
+classical actions of a real plan run, learned ones are skipped by their nominal outcomes, and
+the Algorithm-1 loop ends in the task's physical success."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+import pytest
+
+from tamp.execution import (
+    ControllerConfig,
+    ExecutionConfig,
+    Outcome,
+    StepStatus,
+    execute_classical,
+    follow,
+    nominal_outcomes,
+    run_episode,
+)
+from tamp.streams import PlanAction, SolveConfig, solve
+from worlds.pose import Pose
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks import TASKS, TaskInstance, sample_task
+from worlds.tasks._success import pinched
+
+
+@pytest.fixture(scope="module")
+def square() -> TaskInstance:
+    return sample_task(TASKS["square"], 0)
+
+
+@pytest.fixture
+def world(square: TaskInstance) -> Iterator[PyBulletWorld]:
+    with PyBulletWorld(square.spec) as world:
+        for name, pose in square.poses.items():
+            world.set_pose(name, pose)
+        yield world
+
+
+@pytest.fixture(scope="module")
+def plan(square: TaskInstance) -> tuple[PlanAction, ...]:
+    result = solve(square.stream_problem(square.scene()), SolveConfig(max_time=60, seed=0))
+    assert result.solved, result.reason
+    return result.plan
+
+
+def test_the_controller_tracks_a_trajectory_to_milliradians(world: PyBulletWorld) -> None:
+    home = np.array(world.arm_positions())
+    target = home + np.array([0.4, -0.2, 0.3, 0.3, -0.3, 0.2, 0.5])
+    path = (tuple(home), tuple(target), tuple(home + 0.1))
+    tracking = follow(world, path, ControllerConfig())
+    assert tracking.duration > 0
+    assert tracking.max_joint_error < 0.02  # radians, at any step of the profile
+    assert tracking.final_joint_error < 0.002
+    assert tracking.max_position_error < 0.01  # metres of the grasp frame
+    assert np.allclose(world.arm_positions(), home + 0.1, atol=0.002)
+
+
+def test_the_fingers_close_together_and_centre_what_they_pinch(
+    world: PyBulletWorld, square: TaskInstance, plan: tuple[PlanAction, ...]
+) -> None:
+    config = ExecutionConfig()
+    move, pick = plan[0], plan[1]
+    assert (move.name, pick.name) == ("move", "pick")
+    assert execute_classical(world, move, config).done
+    step = execute_classical(world, pick, config)
+    assert step.status is StepStatus.DONE, step.reason
+    assert len(step.tracking) == 2  # down to the grasp, back up the same path
+    assert pinched(world, "nut")
+    left, right = world.finger_positions()
+    assert left == pytest.approx(right, abs=0.001)  # coupled, as on the real gripper
+    grasp = pick.values[2]
+    assert left + right == pytest.approx(grasp.width, abs=0.004)
+    nut = world.pose("nut")
+    assert nut.xyz[2] > square.poses["nut"].xyz[2] + 0.05  # lifted with the approach path
+
+
+def test_a_learned_action_is_skipped_by_its_nominal_outcome(
+    world: PyBulletWorld, square: TaskInstance, plan: tuple[PlanAction, ...]
+) -> None:
+    config = ExecutionConfig()
+    for action in plan[:3]:  # move, pick, move_holding
+        assert execute_classical(world, action, config).done
+    insert = plan[3]
+    assert insert.name == "insert"
+    assert not TASKS["square"].success(world)
+    nominal_outcomes(square, config)(world, insert)
+    assert TASKS["square"].success(world)
+    assert world.gripper_width() > 0.07  # the insert leaves the hand empty
+    assert not pinched(world, "nut")
+
+
+def test_a_learned_action_is_not_executed_as_a_classical_one(
+    world: PyBulletWorld, plan: tuple[PlanAction, ...]
+) -> None:
+    with pytest.raises(ValueError, match="not a classical action"):
+        execute_classical(world, plan[3], ExecutionConfig())
+
+
+def test_an_episode_runs_algorithm_1_to_the_physical_success(
+    world: PyBulletWorld, square: TaskInstance
+) -> None:
+    report = run_episode(world, square, nominal_outcomes(square))
+    assert report.outcome is Outcome.SUCCESS, report.reason
+    assert [s.action for s in report.steps] == ["move", "pick", "move_holding"]
+    assert [h.action for h in report.handoffs] == ["insert"]
+    assert report.replans == 0 and len(report.planning_seconds) == 1
+    assert all(t.final_joint_error < 0.01 for s in report.steps for t in s.tracking)
+
+
+def test_a_grasp_that_closes_on_nothing_fails_with_its_reason(
+    world: PyBulletWorld, square: TaskInstance, plan: tuple[PlanAction, ...]
+) -> None:
+    config = ExecutionConfig()
+    assert execute_classical(world, plan[0], config).done
+    x, y, z = square.poses["nut"].xyz
+    world.set_pose("nut", Pose((x, y + 0.15, z), square.poses["nut"].wxyz))
+    step = execute_classical(world, plan[1], config)
+    assert step.status is StepStatus.FAILED
+    assert "without nut" in step.reason
