@@ -60,13 +60,22 @@ class Step:
     """One control step as a recorder sees it."""
 
     observation: Observation
+    """Before the action."""
+    state: NDArray[np.float64]
+    """The world's configuration before the action (`PyBulletWorld.state`)."""
     action: NDArray[np.float64]
     reward: float
     """1.0 when the action's effects hold after this step, else 0.0 (sparse)."""
     done: bool
 
 
-Recorder = Callable[[Section, Step], None]
+class Recorder(Protocol):
+    """Sees a section's every step, then its end (demonstration collection, RL)."""
+
+    def step(self, section: Section, step: Step) -> None: ...
+
+    def end(self, section: Section, observation: Observation, result: SectionResult) -> None:
+        """`observation`: the one after the last step."""
 
 
 @dataclass(frozen=True)
@@ -92,23 +101,40 @@ class LearnedSkill:
         """Run the policy from the world's current state until the section's effects hold or
         its step limit."""
         policy = self.policy(section)
-        policy.reset(section, rng)
         spec = self.observation_for(section)
+        result = self._run(world, section, policy, spec, rng, recorder)
+        if recorder is not None:
+            recorder.end(section, observe(world, spec, section.bound), result)
+        return result
+
+    def _run(
+        self,
+        world: PyBulletWorld,
+        section: Section,
+        policy: Policy,
+        spec: ObservationSpec,
+        rng: np.random.Generator,
+        recorder: Recorder | None,
+    ) -> SectionResult:
+        try:
+            policy.reset(section, rng)
+        except Exception as error:  # a policy bug must not take the episode down with it
+            return SectionResult(SectionStatus.POLICY_ERROR, 0, f"{type(error).__name__}: {error}")
         for step in range(section.step_limit):
             observation = observe(world, spec, section.bound)
+            state = world.state() if recorder is not None else np.zeros(0)
             try:
                 action = np.asarray(policy.act(observation, world), dtype=np.float64)
-            except Exception as error:  # a policy bug must not take the episode down with it
-                return SectionResult(
-                    SectionStatus.POLICY_ERROR, step, f"{type(error).__name__}: {error}"
-                )
+            except Exception as error:
+                reason = f"{type(error).__name__}: {error}"
+                return SectionResult(SectionStatus.POLICY_ERROR, step, reason)
             if action.shape != (ACTION_DIM,) or not np.all(np.isfinite(action)):
                 reason = f"the policy returned an action of shape {action.shape}, not finite 7-D"
                 return SectionResult(SectionStatus.POLICY_ERROR, step, reason)
             apply_action(world, action, self.control)
             done = section.succeeded(world)
             if recorder is not None:
-                recorder(section, Step(observation, action, float(done), done))
+                recorder.step(section, Step(observation, state, action, float(done), done))
             if done:
                 return SectionResult(SectionStatus.SUCCESS, step + 1)
         return SectionResult(

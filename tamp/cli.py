@@ -6,6 +6,8 @@
                        [--json] [--strict]
     tamp tasks
     tamp show TASK [--variant default|broad] [--seed N] [--out scene.png]
+    tamp run TASK [--seed N] [--variant V] [--skills scripted|DIR] [--gif F] [--json]
+    tamp collect TASK --episodes N --out FILE.hdf5 [--source scripted|keyboard]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
     tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
 
@@ -82,6 +84,28 @@ def _parser() -> argparse.ArgumentParser:
     show.add_argument("--out", type=Path, default=Path("scene.png"))
     show.add_argument("--width", type=int, default=640)
     show.add_argument("--height", type=int, default=480)
+    run = commands.add_parser(
+        "run", help="run a task end to end in PyBullet: TAMP plus skills (Algorithm 1)"
+    )
+    run.add_argument("task")
+    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--variant", choices=("default", "broad"), default="default")
+    run.add_argument("--skills", default="scripted", help="scripted, or a folder of policies")
+    run.add_argument("--gif", type=Path, default=None, help="write an animation of the rollout")
+    run.add_argument("--max-plans", type=int, default=10, help="the first plan and the replans")
+    run.add_argument("--max-seconds", type=float, default=600.0, help="wall-clock limit")
+    run.add_argument("--json", action="store_true")
+
+    collect = commands.add_parser(
+        "collect", help="record TAMP-gated demonstrations of the learned actions (HDF5)"
+    )
+    collect.add_argument("task")
+    collect.add_argument("--episodes", type=int, required=True)
+    collect.add_argument("--out", type=Path, required=True, help="FILE.hdf5 (appended to)")
+    collect.add_argument("--source", choices=("scripted", "keyboard"), default="scripted")
+    collect.add_argument("--variant", choices=("default", "broad"), default="default")
+    collect.add_argument("--seed", type=int, default=0, help="the first episode's seed")
+
     bench = commands.add_parser("bench", help="run a benchmark that ships with the package")
     bench.add_argument("name", choices=("motion", "execution"))
     bench.add_argument(
@@ -179,6 +203,87 @@ def _bench_execution(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[
         for failure in row["failures"]:
             lines.append(f"    seed {failure['seed']}: {failure['outcome']}: {failure['reason']}")
     return result, lines
+
+
+def _run(args: argparse.Namespace) -> int:
+    from skills.episode import EpisodeConfig, report_json, run_task
+    from tamp.errors import SkillError
+    from tamp.execution import RunConfig
+    from worlds.tasks import TASKS
+
+    if args.task not in TASKS:
+        print(f"tamp run: no task {args.task!r} (tasks: {', '.join(TASKS)})", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.max_plans < 1 or args.max_seconds <= 0:
+        print("tamp run: --max-plans must be at least 1, --max-seconds positive", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    config = EpisodeConfig(
+        task=args.task,
+        seed=args.seed,
+        variant=args.variant,
+        skills=args.skills,
+        gif=args.gif,
+        run=RunConfig(max_plans=args.max_plans, max_seconds=args.max_seconds),
+    )
+    try:
+        instance, report = run_task(config)
+    except SkillError as error:
+        print(f"tamp run: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    result = report_json(instance, report)
+    if args.json:
+        print(json.dumps(result, indent=2))
+    else:
+        print(
+            f"{args.task} ({args.variant}, seed {args.seed}): {result['outcome']}"
+            + (f" ({result['reason']})" if result["reason"] else "")
+        )
+        handoffs = iter(result["handoffs"])
+        for index, (names, seconds) in enumerate(
+            zip(result["plans"], result["planning_seconds"], strict=False)
+        ):
+            print(f"plan {index + 1} ({seconds:.2f} s): {' '.join(names)}")
+            for name in names:
+                if name not in ("move", "move_holding", "pick", "place"):
+                    handoff = next(handoffs, None)
+                    if handoff is None or handoff["action"] != name:
+                        break
+                    outcome = "done" if handoff["success"] else f"failed: {handoff['reason']}"
+                    print(
+                        f"    {name} {' '.join(handoff['args'])}: {outcome} in {handoff['steps']} steps"
+                    )
+                    if not handoff["success"]:
+                        break
+        print(
+            f"{len(result['plans'])} plans ({result['replans']} replans), "
+            f"{result['total_planning_seconds']:.2f} s planning, {result['seconds']:.1f} s in all"
+        )
+        if args.gif is not None:
+            print(f"animation: {args.gif}")
+    return EXIT_SOLVED if result["success"] else EXIT_NO_PLAN
+
+
+def _collect(args: argparse.Namespace) -> int:
+    from learning.datasets.collect import CollectConfig, collect
+    from worlds.tasks import TASKS
+
+    if args.task not in TASKS:
+        print(f"tamp collect: no task {args.task!r} (tasks: {', '.join(TASKS)})", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.episodes < 1:
+        print("tamp collect: --episodes must be at least 1", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    config = CollectConfig(
+        task=args.task,
+        episodes=args.episodes,
+        out=args.out,
+        source=args.source,
+        variant=args.variant,
+        seed=args.seed,
+    )
+    summary = collect(config, progress=lambda line: print(line, file=sys.stderr))
+    print(json.dumps(summary, indent=2))
+    return EXIT_SOLVED
 
 
 def _tasks(_: argparse.Namespace) -> int:
@@ -315,6 +420,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _show(args)
     if args.command == "bench":
         return _bench(args)
+    if args.command == "run":
+        return _run(args)
+    if args.command == "collect":
+        return _collect(args)
     raise AssertionError(args.command)
 
 

@@ -8,7 +8,7 @@ URDF link frames (PyBullet's own base frame is the centre of mass; the conversio
 from __future__ import annotations
 
 import tempfile
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -63,6 +63,10 @@ class PyBulletWorld:
             physicsClientId=c,
         )
         self.bodies: dict[str, int] = {}
+        self.steps = 0
+        """Physics steps taken."""
+        self.step_hooks: list[Callable[[PyBulletWorld], None]] = []
+        """Called after every physics step (recording frames for an animation, say)."""
         for body in (table_body(spec.table), *spec.bodies):
             file = Path(self._folder.name) / f"{body.name}.urdf"
             file.write_text(body_urdf(body))
@@ -270,6 +274,47 @@ class PyBulletWorld:
                 result[name] = min(distances)
         return result
 
+    def state_layout(self) -> tuple[tuple[str, int], ...]:
+        """(name, size) of each part of `state`: the arm, the fingers, each object's pose
+        (x y z, then the quaternion w x y z) and each fixture joint."""
+        layout = [("arm", len(self.arm)), ("fingers", 2)]
+        layout += [(f"{b.name}_pose", 7) for b in self.spec.objects]
+        layout += [
+            (f"{b.name}.{link.name}_joint", 1) for b in self.spec.fixtures for link in b.links[1:]
+        ]
+        return tuple(layout)
+
+    def state(self) -> NDArray[np.float64]:
+        """The configuration of everything as one vector (see `state_layout`); velocities are
+        not part of it (a restored world starts at rest)."""
+        values: list[float] = [*self.arm_positions(), *self.finger_positions()]
+        for body in self.spec.objects:
+            pose = self.pose(body.name)
+            values += [*pose.xyz, *pose.wxyz]
+        for body in self.spec.fixtures:
+            values += [self.joint(body.name, f"{link.name}_joint") for link in body.links[1:]]
+        return np.array(values)
+
+    def set_state(self, state: NDArray[np.float64]) -> None:
+        """Put everything as `state` (from `state`) says, at rest."""
+        expected = sum(size for _, size in self.state_layout())
+        if len(state) != expected:
+            raise ValueError(f"a state of {self.spec.name} has {expected} values, not {len(state)}")
+        values = [float(v) for v in state]
+        self.set_arm(values[: len(self.arm)])
+        at = len(self.arm)
+        for index, value in zip(self.fingers, values[at : at + 2], strict=True):
+            p.resetJointState(self.robot, index, value, physicsClientId=self.client)
+        at += 2
+        for body in self.spec.objects:
+            xyz, wxyz = values[at : at + 3], values[at + 3 : at + 7]
+            self.set_pose(body.name, Pose(tuple(xyz), tuple(wxyz)))  # type: ignore[arg-type]
+            at += 7
+        for body in self.spec.fixtures:
+            for link in body.links[1:]:
+                self.set_joint(body.name, f"{link.name}_joint", values[at])
+                at += 1
+
     def finger_contacts(self) -> set[str]:
         """The bodies in contact with either finger."""
         fingers = {self._links[self.robot][f] for f in FINGER_LINKS}
@@ -311,6 +356,9 @@ class PyBulletWorld:
     def step(self, steps: int = 1) -> None:
         for _ in range(steps):
             p.stepSimulation(physicsClientId=self.client)
+            self.steps += 1
+            for hook in self.step_hooks:
+                hook(self)
 
     def render(self, camera: Camera | None = None) -> NDArray[np.uint8]:
         """An RGB image (height x width x 3) from PyBullet's TinyRenderer (works headless)."""

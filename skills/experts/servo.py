@@ -3,8 +3,8 @@ hang, place-on.
 
 It reads its targets from the task's `PreActionSpec` relative to the holder's *actual* pose (a
 frame that went into its stand a little off is hung on where it is): the line-up pose (the
-spec's start frame, at the height the object is at when the section starts), then the outcome
-pose. Phases: line up, move in along the line, open the fingers, back off along the gripper's
+spec's start frame, raised to the height the object starts at when it goes in from above), then
+the outcome pose. Phases: line up, move in along the line, open the fingers, back off along the gripper's
 axis. Gaussian noise on every action stands in for a human operator's imprecision.
 """
 
@@ -99,9 +99,17 @@ class ServoExpert:
         X_WG = world.grasp_pose()
         X_WO, line_up, outcome = self._targets(world)
         if self.phase == "line up" and self.counter == 0:
-            # Line up at the height the section starts at: the plan put the object above it.
-            above = X_WO.xyz[2] - (line_up.xyz[2] - self.height)
-            self.height = float(np.clip(above, 0.01, 0.05))
+            # Line up at the height the section starts at (within the spec's range: the plan
+            # put the object above its start frame), when the object goes in from above; a
+            # hang goes in sideways, from the start frame itself.
+            start = line_up.xyz[2] - self.height
+            drop = start - outcome.xyz[2]
+            frame = np.array([line_up.xyz[0], line_up.xyz[1], start])
+            reach = float(np.linalg.norm(np.array(outcome.xyz) - frame))
+            low, high = self.spec.height
+            vertical = reach < 0.001 or drop > 0.7 * reach  # the same frame: from above
+            above = X_WO.xyz[2] - start
+            self.height = float(np.clip(above, low, high)) if vertical else 0.0
             X_WO, line_up, outcome = self._targets(world)
         X_OG = X_WO.inverse() @ X_WG
         free_yaw = self.spec.yaw_noise >= math.pi / 2
@@ -133,7 +141,9 @@ class ServoExpert:
                 axis /= max(float(np.linalg.norm(axis)), 1e-9)
                 along = float(error @ axis)
                 across = error - along * axis
-                step = config.speed * config.control.max_translation
+                # Slowing down near the goal keeps the arm from ramming the object into it
+                # (Bullet answers a deep penetration by flinging the object away).
+                step = min(config.speed * config.control.max_translation, 0.002 + 0.5 * abs(along))
                 motion = across + axis * float(np.clip(along, -step, step))
                 action[:3] = np.clip(motion / config.control.max_translation, -1.0, 1.0)
             distance = float(np.linalg.norm(np.array(X_WO.xyz) - np.array(target.xyz)))
@@ -160,9 +170,9 @@ class ServoExpert:
                 self.phase, self.back_off_from = "back off", X_WG
         else:
             assert self.back_off_from is not None
-            start = self.back_off_from
-            goal = np.array(start.xyz) - start.rotation()[:, 2] * config.back_off
-            action = servo_action(world, goal, start.rotation(), -1.0, config.control)
+            released = self.back_off_from
+            goal = np.array(released.xyz) - released.rotation()[:, 2] * config.back_off
+            action = servo_action(world, goal, released.rotation(), -1.0, config.control)
         noise = self.rng.normal(0.0, config.noise, 7)
         noise[6] = 0.0  # the gripper command is a decision, not a quantity
         return np.asarray(action + noise)

@@ -19,7 +19,7 @@ from typing import Any
 import numpy as np
 
 from tamp.kinematics import Attachment
-from tamp.kinematics._motion import arm_motion_problem
+from tamp.kinematics._motion import arm_motion_problem, end_clearance
 from tamp.kinematics._streams import Conf, RobotStreams, Scene
 from tamp.motion import MotionConfig, MotionResult, plan_motion
 
@@ -34,6 +34,9 @@ class MotionBenchConfig:
     """Options of every run (the planner field is replaced by each of `planners`). The
     straight-segment shortcut is off so that the planners plan every query: it would answer
     most tabletop queries alone (how many is reported as ``straight_free``)."""
+    holding_clearance: float = 0.005
+    """Metres holding queries keep from everything away from their ends, as the motion
+    streams do (`Scene.holding_clearance`); the re-check counts contact only."""
     recheck_resolution: float = 0.002
     """Metres of sweep between the checks of the independent re-check."""
     tasks: tuple[str, ...] = ()
@@ -109,7 +112,20 @@ def _run(
     query: Query, planner: str, config: MotionBenchConfig, rng: np.random.Generator
 ) -> dict[str, Any]:
     motion = replace(config.motion, planner=planner)
-    with arm_motion_problem(query.scene.kinematics, attachment=query.attachment) as problem:
+    clearance = None
+    if query.attachment is not None:
+        checker = query.scene.checker
+        with checker.world.preserved():
+            clearance = end_clearance(
+                checker,
+                query.attachment,
+                np.array(query.start),
+                np.array(query.goal),
+                config.holding_clearance,
+            )
+    with arm_motion_problem(
+        query.scene.kinematics, attachment=query.attachment, clearance=clearance
+    ) as problem:
         result: MotionResult = plan_motion(problem, query.start, query.goal, rng, motion)
     in_collision = False
     if result.solved:
@@ -185,6 +201,7 @@ def motion_benchmark(config: MotionBenchConfig | None = None) -> dict[str, Any]:
         "time_limit": config.motion.time_limit,
         "verify_resolution": config.motion.verify_resolution,
         "recheck_resolution": config.recheck_resolution,
+        "holding_clearance": config.holding_clearance,
         "seconds_drawing_queries": round(drawing, 2),
         "straight_free": straight_free,
         "planners": planners,

@@ -12,6 +12,7 @@ from __future__ import annotations
 import itertools
 from collections.abc import Iterator, Sequence
 from contextlib import contextmanager
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -47,6 +48,27 @@ def arm_weights(
     return tuple(sum(links[i:]) + extent for i in range(len(world.arm_joints)))
 
 
+@dataclass(frozen=True)
+class Clearance:
+    """A margin kept from everything, except where the held object is near one of `waived`
+    points: where it was picked up and where it is going, close to other things by design (a
+    piece 2 cm above the hole it goes into)."""
+
+    distance: float
+    waived: tuple[tuple[float, float, float], ...] = ()
+    radius: float = 0.04
+    """Metres from a waived point within which the margin does not apply."""
+
+
+def end_clearance(
+    checker: CollisionChecker, attachment: Attachment, q1: Array, q2: Array, distance: float
+) -> Clearance:
+    """`distance` kept along a holding motion from `q1` to `q2`, waived near its two ends
+    (the world's arm is left at `q2`)."""
+    ends = tuple(tuple((checker.grasp_pose(q) @ attachment.X_GO).xyz) for q in (q1, q2))
+    return Clearance(distance, ends)  # type: ignore[arg-type]
+
+
 @contextmanager
 def arm_motion_problem(
     kinematics: Kinematics,
@@ -54,19 +76,31 @@ def arm_motion_problem(
     attachment: Attachment | None = None,
     ignore: Sequence[str] = (),
     padding: float = 0.0,
+    clearance: Clearance | None = None,
 ) -> Iterator[MotionProblem]:
     """While in the block, the arm's motion problem in the world as it stands
     (objects where they are), holding `attachment`, with `ignore`d bodies not counting against
-    the gripper. The world's positions and filters are restored afterwards."""
+    the gripper, everything kept `padding` apart (and `clearance` where it applies). The
+    world's positions and filters are restored afterwards."""
     checker = kinematics.checker
     space = JointSpace(
         tuple(float(v) for v in kinematics.lower),
         tuple(float(v) for v in kinematics.upper),
         arm_weights(checker, attachment),
     )
+    waived = np.array(clearance.waived if clearance is not None else ()).reshape(-1, 3)
+
+    def margin(q: Array) -> float:
+        if clearance is None or clearance.distance <= padding:
+            return padding
+        if len(waived) and attachment is not None:
+            X_WO = checker.grasp_pose(q) @ attachment.X_GO
+            if np.min(np.linalg.norm(waived - np.array(X_WO.xyz), axis=1)) < clearance.radius:
+                return padding
+        return clearance.distance
 
     def validity(q: Array) -> bool:
-        return not checker.colliding(q, attachment, padding)
+        return not checker.colliding(q, attachment, margin(q))
 
     with checker.world.preserved(), checker.holding(attachment, ignore):
         yield MotionProblem(space, validity)

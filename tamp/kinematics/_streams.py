@@ -17,7 +17,7 @@ import numpy as np
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from tamp.kinematics._grasps import Grasp, sample_grasps
 from tamp.kinematics._ik import IkConfig, Kinematics
-from tamp.kinematics._motion import arm_motion_problem
+from tamp.kinematics._motion import arm_motion_problem, end_clearance
 from tamp.kinematics._placements import sample_above, sample_placements
 from tamp.motion import MotionConfig, MotionResult, plan_motion
 from worlds.drake_world import DrakeWorld
@@ -86,6 +86,10 @@ class Scene:
     """Motion planning inside streams: a failed call costs its time limit, so it is short."""
     approach: float = 0.1
     """Metres the gripper backs off from a grasp along its approach axis."""
+    holding_clearance: float = 0.005
+    """Metres a holding motion keeps from everything away from its two ends (`Clearance`): a
+    held object swings a few millimetres off its planned path (tracking error, the grasp
+    settling), and a nut that grazed the peg on the way to it was knocked out of the hand."""
 
     @classmethod
     def build(cls, spec: WorldSpec, **options: object) -> Scene:
@@ -192,7 +196,14 @@ class RobotStreams:
             # The fingers as the executor has them: closed on what they hold, or wide open.
             scene.world.set_gripper(MAX_FINGER_WIDTH if grasp is None else grasp.width)
             attachment = None if grasp is None else Attachment(obj, grasp.X_GO)
-            with arm_motion_problem(scene.kinematics, attachment=attachment) as problem:
+            clearance = None
+            if attachment is not None:
+                clearance = end_clearance(
+                    scene.checker, attachment, np.array(q1), np.array(q2), scene.holding_clearance
+                )
+            with arm_motion_problem(
+                scene.kinematics, attachment=attachment, clearance=clearance
+            ) as problem:
                 result = plan_motion(problem, q1, q2, rng, scene.motion)
         self.motions.append(result)
         return (Trajectory(result.path),) if result.solved else None

@@ -13,9 +13,11 @@ from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks._success import grasped, touching
 from worlds.tasks._task import TaskDefinition
 
-SOCKET = Pose((0.0, 0.0, 0.162), (math.cos(-math.pi / 4), 0.0, math.sin(-math.pi / 4), 0.0))
+SOCKET = Pose((0.00375, 0.0, 0.162), (math.cos(-math.pi / 4), 0.0, math.sin(-math.pi / 4), 0.0))
 """The frame in the stand's frame once inserted: its bar's end in the socket, the bar upright
-(the frame's x axis turned up), the arm along the stand's y axis."""
+(the frame's x axis turned up, its z axis to the stand's -x), the arm along the stand's y axis.
+The frame's origin is on the bar's bottom face, 3.75 mm off the bar's axis: shifted by as much,
+the axis is the socket's."""
 
 # The tool on the arm, 60 % of the way out: its ring's axis along the arm (the frame's y), its
 # handle hanging down (the frame's -x, once the frame stands in the stand).
@@ -81,7 +83,7 @@ DEFINITION = TaskDefinition(
     success=success,
     static_facts=("(Inserts frame stand)", "(Hangs tool frame)"),
     pre_actions={
-        "insert": PreActionSpec(SOCKET, height=(0.02, 0.04), radius=0.003, outcome=SOCKET),
+        "insert": PreActionSpec(SOCKET, height=(0.045, 0.06), radius=0.003, outcome=SOCKET),
         "hang": PreActionSpec(
             PRE_HANG, height=(0.0, 0.01), radius=0.003, yaw_noise=0.02, outcome=HUNG
         ),

@@ -1,8 +1,9 @@
 # robosuite's ToolHang, rebuilt from boxes: a stand (base plate 12 x 14 cm, a post 16 cm tall
 # whose top is a socket 1.2 cm wide), an L-shaped frame (an 18 cm bar that goes into the
 # socket, a 9.5 cm arm, a 1.2 cm hook at the arm's end, all 0.75 cm thick) lying flat, and a
-# wrench (a 16.5 x 1.75 x 0.32 cm handle with a ring of 2.1 cm inner and 3.5 cm outer diameter
-# at one end, as eight boxes) lying flat.
+# wrench (a 16.5 x 1.75 x 1 cm handle with a ring of 2.1 cm inner and 3.5 cm outer diameter,
+# 0.6 cm thick, at one end, as eight boxes) lying flat. Thicker than robosuite's: the Panda's
+# finger pads must pinch the handle above the table.
 name: tool_hang
 robot:
   base: {xyz: [-0.5, 0.0, 0.0]}
@@ -13,11 +14,12 @@ fixtures:
     parts:
       - {name: base, box: [0.06, 0.07, 0.005], at: {xyz: [0, 0, 0.005]}, color: [0.4, 0.4, 0.45, 1]}
       - {name: post, box: [0.015, 0.015, 0.075], at: {xyz: [0, 0, 0.085]}, color: [0.4, 0.4, 0.45, 1]}
-      # the socket: four walls around a 1.2 cm square hole, 2 cm deep, on the post
-      - {box: [0.015, 0.0065, 0.01], at: {xyz: [0, 0.0125, 0.17]}, color: [0.4, 0.4, 0.45, 1]}
-      - {box: [0.015, 0.0065, 0.01], at: {xyz: [0, -0.0125, 0.17]}, color: [0.4, 0.4, 0.45, 1]}
-      - {box: [0.0065, 0.006, 0.01], at: {xyz: [0.0125, 0, 0.17]}, color: [0.4, 0.4, 0.45, 1]}
-      - {box: [0.0065, 0.006, 0.01], at: {xyz: [-0.0125, 0, 0.17]}, color: [0.4, 0.4, 0.45, 1]}
+      # the socket: four walls around a 1.2 cm square hole, 4 cm deep, on the post (deep enough
+      # to hold the frame within 7 degrees of upright)
+      - {box: [0.015, 0.0065, 0.02], at: {xyz: [0, 0.0125, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {box: [0.015, 0.0065, 0.02], at: {xyz: [0, -0.0125, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {box: [0.0065, 0.006, 0.02], at: {xyz: [0.0125, 0, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {box: [0.0065, 0.006, 0.02], at: {xyz: [-0.0125, 0, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
 objects:
   frame:
     mass: 0.1

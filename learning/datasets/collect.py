@@ -1,0 +1,112 @@
+"""TAMP-gated demonstration collection: TAMP runs each episode up to a handoff section, the
+demonstrator (a scripted expert, or a person at the keyboard) controls the section, and the
+section is recorded and written to the demo file as soon as it ends."""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from learning.datasets.hdf5 import Demo, DemoWriter
+from skills.episode import EpisodeConfig, run_task
+from skills.experts import ExpertConfig
+from skills.observation import Observation
+from skills.section import Section
+from skills.skill import SectionResult, Step
+from tamp.execution import RunConfig
+
+
+@dataclass(frozen=True)
+class CollectConfig:
+    task: str = "square"
+    episodes: int = 10
+    """Episodes run (each gives one demo per handoff section it reaches)."""
+    out: Path = Path("demos.hdf5")
+    """The demo file: created, or appended to."""
+    source: str = "scripted"
+    """``scripted`` experts or a person at the ``keyboard``."""
+    variant: str = "default"
+    seed: int = 0
+    """The first episode's seed; episode k uses seed + k."""
+    experts: ExpertConfig = field(default_factory=ExpertConfig)
+    run: RunConfig = field(default_factory=RunConfig)
+
+
+class DemoRecorder:
+    """Buffers a section's steps and writes the demo when it ends."""
+
+    def __init__(self, writer: DemoWriter, seed: int) -> None:
+        self.writer, self.seed = writer, seed
+        self.steps: list[Step] = []
+        self.written: list[tuple[str, bool]] = []
+
+    def step(self, section: Section, step: Step) -> None:
+        self.steps.append(step)
+
+    def end(self, section: Section, observation: Observation, result: SectionResult) -> None:
+        steps, self.steps = self.steps, []
+        observations = [s.observation for s in steps] + [observation]
+        learned = section.instance.definition.learned
+        demo = Demo(
+            action=section.name,
+            section=learned.index(section.name) if section.name in learned else -1,
+            task=section.instance.definition.name,
+            seed=self.seed,
+            success=result.success,
+            observations={k: np.stack([o[k] for o in observations]) for k in observation},
+            actions=_stack([s.action for s in steps], (0, 7)),
+            rewards=np.array([s.reward for s in steps], dtype=np.float64),
+            dones=np.array([s.done for s in steps], dtype=bool),
+            states=_stack([s.state for s in steps], (0, 0)),
+        )
+        self.writer.add(demo)
+        self.written.append((section.name, result.success))
+
+
+def _stack(rows: list[NDArray[np.float64]], empty: tuple[int, int]) -> NDArray[np.float64]:
+    return np.stack(rows) if rows else np.zeros(empty)
+
+
+def collect(config: CollectConfig, progress: Callable[[str], None] | None = None) -> dict[str, Any]:
+    """Run `config.episodes` episodes, writing every section; a summary of what was written."""
+    env_args = {
+        "env_name": config.task,
+        "type": "spire-tamp",
+        "env_kwargs": {"variant": config.variant, "source": config.source},
+    }
+    writer = DemoWriter(config.out, env_args)
+    sections: Counter[str] = Counter()
+    successes: Counter[str] = Counter()
+    outcomes: Counter[str] = Counter()
+    for k in range(config.episodes):
+        seed = config.seed + k
+        recorder = DemoRecorder(writer, seed)
+        episode = EpisodeConfig(
+            task=config.task,
+            seed=seed,
+            variant=config.variant,
+            skills=config.source,
+            run=config.run,
+            experts=config.experts,
+        )
+        _, report = run_task(episode, recorder)
+        outcomes[report.outcome.value] += 1
+        for name, success in recorder.written:
+            sections[name] += 1
+            successes[name] += success
+        if progress is not None:
+            progress(f"episode {k + 1}/{config.episodes} (seed {seed}): {report.outcome.value}")
+    return {
+        "file": str(config.out),
+        "episodes": config.episodes,
+        "outcomes": dict(outcomes),
+        "sections": dict(sections),
+        "successful_sections": dict(successes),
+        "demos_in_file": writer.count,
+    }

@@ -1,0 +1,155 @@
+"""Demonstration files in robomimic's HDF5 layout, so that robomimic and other tools read them:
+
+    data/                       attrs: total (samples), env_args (JSON: task, variant, control)
+    data/demo_K/                attrs: num_samples, action, section, task, seed, success
+    data/demo_K/obs/<key>       (T, ...) one array per observation key
+    data/demo_K/next_obs/<key>  (T, ...) the observation after each step
+    data/demo_K/actions         (T, 7)
+    data/demo_K/rewards         (T,)   sparse: 1 where the action's effects hold
+    data/demo_K/dones           (T,)
+    data/demo_K/states          (T, D) the world's configuration before each step
+    mask/<filter>               names of demos: one filter per learned action, and "success"
+
+A demo is one handoff section. Writes are atomic: each completed section is added to a copy of
+the file, which then replaces it (`os.replace`), so a collection killed at any moment leaves the
+file as it was after its last completed section.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import shutil
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+from numpy.typing import NDArray
+
+
+@dataclass(frozen=True)
+class Demo:
+    """One recorded section."""
+
+    action: str
+    section: int
+    """The section's index among the task's learned actions."""
+    task: str
+    seed: int
+    success: bool
+    observations: Mapping[str, NDArray[Any]]
+    """Per key, T + 1 observations: before each step, and the last one after."""
+    actions: NDArray[np.float64]
+    rewards: NDArray[np.float64]
+    dones: NDArray[np.bool_]
+    states: NDArray[np.float64]
+
+    def __post_init__(self) -> None:
+        steps = len(self.actions)
+        for key, values in self.observations.items():
+            if len(values) != steps + 1:
+                raise ValueError(
+                    f"observation {key!r}: {len(values)} entries for {steps} steps (expected {steps + 1})"
+                )
+        for name in ("rewards", "dones", "states"):
+            if len(getattr(self, name)) != steps:
+                raise ValueError(f"{name}: {len(getattr(self, name))} entries for {steps} steps")
+
+
+class DemoWriter:
+    """Appends demos to `path` (created if missing; demos already there are kept)."""
+
+    def __init__(self, path: Path | str, env_args: Mapping[str, Any]) -> None:
+        self.path = Path(path)
+        self.env_args = dict(env_args)
+        if not self.path.exists():
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            self._commit(lambda f: None)
+
+    @property
+    def count(self) -> int:
+        with h5py.File(self.path, "r") as f:
+            return len(f["data"])
+
+    def _commit(self, change: Any) -> None:
+        partial = self.path.with_name(self.path.name + ".partial")
+        if self.path.exists():
+            shutil.copyfile(self.path, partial)
+        with h5py.File(partial, "a") as f:
+            data = f.require_group("data")
+            data.attrs["env_args"] = json.dumps(self.env_args)
+            f.require_group("mask")
+            change(f)
+            data.attrs["total"] = int(sum(int(d.attrs["num_samples"]) for d in data.values()))
+        os.replace(partial, self.path)
+
+    def add(self, demo: Demo) -> str:
+        """Write `demo` (atomically); its name in the file."""
+        names: list[str] = []
+
+        def write(f: h5py.File) -> None:
+            data = f["data"]
+            name = f"demo_{len(data)}"
+            group = data.create_group(name)
+            group.attrs.update(
+                {
+                    "num_samples": len(demo.actions),
+                    "action": demo.action,
+                    "section": demo.section,
+                    "task": demo.task,
+                    "seed": demo.seed,
+                    "success": demo.success,
+                }
+            )
+            for key, values in demo.observations.items():
+                array = np.asarray(values)
+                group.create_dataset(f"obs/{key}", data=array[:-1], compression="gzip")
+                group.create_dataset(f"next_obs/{key}", data=array[1:], compression="gzip")
+            group.create_dataset("actions", data=demo.actions)
+            group.create_dataset("rewards", data=demo.rewards)
+            group.create_dataset("dones", data=demo.dones.astype(np.int64))
+            group.create_dataset("states", data=demo.states)
+            filters = [demo.action] + (["success"] if demo.success else [])
+            for key in filters:
+                old = [n.decode() for n in f["mask"][key][()]] if key in f["mask"] else []
+                if key in f["mask"]:
+                    del f["mask"][key]
+                f["mask"].create_dataset(key, data=np.array([*old, name], dtype="S"))
+            names.append(name)
+
+        self._commit(write)
+        return names[0]
+
+
+def read_demos(path: Path | str, names: Sequence[str] | None = None) -> list[Demo]:
+    """The demos of `path` (all, or those named)."""
+    demos = []
+    with h5py.File(path, "r") as f:
+        data = f["data"]
+        for name in (
+            names if names is not None else sorted(data, key=lambda n: int(n.split("_")[1]))
+        ):
+            group = data[name]
+            keys = list(group["obs"])
+            observations = {
+                k: np.concatenate([group["obs"][k][()], group["next_obs"][k][-1:]]) for k in keys
+            }
+            attrs = group.attrs
+            demos.append(
+                Demo(
+                    str(attrs["action"]),
+                    int(attrs["section"]),
+                    str(attrs["task"]),
+                    int(attrs["seed"]),
+                    bool(attrs["success"]),
+                    observations,
+                    group["actions"][()],
+                    group["rewards"][()],
+                    group["dones"][()].astype(bool),
+                    group["states"][()],
+                )
+            )
+    return demos
