@@ -208,3 +208,35 @@ def test_bench_bad_input_exits_2(
 ) -> None:
     code, _, err = run(capsys, "bench", *args)
     assert code == 2 and message in err
+
+
+def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    gif = tmp_path / "square.gif"
+    code, text, _ = run(capsys, "run", "square", "--seed", "0", "--json", "--gif", gif)
+    assert code == 0
+    payload = json.loads(text)
+    assert payload["success"] and payload["outcome"] == "success"
+    assert payload["plans"][0][-1] == "insert"
+    (handoff,) = payload["handoffs"]
+    assert handoff["action"] == "insert" and handoff["success"] and 0 < handoff["steps"] <= 100
+    assert payload["total_planning_seconds"] > 0
+    import imageio.v2 as imageio
+
+    frames = imageio.mimread(gif)
+    assert len(frames) > 10 and frames[0].shape[:2] == (240, 320)
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (("run", "sqaure"), "no task 'sqaure'"),
+        (("run", "square", "--skills", "/no/such/folder"), "only the scripted experts"),
+        (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
+        (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
+    ],
+)
+def test_run_and_collect_bad_input_exits_2(
+    capsys: pytest.CaptureFixture[str], args: tuple[str, ...], message: str
+) -> None:
+    code, _, err = run(capsys, *args)
+    assert code == 2 and message in err

@@ -20,12 +20,13 @@ The frame's origin is on the bar's bottom face, 3.75 mm off the bar's axis: shif
 the axis is the socket's."""
 
 # The tool on the arm, 60 % of the way out: its ring's axis along the arm (the frame's y), its
-# handle hanging down (the frame's -x, once the frame stands in the stand).
+# handle hanging down (the frame's -x, once the frame stands in the stand), the ring centred on
+# the arm and the hook under its end together (x 0.172 to 0.18375), so that it slides over both.
 _HUNG_ROTATION = np.array([[-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]])
 HUNG = Pose.from_matrix(
     np.block(
         [
-            [_HUNG_ROTATION, np.array([[0.18], [0.057], [0.00375]])],
+            [_HUNG_ROTATION, np.array([[0.1775], [0.057], [0.00375]])],
             [np.zeros((1, 3)), np.ones((1, 1))],
         ]
     )

@@ -1,6 +1,6 @@
 # robosuite's ToolHang, rebuilt from boxes: a stand (base plate 12 x 14 cm, a post 16 cm tall
 # whose top is a socket 1.2 cm wide), an L-shaped frame (an 18 cm bar that goes into the
-# socket, a 9.5 cm arm, a 1.2 cm hook at the arm's end, all 0.75 cm thick) lying flat, and a
+# socket, a 9.5 cm arm, a 0.4 cm hook under the arm's end, all 0.75 cm thick) lying flat, and a
 # wrench (a 16.5 x 1.75 x 1 cm handle with a ring of 2.1 cm inner and 3.5 cm outer diameter,
 # 0.6 cm thick, at one end, as eight boxes) lying flat. Thicker than robosuite's: the Panda's
 # finger pads must pinch the handle above the table.
@@ -28,7 +28,7 @@ objects:
     parts:
       - {name: bar, box: [0.09, 0.00375, 0.00375], at: {xyz: [0.09, 0, 0.00375]}, color: [0.2, 0.2, 0.2, 1]}
       - {name: arm, box: [0.00375, 0.0475, 0.00375], at: {xyz: [0.18, 0.0475, 0.00375]}, color: [0.2, 0.2, 0.2, 1]}
-      - {name: hook, box: [0.006, 0.00375, 0.00375], at: {xyz: [0.174, 0.095, 0.00375]}, color: [0.2, 0.2, 0.2, 1]}
+      - {name: hook, box: [0.004, 0.00375, 0.00375], at: {xyz: [0.176, 0.095, 0.00375]}, color: [0.2, 0.2, 0.2, 1]}
   tool:
     mass: 0.05
     # The tool's origin is the centre of its ring; the handle runs along +x.

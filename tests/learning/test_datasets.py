@@ -1,0 +1,94 @@
+"""Demonstration files: robomimic's layout, read back intact, and atomic under a kill."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import h5py
+import numpy as np
+import pytest
+
+from learning.datasets import DemoWriter, read_demos
+from learning.datasets.hdf5 import Demo
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def _demo(steps: int, action: str = "insert", success: bool = True) -> Demo:
+    rng = np.random.default_rng(steps)
+    return Demo(
+        action=action,
+        section=0,
+        task="square",
+        seed=steps,
+        success=success,
+        observations={
+            "eef_pos": rng.normal(size=(steps + 1, 3)).astype(np.float32),
+            "wrist_image": rng.integers(0, 255, (steps + 1, 8, 8, 3), dtype=np.uint8),
+        },
+        actions=rng.uniform(-1, 1, (steps, 7)),
+        rewards=np.r_[np.zeros(steps - 1), 1.0],
+        dones=np.r_[np.zeros(steps - 1, dtype=bool), True],
+        states=rng.normal(size=(steps, 16)),
+    )
+
+
+def test_demos_round_trip_in_robomimics_layout(tmp_path: Path) -> None:
+    path = tmp_path / "demos.hdf5"
+    writer = DemoWriter(path, {"env_name": "square"})
+    first, second = _demo(5), _demo(3, action="close", success=False)
+    assert writer.add(first) == "demo_0" and writer.add(second) == "demo_1"
+    with h5py.File(path, "r") as f:
+        assert f["data"].attrs["total"] == 8
+        assert f["data/demo_0/obs/eef_pos"].shape == (5, 3)
+        assert f["data/demo_0/next_obs/eef_pos"].shape == (5, 3)
+        assert f["data/demo_0/actions"].shape == (5, 7)
+        assert [n.decode() for n in f["mask/insert"][()]] == ["demo_0"]
+        assert [n.decode() for n in f["mask/success"][()]] == ["demo_0"]
+    again = read_demos(path)
+    assert [d.action for d in again] == ["insert", "close"]
+    for a, b in zip(again, [first, second], strict=True):
+        assert np.array_equal(a.actions, b.actions) and np.array_equal(a.states, b.states)
+        for key in b.observations:
+            assert np.array_equal(a.observations[key], b.observations[key])
+    assert DemoWriter(path, {"env_name": "square"}).count == 2  # reopened, appended to
+
+
+def test_a_demo_with_mismatched_lengths_is_refused() -> None:
+    demo = _demo(4)
+    with pytest.raises(ValueError, match="observation 'eef_pos': 4 entries for 4 steps"):
+        Demo(**{**demo.__dict__, "observations": {"eef_pos": np.zeros((4, 3))}})
+
+
+@pytest.mark.timeout(240)
+def test_a_killed_collection_leaves_a_readable_file(tmp_path: Path) -> None:
+    path = tmp_path / "demos.hdf5"
+    command = [sys.executable, "-m", "tamp.cli", "collect", "square", "--episodes", "20"]
+    process = subprocess.Popen(
+        [*command, "--out", str(path)],
+        cwd=ROOT,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        deadline = time.monotonic() + 200
+        while time.monotonic() < deadline:
+            if path.exists() and DemoWriter(path, {}).count >= 1:
+                break
+            time.sleep(0.2)
+        time.sleep(1.0)  # somewhere in the next episode, maybe mid-write
+    finally:
+        os.kill(process.pid, signal.SIGKILL)
+        process.wait()
+    demos = read_demos(path)
+    assert len(demos) >= 1
+    for demo in demos:
+        assert (
+            demo.action == "insert"
+            and len(demo.actions) == demo.observations["eef_pos"].shape[0] - 1
+        )

@@ -1,0 +1,170 @@
+"""Skills: the 20 Hz control, observations, sections and their success, the registry, and the
+Algorithm-1 loop around them (a failed section leads to a replan from what really happened)."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+import numpy as np
+import pytest
+
+from skills import ControlConfig, ObservationSpec, Section, SectionStatus, SkillRegistry
+from skills.control import apply_action, rotation_vector
+from skills.experts.scripted import scripted_skills
+from skills.observation import observe
+from tamp.errors import SkillError
+from tamp.execution import Outcome, RunConfig, nominal_outcomes, run_episode
+from tamp.streams import PlanAction, SolveConfig, solve
+from worlds.pose import Pose
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks import TASKS, TaskInstance, sample_task
+from worlds.tasks._success import pinched
+
+
+@pytest.fixture(scope="module")
+def square() -> TaskInstance:
+    return sample_task(TASKS["square"], 0)
+
+
+@pytest.fixture
+def world(square: TaskInstance) -> Iterator[PyBulletWorld]:
+    with PyBulletWorld(square.spec) as world:
+        for name, pose in square.poses.items():
+            world.set_pose(name, pose)
+        yield world
+
+
+@pytest.fixture(scope="module")
+def insert(square: TaskInstance) -> PlanAction:
+    result = solve(square.stream_problem(square.scene()), SolveConfig(max_time=60, seed=0))
+    assert result.solved, result.reason
+    return next(a for a in result.plan if a.name == "insert")
+
+
+def test_an_action_moves_the_grasp_frame_by_its_scaled_delta(world: PyBulletWorld) -> None:
+    config = ControlConfig()
+    start = np.array(world.grasp_pose().xyz)
+    for _ in range(5):
+        apply_action(world, np.array([0.0, 0.0, -1.0, 0.0, 0.0, 0.0, 1.0]), config)
+    moved = np.array(world.grasp_pose().xyz) - start
+    assert moved[2] == pytest.approx(-5 * config.max_translation, abs=0.01)
+    assert np.linalg.norm(moved[:2]) < 0.01
+    assert world.gripper_width() < 0.005  # grip > 0 closes
+
+
+def test_rotation_vectors_round_trip() -> None:
+    for rpy in [(0.3, -0.2, 0.5), (0.0, 0.0, 3.1), (3.0, 0.1, 0.0), (0.0, 0.0, 0.0)]:
+        R = Pose.from_rpy(rpy=rpy).rotation()
+        vector = rotation_vector(R)
+        angle = np.linalg.norm(vector)
+        axis = vector / angle if angle > 0 else np.zeros(3)
+        K = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+        again = np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
+        assert np.allclose(again, R, atol=1e-6)
+
+
+def test_observations_are_object_centric(world: PyBulletWorld) -> None:
+    spec = ObservationSpec(("o", "h"))
+    observation = observe(world, spec, {"o": "nut", "h": "peg"})
+    X_GO = world.grasp_pose().inverse() @ world.pose("nut")
+    assert np.allclose(observation["o_pos"], X_GO.xyz, atol=1e-5)
+    assert observation["o_quat"][0] >= 0 and observation["eef_quat"][0] >= 0
+    assert spec.flatten(observation).shape == (3 + 4 + 1 + 2 * 7,)
+    with pytest.raises(ValueError, match="camera"):
+        ObservationSpec(("o",), camera="ceiling")
+    images = observe(world, ObservationSpec(("o",), camera="wrist"), {"o": "nut"})
+    assert images["wrist_image"].shape == (84, 84, 3) and images["wrist_image"].dtype == np.uint8
+
+
+def test_a_section_succeeds_when_the_effects_hold(
+    world: PyBulletWorld, square: TaskInstance, insert: PlanAction
+) -> None:
+    section = Section.of(square, insert, square.section_steps)
+    assert section.facts == ("(Inserted nut peg insert-policy)",)
+    assert section.releases and section.step_limit == 100
+    assert section.bound == {"o": "nut", "h": "peg"}
+    assert not section.succeeded(world)
+    nominal_outcomes(square)(world, insert)
+    assert section.succeeded(world)
+
+
+def test_the_step_limit_is_honoured(
+    world: PyBulletWorld, square: TaskInstance, insert: PlanAction
+) -> None:
+    class Idle:
+        def reset(self, section: Section, rng: np.random.Generator) -> None:
+            pass
+
+        def act(self, observation: object, world: PyBulletWorld) -> np.ndarray:
+            return np.zeros(7)
+
+    registry = SkillRegistry()
+    skill = registry.register("insert", lambda section: Idle())
+    section = Section.of(square, insert, 7)
+    result = skill.run(world, section, np.random.default_rng(0))
+    assert result.status is SectionStatus.STEP_LIMIT and result.steps == 7
+    assert "step limit of 7" in result.reason
+
+
+def test_the_registry_says_what_is_missing(square: TaskInstance) -> None:
+    registry = SkillRegistry()
+    with pytest.raises(SkillError, match="no skill is registered for learned action 'insert'"):
+        registry.handler(square, np.random.default_rng(0))
+    with pytest.raises(SkillError, match="classical action"):
+        registry.register("pick", lambda section: None)  # type: ignore[arg-type, return-value]
+
+
+def test_a_failed_section_is_replanned_from_what_really_happened(
+    world: PyBulletWorld, square: TaskInstance
+) -> None:
+    """The first insert lets go of the nut above the table (it falls); the replan picks it up
+    again and the second insert, the expert's, succeeds."""
+    expert = scripted_skills(TASKS["square"])
+    calls: list[int] = []
+
+    class DropThenExpert:
+        def __init__(self, section: Section) -> None:
+            self.expert = expert.learned("insert").policy(section)
+            self.dropping = not calls
+            self.steps = 0
+            calls.append(1)
+
+        def reset(self, section: Section, rng: np.random.Generator) -> None:
+            self.expert.reset(section, rng)
+
+        def act(self, observation: object, world: PyBulletWorld) -> np.ndarray:
+            if self.dropping:  # off to the side of the peg, then let go
+                self.steps += 1
+                grip = 1.0 if self.steps < 12 else -1.0
+                return np.array([-0.7, -0.7, 0.0, 0.0, 0.0, 0.0, grip])
+            return self.expert.act(observation, world)  # type: ignore[arg-type]
+
+    registry = SkillRegistry()
+    registry.register("insert", DropThenExpert)
+    config = RunConfig(max_plans=4)
+    report = run_episode(world, square, registry.handler(square, np.random.default_rng(0)), config)
+    assert report.outcome is Outcome.SUCCESS, report.reason
+    assert [h.success for h in report.handoffs] == [False, True]
+    assert report.failures[0].action == "insert" and not report.failures[0].classical
+    assert report.plans[1][:2] == ("move", "pick")  # picked up again from where it fell
+    assert not pinched(world, "nut")
+
+
+def test_a_policy_that_raises_fails_its_section_only(
+    world: PyBulletWorld, square: TaskInstance
+) -> None:
+    class Broken:
+        def reset(self, section: Section, rng: np.random.Generator) -> None:
+            pass
+
+        def act(self, observation: object, world: PyBulletWorld) -> np.ndarray:
+            raise RuntimeError("the network is on fire")
+
+    registry = SkillRegistry()
+    registry.register("insert", lambda section: Broken())
+    report = run_episode(
+        world, square, registry.handler(square, np.random.default_rng(0)), RunConfig(max_plans=2)
+    )
+    assert report.outcome is Outcome.REPLAN_LIMIT
+    assert "RuntimeError: the network is on fire" in report.reason
+    assert [h.steps for h in report.handoffs] == [0, 0]
