@@ -12,7 +12,7 @@ $(STAMP): pyproject.toml constraints.txt
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(VENV)/bin/tamp plan examples/pddl/blocksworld/domain.pddl examples/pddl/blocksworld/p10.pddl
+	$(VENV)/bin/tamp run tool_hang --gif tool_hang.gif
 
 test: $(STAMP)
 	$(VENV)/bin/python -m pytest -q

@@ -315,6 +315,12 @@ class PyBulletWorld:
                 self.set_joint(body.name, f"{link.name}_joint", values[at])
                 at += 1
 
+    def top(self, name: str) -> float:
+        """The highest z of body `name`'s collision shapes (every link)."""
+        body_id = self.bodies[name]
+        links = range(-1, p.getNumJoints(body_id, physicsClientId=self.client))
+        return float(max(p.getAABB(body_id, i, physicsClientId=self.client)[1][2] for i in links))
+
     def finger_contacts(self) -> set[str]:
         """The bodies in contact with either finger."""
         fingers = {self._links[self.robot][f] for f in FINGER_LINKS}

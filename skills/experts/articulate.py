@@ -59,6 +59,8 @@ class ArticulateExpert:
         self.counter = 0
         self.contact: Pose | None = None
         self.last: Pose | None = None
+        self.waypoints: list[NDArray[np.float64]] = []
+        self.held_rotation = np.eye(3)
 
     def reset(self, section: Section, rng: np.random.Generator) -> None:
         self.section, self.rng = section, rng
@@ -85,13 +87,31 @@ class ArticulateExpert:
         X_WG = world.grasp_pose()
         self.counter += 1
         if self.phase == "reach":
-            # In from outside the link, along the gripper's axis, so as not to sweep into it.
+            # Over the fixture, down to a point backed off along the gripper's axis, then in:
+            # from after an insertion the straight way to a lid's back goes through the lid.
             start = self._start(world)
+            here = np.array(X_WG.xyz)
             backed = np.array(start.xyz) - start.rotation()[:, 2] * 0.05
-            on_line = np.linalg.norm(np.array(X_WG.xyz) - backed) < 0.01 or self.counter > 40
-            goal = np.array(start.xyz) if on_line else backed
-            action = servo_action(world, goal, start.rotation(), 1.0, config.control)
-            if np.linalg.norm(np.array(X_WG.xyz) - np.array(start.xyz)) < 0.006:
+            if self.counter == 1:
+                self.held_rotation = X_WG.rotation()
+                far = np.linalg.norm(here - backed) > 0.03
+                self.waypoints = []
+                if far:
+                    clear = max(world.top(self.fixture), here[2], backed[2]) + 0.05
+                    self.waypoints = [
+                        np.array([here[0], here[1], clear]),
+                        np.array([backed[0], backed[1], clear]),
+                    ]
+                self.waypoints.append(backed)
+            goal = self.waypoints[0] if self.waypoints else np.array(start.xyz)
+            # Turn to the contact's orientation only once over it: turning on the way, the
+            # arm swung wide through its joint limits.
+            turn = len(self.waypoints) <= 1
+            R = start.rotation() if turn else self.held_rotation
+            action = servo_action(world, goal, R, 1.0, config.control)
+            if self.waypoints and (np.linalg.norm(here - goal) < 0.01 or self.counter > 60):
+                self.waypoints.pop(0)
+            if not self.waypoints and np.linalg.norm(here - np.array(start.xyz)) < 0.006:
                 self.phase, self.counter = "grip", 0
         elif self.phase == "grip":
             start = self._start(world)

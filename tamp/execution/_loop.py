@@ -28,7 +28,7 @@ class Outcome(enum.Enum):
 
 @dataclass(frozen=True)
 class RunConfig:
-    solve: SolveConfig = field(default_factory=lambda: SolveConfig(max_time=60.0))
+    solve: SolveConfig = field(default_factory=lambda: SolveConfig(max_time=120.0))
     """Each (re)plan's options."""
     execution: ExecutionConfig = field(default_factory=ExecutionConfig)
     max_plans: int = 10

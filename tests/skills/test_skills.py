@@ -168,3 +168,24 @@ def test_a_policy_that_raises_fails_its_section_only(
     assert report.outcome is Outcome.REPLAN_LIMIT
     assert "RuntimeError: the network is on fire" in report.reason
     assert [h.steps for h in report.handoffs] == [0, 0]
+
+
+def test_the_scripted_experts_run_tool_hang_end_to_end() -> None:
+    from skills.episode import EpisodeConfig, run_task
+
+    instance, report = run_task(EpisodeConfig(task="tool_hang", seed=0))
+    assert report.outcome is Outcome.SUCCESS, report.reason
+    assert [h.action for h in report.handoffs] == ["insert", "hang"]
+    assert all(h.success and 0 < h.steps <= instance.section_steps for h in report.handoffs)
+    assert report.replans == 1  # after the insertion, from the frame where it really stands
+
+
+def test_joint_motions_follow_the_urdf_convention() -> None:
+    from skills.experts.articulate import joint_motion
+    from worlds.spec import Joint
+
+    hinge = Joint("revolute", (0.0, -1.0, 0.0), Pose(), 0.0, 2.0)
+    turned = joint_motion(hinge, np.pi / 2)
+    assert np.allclose(turned.rotation() @ [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], atol=1e-9)
+    slide = Joint("prismatic", (-1.0, 0.0, 0.0), Pose(), 0.0, 0.16)
+    assert np.allclose(joint_motion(slide, 0.1).xyz, (-0.1, 0.0, 0.0))

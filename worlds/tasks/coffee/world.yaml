@@ -23,7 +23,7 @@ fixtures:
           - {box: [0.001, 0.0275, 0.028], at: {xyz: [-0.0085, 0, 0.092]}, color: [0.5, 0.5, 0.55, 1]}
       lid:
         parent: body
-        joint: {type: revolute, axis: [0, -1, 0], origin: {xyz: [-0.03, 0, 0.15]}, range: [0.0, 2.0], initial: 1.7}
+        joint: {type: revolute, axis: [0, -1, 0], origin: {xyz: [-0.03, 0, 0.15]}, range: [0.0, 2.2], initial: 2.0}
         parts:
           - {name: lid, box: [0.05, 0.045, 0.005], at: {xyz: [0.05, 0, 0.005]}, color: [0.6, 0.15, 0.1, 1]}
 objects:

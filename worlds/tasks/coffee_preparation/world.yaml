@@ -49,8 +49,8 @@ objects:
     mass: 0.15
     region: {x: [-0.2, -0.12], y: [-0.05, 0.05], yaw: [-3.1416, 3.1416]}
     parts:
-      - {name: body, cylinder: [0.032, 0.045], at: {xyz: [0, 0, 0.045]}, color: [0.85, 0.85, 0.8, 1]}
-      - {name: handle, box: [0.012, 0.004, 0.025], at: {xyz: [0.042, 0, 0.05]}, color: [0.85, 0.85, 0.8, 1]}
+      - {name: body, cylinder: [0.03, 0.045], at: {xyz: [0, 0, 0.045]}, color: [0.85, 0.85, 0.8, 1]}
+      - {name: handle, box: [0.012, 0.004, 0.025], at: {xyz: [0.04, 0, 0.05]}, color: [0.85, 0.85, 0.8, 1]}
   pod:
     mass: 0.02
     # Near the front of the closed drawer (the floor's top is at z = 0.014): opened 16 cm, the
