@@ -68,8 +68,11 @@ def _goal_state(name: str, world: PyBulletWorld) -> None:
         frame = world.pose("stand") @ specs["insert"].outcome  # type: ignore[operator]
         world.set_pose("frame", frame)
         world.set_pose("tool", frame @ specs["hang"].outcome)  # type: ignore[operator]
-        # hang the ring on the arm: its top touching the arm's top
-        world.set_pose("tool", world.pose("tool") @ Pose((-(0.0105 - 0.00375 - 0.0005), 0.0, 0.0)))
+        # hang the ring on the arm: its top touching the arm's top (the tool's x points down)
+        from worlds.tasks.tool_hang.task import ARM_START, FRAME_THICKNESS, HUNG, RING_INNER
+
+        resting = ARM_START[0] + FRAME_THICKNESS / 2 - RING_INNER + 0.0005
+        world.set_pose("tool", world.pose("tool") @ Pose((HUNG.xyz[0] - resting, 0.0, 0.0)))
     elif name in ("coffee", "coffee_preparation"):
         world.set_pose("pod", world.pose("machine") @ specs["insert"].outcome)  # type: ignore[operator]
         world.set_joint("machine", "lid_joint", 0.0)
