@@ -41,6 +41,10 @@ class MotionConfig:
     """Try the straight segment before calling the planner (most tabletop queries are one)."""
     shortcuts: int = 40
     """Random shortcut attempts after planning (0 for the planner's raw path)."""
+    smoothing_ratio: float = 1.0
+    """Shortcutting stops after this multiple of the time the planner took (or 20 ms, if
+    longer): with a slow validity check (a holding motion's clearance) 40 attempts took 2 s
+    after a 0.1 s plan."""
 
     def __post_init__(self) -> None:
         if self.planner not in PLANNERS:
@@ -51,5 +55,7 @@ class MotionConfig:
             raise ValueError(f"time_limit must be positive, got {self.time_limit}")
         if self.resolution <= 0 or self.verify_resolution <= 0:
             raise ValueError("checking resolutions must be positive")
+        if self.smoothing_ratio < 0:
+            raise ValueError(f"smoothing_ratio must be non-negative, got {self.smoothing_ratio}")
         if self.range is not None and self.range <= 0:
             raise ValueError(f"range must be positive, got {self.range}")

@@ -101,6 +101,7 @@ def plan_motion(
         seconds = deadline - time.perf_counter()
         if seconds <= 0:
             break
+        planning = time.perf_counter()
         raw = plan(
             problem,
             q_start,
@@ -112,6 +113,8 @@ def plan_motion(
         )
         if raw is None:
             continue
+        now = time.perf_counter()
+        budget = max(0.02, config.smoothing_ratio * (now - planning))
         raw_length = path_sweep(problem.space, raw)
         path = shortcut(
             problem,
@@ -119,7 +122,7 @@ def plan_motion(
             rng,
             attempts=config.shortcuts,
             resolution=resolution,
-            deadline=deadline,
+            deadline=min(deadline, now + budget),
         )
         if problem.first_invalid_segment(path, config.verify_resolution) is None:
             return result(MotionStatus.SOLVED, path, raw=raw_length)
