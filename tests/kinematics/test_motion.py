@@ -110,3 +110,19 @@ def test_the_weights_bound_how_far_the_hand_moves(kinematics: Kinematics) -> Non
             after = np.array((world.link_pose(HAND_LINK) @ X_HandGrasp).xyz)
             moved = np.clip(q + step, kinematics.lower, kinematics.upper) - q
             assert np.linalg.norm(after - before) <= float(np.abs(moved) @ weights) + 1e-9
+
+
+def test_a_holding_clearance_applies_away_from_the_ends_only(kinematics: Kinematics) -> None:
+    from tamp.kinematics._motion import Clearance
+
+    # The rod's bottom 4 mm above the wall's top: free, but inside a 5 mm clearance.
+    short = Attachment("rod", Pose((0.0, 0.0, 0.5 - 0.06 - 0.404)))
+    q = solve(kinematics, (0.2, 0.0, 0.5))
+    X_WO = kinematics.checker.grasp_pose(q) @ short.X_GO
+    with arm_motion_problem(kinematics, attachment=short) as plain:
+        assert plain.valid(np.array(q))
+    with arm_motion_problem(kinematics, attachment=short, clearance=Clearance(0.005)) as kept:
+        assert not kept.valid(np.array(q))
+    waived = Clearance(0.005, (X_WO.xyz,))
+    with arm_motion_problem(kinematics, attachment=short, clearance=waived) as near_an_end:
+        assert near_an_end.valid(np.array(q))
