@@ -12,7 +12,7 @@ $(STAMP): pyproject.toml constraints.txt
 	touch $(STAMP)
 
 run: $(STAMP)
-	$(VENV)/bin/tamp run tool_hang --gif tool_hang.gif
+	$(VENV)/bin/tamp run square --gif square.gif
 
 test: $(STAMP)
 	$(VENV)/bin/python -m pytest -q

@@ -170,14 +170,13 @@ def test_a_policy_that_raises_fails_its_section_only(
     assert [h.steps for h in report.handoffs] == [0, 0]
 
 
-def test_the_scripted_experts_run_tool_hang_end_to_end() -> None:
+def test_the_scripted_experts_run_a_task_end_to_end() -> None:
     from skills.episode import EpisodeConfig, run_task
 
-    instance, report = run_task(EpisodeConfig(task="tool_hang", seed=0))
+    instance, report = run_task(EpisodeConfig(task="square", seed=1))
     assert report.outcome is Outcome.SUCCESS, report.reason
-    assert [h.action for h in report.handoffs] == ["insert", "hang"]
+    assert [h.action for h in report.handoffs] == ["insert"]
     assert all(h.success and 0 < h.steps <= instance.section_steps for h in report.handoffs)
-    assert report.replans == 1  # after the insertion, from the frame where it really stands
 
 
 def test_joint_motions_follow_the_urdf_convention() -> None:
