@@ -1,8 +1,14 @@
 from __future__ import annotations
 
+from collections.abc import Iterator
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pytest
+
+if TYPE_CHECKING:
+    from worlds.pybullet_world import PyBulletWorld
+    from worlds.tasks import TaskInstance
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples" / "pddl"
@@ -11,3 +17,22 @@ EXAMPLES = ROOT / "examples" / "pddl"
 @pytest.fixture
 def examples() -> Path:
     return EXAMPLES
+
+
+@pytest.fixture(scope="module")
+def square() -> TaskInstance:
+    """Square, seed 0: the robot task the execution and skill tests run."""
+    from worlds.tasks import TASKS, sample_task
+
+    return sample_task(TASKS["square"], 0)
+
+
+@pytest.fixture
+def world(square: TaskInstance) -> Iterator[PyBulletWorld]:
+    """A fresh PyBullet world of `square` in its initial state."""
+    from worlds.pybullet_world import PyBulletWorld
+
+    with PyBulletWorld(square.spec) as world:
+        for name, pose in square.poses.items():
+            world.set_pose(name, pose)
+        yield world

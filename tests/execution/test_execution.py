@@ -4,8 +4,6 @@ the Algorithm-1 loop ends in the task's physical success."""
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
 import numpy as np
 import pytest
 
@@ -22,21 +20,8 @@ from tamp.execution import (
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, TaskInstance, sample_task
+from worlds.tasks import TASKS, TaskInstance
 from worlds.tasks._success import pinched
-
-
-@pytest.fixture(scope="module")
-def square() -> TaskInstance:
-    return sample_task(TASKS["square"], 0)
-
-
-@pytest.fixture
-def world(square: TaskInstance) -> Iterator[PyBulletWorld]:
-    with PyBulletWorld(square.spec) as world:
-        for name, pose in square.poses.items():
-            world.set_pose(name, pose)
-        yield world
 
 
 @pytest.fixture(scope="module")
