@@ -80,7 +80,7 @@ class ServoExpert:
         self.counter = 0
         self.best = math.inf
         self.back_off_from = None
-        self.height = 0.02
+        self.height = 0.0
         self.stalled = 0
 
     def _targets(self, world: PyBulletWorld) -> tuple[Pose, Pose, Pose]:
@@ -94,22 +94,25 @@ class ServoExpert:
         # Lined up means oriented as it will end: the spec's start frame only places it.
         return X_WO, Pose((x, y, z + self.height), outcome.wxyz), outcome
 
+    def _start_height(self, X_WO: Pose, line_up: Pose, outcome: Pose) -> float:
+        """How far above the spec's start frame to line up: the height the section starts at
+        (within the spec's range: the plan put the object there) when the object goes in from
+        above; none for one that goes in sideways (a ring onto an arm)."""
+        start = line_up.xyz[2] - self.height
+        frame = np.array([line_up.xyz[0], line_up.xyz[1], start])
+        reach = float(np.linalg.norm(np.array(outcome.xyz) - frame))
+        drop = start - outcome.xyz[2]
+        if reach >= 0.001 and drop <= 0.7 * reach:  # a start frame apart from the outcome
+            return 0.0
+        low, high = self.spec.height
+        return float(np.clip(X_WO.xyz[2] - start, low, high))
+
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         config = self.config
         X_WG = world.grasp_pose()
         X_WO, line_up, outcome = self._targets(world)
         if self.phase == "line up" and self.counter == 0:
-            # Line up at the height the section starts at (within the spec's range: the plan
-            # put the object above its start frame), when the object goes in from above; a
-            # hang goes in sideways, from the start frame itself.
-            start = line_up.xyz[2] - self.height
-            drop = start - outcome.xyz[2]
-            frame = np.array([line_up.xyz[0], line_up.xyz[1], start])
-            reach = float(np.linalg.norm(np.array(outcome.xyz) - frame))
-            low, high = self.spec.height
-            vertical = reach < 0.001 or drop > 0.7 * reach  # the same frame: from above
-            above = X_WO.xyz[2] - start
-            self.height = float(np.clip(above, low, high)) if vertical else 0.0
+            self.height = self._start_height(X_WO, line_up, outcome)
             X_WO, line_up, outcome = self._targets(world)
         X_OG = X_WO.inverse() @ X_WG
         free_yaw = self.spec.yaw_noise >= math.pi / 2
