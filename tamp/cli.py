@@ -205,14 +205,22 @@ def _bench_execution(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[
     return result, lines
 
 
+def _known_task(command: str, name: str) -> bool:
+    """Whether task `name` exists; if not, says so (with the tasks there are) on stderr."""
+    from worlds.tasks import TASKS
+
+    if name in TASKS:
+        return True
+    print(f"tamp {command}: no task {name!r} (tasks: {', '.join(TASKS)})", file=sys.stderr)
+    return False
+
+
 def _run(args: argparse.Namespace) -> int:
     from skills.episode import EpisodeConfig, report_json, run_task
     from tamp.errors import SkillError
     from tamp.execution import RunConfig
-    from worlds.tasks import TASKS
 
-    if args.task not in TASKS:
-        print(f"tamp run: no task {args.task!r} (tasks: {', '.join(TASKS)})", file=sys.stderr)
+    if not _known_task("run", args.task):
         return EXIT_BAD_INPUT
     if args.max_plans < 1 or args.max_seconds <= 0:
         print("tamp run: --max-plans must be at least 1, --max-seconds positive", file=sys.stderr)
@@ -265,10 +273,8 @@ def _run(args: argparse.Namespace) -> int:
 
 def _collect(args: argparse.Namespace) -> int:
     from learning.datasets.collect import CollectConfig, collect
-    from worlds.tasks import TASKS
 
-    if args.task not in TASKS:
-        print(f"tamp collect: no task {args.task!r} (tasks: {', '.join(TASKS)})", file=sys.stderr)
+    if not _known_task("collect", args.task):
         return EXIT_BAD_INPUT
     if args.episodes < 1:
         print("tamp collect: --episodes must be at least 1", file=sys.stderr)

@@ -86,6 +86,16 @@ class PyBulletWorld:
             self._links[body_id] = links
         self.arm = [self._joints[self.robot][n] for n in ARM_JOINTS]
         self.fingers = [self._joints[self.robot][n] for n in FINGER_JOINTS]
+        infos = [
+            p.getJointInfo(self.robot, i, physicsClientId=c)
+            for i in range(p.getNumJoints(self.robot, physicsClientId=c))
+        ]
+        self._movable = [info[0] for info in infos if info[2] != p.JOINT_FIXED]
+        """The robot's non-fixed joints, the order PyBullet's Jacobian takes them in."""
+        self._arm_limits = (
+            np.array([infos[i][8] for i in self.arm]),
+            np.array([infos[i][9] for i in self.arm]),
+        )
         for body in spec.fixtures:
             for link in body.links[1:]:
                 assert link.joint is not None
@@ -192,17 +202,12 @@ class PyBulletWorld:
 
     def arm_limits(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
         """The arm joints' lower and upper limits (radians), from the URDF."""
-        infos = [p.getJointInfo(self.robot, i, physicsClientId=self.client) for i in self.arm]
-        return np.array([i[8] for i in infos]), np.array([i[9] for i in infos])
+        return self._arm_limits
 
     def grasp_jacobian(self) -> NDArray[np.float64]:
         """6 x 7: the grasp frame's linear (rows 0-2) and angular (rows 3-5) velocity in the
         world frame per unit velocity of each arm joint, at the current configuration."""
-        movable = [
-            i
-            for i in range(p.getNumJoints(self.robot, physicsClientId=self.client))
-            if p.getJointInfo(self.robot, i, physicsClientId=self.client)[2] != p.JOINT_FIXED
-        ]
+        movable = self._movable
         states = p.getJointStates(self.robot, movable, physicsClientId=self.client)
         positions = [float(s[0]) for s in states]
         zeros = [0.0] * len(movable)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import json
 import os
 import shutil
-from collections.abc import Mapping, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -74,7 +74,7 @@ class DemoWriter:
         with h5py.File(self.path, "r") as f:
             return len(f["data"])
 
-    def _commit(self, change: Any) -> None:
+    def _commit(self, change: Callable[[h5py.File], None]) -> None:
         partial = self.path.with_name(self.path.name + ".partial")
         if self.path.exists():
             shutil.copyfile(self.path, partial)
