@@ -15,7 +15,6 @@ from skills.experts import ExpertConfig
 from skills.experts.scripted import scripted_skills
 from skills.registry import SkillRegistry
 from skills.skill import Recorder
-from tamp.errors import SkillError
 from tamp.execution import RunConfig, RunReport, run_episode
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS, TaskInstance, sample_task
@@ -28,7 +27,11 @@ class EpisodeConfig:
     """Seeds the initial state and the skills' noise."""
     variant: str = "default"
     skills: str = "scripted"
-    """``scripted`` experts, ``keyboard`` teleoperation, or a folder of trained policies."""
+    """``scripted`` experts, ``keyboard`` teleoperation, or a folder of trained policies
+    (``<action>.pt``, from ``tamp train bc``)."""
+    fill_scripted: bool = False
+    """With a folder of policies: a learned action without one is run by its scripted expert
+    (else that is an error)."""
     gif: Path | None = None
     """Write an animation of the rollout here."""
     run: RunConfig = field(default_factory=RunConfig)
@@ -45,10 +48,10 @@ def load_registry(config: EpisodeConfig) -> SkillRegistry:
         for name in TASKS[config.task].learned:
             registry.register(name, lambda section: KeyboardPolicy())
         return registry
-    raise SkillError(
-        f"--skills {config.skills}: only the scripted experts can run so far "
-        "(trained policies come with behaviour cloning)"
-    )
+    from learning.bc.policy import load_skills  # torch is imported only when policies are used
+
+    fill = scripted_skills(TASKS[config.task], config.experts) if config.fill_scripted else None
+    return load_skills(Path(config.skills), config.task, fill)
 
 
 def run_task(

@@ -12,7 +12,9 @@ The low-dimensional observation is a dict of float32 arrays (robomimic's convent
   travel), when the object is a fixture with joints.
 
 `ObservationSpec.flatten` concatenates them in a fixed order: the input of a low-dimensional
-policy.
+policy. It gives each orientation as the first two columns of its rotation matrix, not as the
+quaternion: a top-down gripper has w near 0, where keeping w >= 0 flips the sign of the whole
+quaternion between two nearly equal orientations; the matrix is continuous (Zhou et al., 2019).
 """
 
 from __future__ import annotations
@@ -51,23 +53,46 @@ class ObservationSpec:
             raise ValueError(f"image_size {self.image_size}: at least 8 pixels")
 
     def low_dim_keys(self, joints: Mapping[str, int]) -> tuple[tuple[str, int], ...]:
-        """(key, size) of every low-dimensional entry, in `flatten`'s order; `joints` gives the
-        joint count of each parameter's object (0 for none)."""
-        keys = [("eef_pos", 3), ("eef_quat", 4), ("gripper", 1)]
+        """(key, size in `flatten`) of every low-dimensional entry, in `flatten`'s order (each
+        quaternion becomes 6 numbers); `joints` gives the joint count of each parameter's object
+        (0 for none)."""
+        keys = [("eef_pos", 3), ("eef_quat", 6), ("gripper", 1)]
         for name in self.objects:
-            keys += [(f"{name}_pos", 3), (f"{name}_quat", 4)]
+            keys += [(f"{name}_pos", 3), (f"{name}_quat", 6)]
             if joints.get(name, 0):
                 keys.append((f"{name}_joints", joints[name]))
         return tuple(keys)
 
     def flatten(self, observation: Observation) -> NDArray[np.float32]:
         """The low-dimensional entries as one vector (eef, gripper, then the objects in order)."""
-        parts = [observation["eef_pos"], observation["eef_quat"], observation["gripper"]]
+        parts = [
+            observation["eef_pos"],
+            rotation_6d(observation["eef_quat"]),
+            observation["gripper"],
+        ]
         for name in self.objects:
-            parts += [observation[f"{name}_pos"], observation[f"{name}_quat"]]
+            parts += [observation[f"{name}_pos"], rotation_6d(observation[f"{name}_quat"])]
             if f"{name}_joints" in observation:
                 parts.append(observation[f"{name}_joints"])
         return np.concatenate(parts).astype(np.float32)
+
+
+def rotation_6d(wxyz: NDArray[Any]) -> NDArray[np.float32]:
+    """The first two columns of the rotation matrix of quaternion `wxyz` (the same for q and -q)."""
+    w, x, y, z = (float(v) for v in wxyz)
+    n = w * w + x * x + y * y + z * z
+    s = 2.0 / n if n > 0 else 0.0
+    return np.array(
+        [
+            1 - s * (y * y + z * z),
+            s * (x * y + w * z),
+            s * (x * z - w * y),
+            s * (x * y - w * z),
+            1 - s * (x * x + z * z),
+            s * (y * z + w * x),
+        ],
+        dtype=np.float32,
+    )
 
 
 def _quat(pose: Pose) -> NDArray[np.float32]:

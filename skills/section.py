@@ -16,7 +16,7 @@ from tamp.execution import GroundEffect, ground_effects
 from tamp.language import Domain, load_domain
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TaskInstance
+from worlds.tasks import TaskDefinition, TaskInstance
 from worlds.tasks._success import grasped
 
 
@@ -27,7 +27,12 @@ def _domain(path: Path) -> Domain:
 
 def task_domain(instance: TaskInstance) -> Domain:
     """The task's PDDL domain (read once per process)."""
-    return _domain(instance.definition.folder / "domain.pddl")
+    return definition_domain(instance.definition)
+
+
+def definition_domain(definition: TaskDefinition) -> Domain:
+    """The PDDL domain of task `definition` (read once per process)."""
+    return _domain(definition.folder / "domain.pddl")
 
 
 @dataclass(frozen=True)

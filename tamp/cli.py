@@ -8,6 +8,8 @@
     tamp show TASK [--variant default|broad] [--seed N] [--out scene.png]
     tamp run TASK [--seed N] [--variant V] [--skills scripted|DIR] [--gif F] [--json]
     tamp collect TASK --episodes N --out FILE.hdf5 [--source scripted|keyboard]
+    tamp train bc TASK --data F.hdf5 [F2 ...] --action NAME --out DIR [--steps N] [--eval-episodes E]
+    tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted] [--json]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
     tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
 
@@ -105,6 +107,44 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument("--source", choices=("scripted", "keyboard"), default="scripted")
     collect.add_argument("--variant", choices=("default", "broad"), default="default")
     collect.add_argument("--seed", type=int, default=0, help="the first episode's seed")
+    collect.add_argument(
+        "--max-seconds", type=float, default=600.0, help="wall-clock limit of each episode"
+    )
+
+    train = commands.add_parser("train", help="train the skill of one learned action")
+    methods = train.add_subparsers(dest="method", required=True)
+    bc = methods.add_parser("bc", help="behaviour cloning on TAMP-gated demonstrations")
+    bc.add_argument("task")
+    bc.add_argument("--data", type=Path, nargs="+", required=True, help="demo files (HDF5)")
+    bc.add_argument("--action", required=True, help="the learned action, e.g. insert")
+    bc.add_argument("--out", type=Path, required=True, help="folder of the task's policies")
+    bc.add_argument("--steps", type=int, default=10000, help="gradient steps")
+    bc.add_argument("--batch-size", type=int, default=256)
+    bc.add_argument("--lr", type=float, default=1e-3)
+    bc.add_argument("--hidden", type=int, default=256, help="units per hidden layer")
+    bc.add_argument("--max-demos", type=int, default=None, help="use the first N sections")
+    bc.add_argument("--history", type=int, default=4, help="past observation changes seen")
+    bc.add_argument("--eval-every", type=int, default=0, help="steps between evaluations")
+    bc.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
+    bc.add_argument("--seed", type=int, default=0)
+    bc.add_argument("--json", action="store_true", help="print the summary as JSON")
+
+    evaluation = commands.add_parser(
+        "eval", help="success rate and mean steps of skills on whole-task episodes"
+    )
+    evaluation.add_argument("task")
+    evaluation.add_argument("--skills", default="scripted", help="scripted, or a policy folder")
+    evaluation.add_argument("--episodes", type=int, default=50)
+    evaluation.add_argument("--workers", type=int, default=1)
+    evaluation.add_argument("--seed", type=int, default=1000, help="the first episode's seed")
+    evaluation.add_argument("--variant", choices=("default", "broad"), default="default")
+    evaluation.add_argument(
+        "--fill-scripted",
+        action="store_true",
+        help="learned actions without a trained policy run their scripted expert",
+    )
+    evaluation.add_argument("--json", action="store_true", help="print every episode as JSON")
+    evaluation.add_argument("--out", type=Path, default=None, help="also write the JSON here")
 
     bench = commands.add_parser("bench", help="run a benchmark that ships with the package")
     bench.add_argument("name", choices=("motion", "execution"))
@@ -273,11 +313,14 @@ def _run(args: argparse.Namespace) -> int:
 
 def _collect(args: argparse.Namespace) -> int:
     from learning.datasets.collect import CollectConfig, collect
+    from tamp.execution import RunConfig
 
     if not _known_task("collect", args.task):
         return EXIT_BAD_INPUT
-    if args.episodes < 1:
-        print("tamp collect: --episodes must be at least 1", file=sys.stderr)
+    if args.episodes < 1 or args.max_seconds <= 0:
+        print(
+            "tamp collect: --episodes must be at least 1, --max-seconds positive", file=sys.stderr
+        )
         return EXIT_BAD_INPUT
     config = CollectConfig(
         task=args.task,
@@ -286,9 +329,112 @@ def _collect(args: argparse.Namespace) -> int:
         source=args.source,
         variant=args.variant,
         seed=args.seed,
+        run=RunConfig(max_seconds=args.max_seconds),
     )
     summary = collect(config, progress=lambda line: print(line, file=sys.stderr))
     print(json.dumps(summary, indent=2))
+    return EXIT_SOLVED
+
+
+def _train(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from learning.bc import BCConfig, NetworkConfig, train_bc
+    from learning.bc.train import result_summary
+    from tamp.errors import DatasetError, SkillError
+    from worlds.tasks import TASKS
+
+    if not _known_task("train", args.task):
+        return EXIT_BAD_INPUT
+    if args.action not in TASKS[args.task].learned:
+        learned = ", ".join(TASKS[args.task].learned)
+        print(
+            f"tamp train: {args.task} has no learned action '{args.action}' (learned: {learned})",
+            file=sys.stderr,
+        )
+        return EXIT_BAD_INPUT
+    try:
+        config = BCConfig(
+            task=args.task,
+            action=args.action,
+            data=tuple(args.data),
+            out=args.out,
+            max_demos=args.max_demos,
+            steps=args.steps,
+            batch_size=args.batch_size,
+            lr=args.lr,
+            network=NetworkConfig(hidden=args.hidden),
+            history=args.history,
+            eval_every=args.eval_every,
+            eval_episodes=args.eval_episodes,
+            seed=args.seed,
+        )
+    except ValueError as error:
+        print(f"tamp train: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    bar = tqdm(
+        total=config.steps, desc=f"bc {args.action}", unit="step", file=sys.stderr, mininterval=1.0
+    )
+    with bar:
+        shown: dict[str, str] = {}
+
+        def progress(step: int, row: dict[str, float]) -> None:
+            shown["loss"] = f"{row['loss']:.3f}"
+            if "eval_success" in row:
+                shown["success"] = f"{row['eval_success']:.0%}"
+            bar.set_postfix(shown, refresh=False)
+            bar.update(step - bar.n)
+
+        try:
+            result = train_bc(config, progress)
+        except (DatasetError, SkillError) as error:
+            print(f"tamp train: {error}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+    summary = result_summary(result)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(
+            f"{args.action}: {summary['steps']} steps on {summary['demos']} sections "
+            f"({summary['samples']} samples), final loss {summary['final_loss']}, "
+            f"{summary['seconds']} s; policy {args.out / (args.action + '.pt')}"
+        )
+    return EXIT_SOLVED
+
+
+def _eval(args: argparse.Namespace) -> int:
+    from learning.eval import EvalConfig, evaluate, markdown_table
+    from tamp.errors import SkillError
+
+    if not _known_task("eval", args.task):
+        return EXIT_BAD_INPUT
+    try:
+        config = EvalConfig(
+            task=args.task,
+            skills=args.skills,
+            episodes=args.episodes,
+            workers=args.workers,
+            seed=args.seed,
+            variant=args.variant,
+            fill_scripted=args.fill_scripted,
+        )
+        result = evaluate(
+            config,
+            progress=lambda run: print(
+                f"seed {run['seed']}: {run['outcome']}", file=sys.stderr, flush=True
+            ),
+        )
+    except (ValueError, SkillError) as error:
+        print(f"tamp eval: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    payload = result.to_json()
+    if args.out is not None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(payload, indent=2) + "\n")
+    if args.json:
+        print(json.dumps(payload, indent=2))
+    else:
+        print(markdown_table([result]), end="")
     return EXIT_SOLVED
 
 
@@ -430,6 +576,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _run(args)
     if args.command == "collect":
         return _collect(args)
+    if args.command == "train":
+        return _train(args)
+    if args.command == "eval":
+        return _eval(args)
     raise AssertionError(args.command)
 
 

@@ -17,7 +17,9 @@ names the file, line and column. The hierarchy lets callers catch a whole stage 
     ├── SpecError                  (a world spec or task definition is malformed)
     ├── PlannerError
     │   └── BackendUnavailableError
-    └── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
+    ├── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
+    ├── SkillError                 (a skill cannot be found, registered or loaded)
+    └── DatasetError               (a demo file is missing, malformed or lacks what is asked)
 """
 
 from __future__ import annotations
@@ -114,3 +116,12 @@ class DeadlineExceeded(TampError):
 class SkillError(TampError):
     """A skill cannot be found, registered or loaded: names the action (and the file, when a
     policy is read from one)."""
+
+
+class DatasetError(TampError):
+    """A demonstration file cannot be read, or holds nothing of what was asked: names the file."""
+
+    def __init__(self, message: str, path: str = "") -> None:
+        self.message = message
+        self.path = path
+        super().__init__(f"{path}: {message}" if path else message)

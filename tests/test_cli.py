@@ -230,12 +230,22 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
     ("args", "message"),
     [
         (("run", "sqaure"), "no task 'sqaure'"),
-        (("run", "square", "--skills", "/no/such/folder"), "only the scripted experts"),
+        (("run", "square", "--skills", "/no/such/folder"), "no such folder of trained policies"),
+        (("eval", "square", "--skills", "/no/such/folder"), "no such folder of trained policies"),
+        (("eval", "square", "--episodes", "0"), "episodes (0) and workers (1): at least 1"),
+        (
+            ("train", "bc", "square", "--data", "x.hdf5", "--action", "hang", "--out", "o"),
+            "square has no learned action 'hang' (learned: insert)",
+        ),
+        (
+            ("train", "bc", "square", "--data", "/no/x.hdf5", "--action", "insert", "--out", "o"),
+            "/no/x.hdf5: no such demo file",
+        ),
         (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
         (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
     ],
 )
-def test_run_and_collect_bad_input_exits_2(
+def test_run_collect_train_and_eval_bad_input_exits_2(
     capsys: pytest.CaptureFixture[str], args: tuple[str, ...], message: str
 ) -> None:
     code, _, err = run(capsys, *args)

@@ -21,7 +21,8 @@ class Outcome(enum.Enum):
     """The task's success test holds."""
     NO_PLAN = "no plan"
     ACTION_FAILED = "action failed"
-    """A classical action failed and `RunConfig.replan_after_failure` is off."""
+    """An action failed and the config says not to replan after it (`replan_after_failure`,
+    `retry_learned`)."""
     REPLAN_LIMIT = "replan limit"
     TIME_LIMIT = "time limit"
 
@@ -36,6 +37,10 @@ class RunConfig:
     replan_after_failure: bool = True
     """A classical action that fails (a dropped object) ends in a replan from the observed
     state, as a learned one does; off, it ends the episode."""
+    retry_learned: bool = True
+    """A learned action that fails ends in a replan from the observed state, which hands the
+    section to the skill again (Algorithm 1); off, the failure ends the episode, as when an
+    evaluation scores each section's one attempt."""
     max_seconds: float = 600.0
     """Wall-clock seconds for the episode."""
 
@@ -137,7 +142,8 @@ def run_episode(
         failure = _execute(world, result.plan, learned, config, report)
         if failure is not None:
             report.failures.append(failure)
-            if failure.classical and not config.replan_after_failure:
+            retry = config.replan_after_failure if failure.classical else config.retry_learned
+            if not retry:
                 report.outcome, report.reason = Outcome.ACTION_FAILED, str(failure)
                 break
     report.seconds = time.perf_counter() - start

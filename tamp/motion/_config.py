@@ -42,9 +42,10 @@ class MotionConfig:
     shortcuts: int = 40
     """Random shortcut attempts after planning (0 for the planner's raw path)."""
     smoothing_ratio: float = 1.0
-    """Shortcutting stops after this multiple of the time the planner took (or 20 ms, if
-    longer): with a slow validity check (a holding motion's clearance) 40 attempts took 2 s
-    after a 0.1 s plan."""
+    """Shortcutting stops after this multiple of the validity checks the planner spent (or 500
+    checks, if more): with a slow check (a holding motion's clearance) 40 attempts took 2 s
+    after a 0.1 s plan. Counted in checks, not seconds, so a query gives the same path
+    however loaded the machine is."""
 
     def __post_init__(self) -> None:
         if self.planner not in PLANNERS:

@@ -51,6 +51,10 @@ class MotionResult:
         return self.status is MotionStatus.SOLVED
 
 
+_MIN_SHORTCUT_CHECKS = 500
+"""Checks shortcutting may spend after a planner that took fewer (a straight-line plan)."""
+
+
 def plan_motion(
     problem: MotionProblem,
     start: Point,
@@ -101,7 +105,7 @@ def plan_motion(
         seconds = deadline - time.perf_counter()
         if seconds <= 0:
             break
-        planning = time.perf_counter()
+        checks = problem.checks
         raw = plan(
             problem,
             q_start,
@@ -113,8 +117,9 @@ def plan_motion(
         )
         if raw is None:
             continue
-        now = time.perf_counter()
-        budget = max(0.02, config.smoothing_ratio * (now - planning))
+        budget = max(
+            _MIN_SHORTCUT_CHECKS, round(config.smoothing_ratio * (problem.checks - checks))
+        )
         raw_length = path_sweep(problem.space, raw)
         path = shortcut(
             problem,
@@ -122,7 +127,8 @@ def plan_motion(
             rng,
             attempts=config.shortcuts,
             resolution=resolution,
-            deadline=min(deadline, now + budget),
+            deadline=deadline,
+            check_limit=problem.checks + budget,
         )
         if problem.first_invalid_segment(path, config.verify_resolution) is None:
             return result(MotionStatus.SOLVED, path, raw=raw_length)

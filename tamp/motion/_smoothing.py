@@ -20,9 +20,11 @@ def shortcut(
     attempts: int,
     resolution: float,
     deadline: float,
+    check_limit: int | None = None,
 ) -> list[Array]:
     """Random shortcuts: join two random points of the path (anywhere on its segments) by a
-    straight segment when it is free."""
+    straight segment when it is free; until `deadline` or until the problem's check count
+    reaches `check_limit` (a budget that, unlike time, gives the same path on every run)."""
     space = problem.space
     # Skipping waypoints first: a nearly straight raw path collapses at once.
     path = drop_waypoints(
@@ -30,9 +32,10 @@ def shortcut(
         [np.asarray(q, dtype=float) for q in path],
         resolution=resolution,
         deadline=deadline,
+        check_limit=check_limit,
     )
     for _ in range(attempts):
-        if len(path) < 3 or time.perf_counter() > deadline:
+        if len(path) < 3 or _spent(problem, deadline, check_limit):
             break
         lengths = np.array([space.sweep(a, b) for a, b in itertools.pairwise(path)])
         total = float(lengths.sum())
@@ -51,7 +54,14 @@ def shortcut(
         pieces = ((a, b), (path[i], a), (b, path[j + 1]))  # the one likeliest to fail first
         if all(problem.segment_valid(p, q, resolution) for p, q in pieces):
             path = [*path[: i + 1], a, b, *path[j + 1 :]]
-    return drop_waypoints(problem, path, resolution=resolution, deadline=deadline)
+    return drop_waypoints(
+        problem, path, resolution=resolution, deadline=deadline, check_limit=check_limit
+    )
+
+
+def _spent(problem: MotionProblem, deadline: float, check_limit: int | None) -> bool:
+    over = check_limit is not None and problem.checks >= check_limit
+    return over or time.perf_counter() > deadline
 
 
 def _point(path: list[Array], cumulative: Array, lengths: Array, index: int, at: float) -> Array:
@@ -60,7 +70,12 @@ def _point(path: list[Array], cumulative: Array, lengths: Array, index: int, at:
 
 
 def drop_waypoints(
-    problem: MotionProblem, path: list[Array], *, resolution: float, deadline: float
+    problem: MotionProblem,
+    path: list[Array],
+    *,
+    resolution: float,
+    deadline: float,
+    check_limit: int | None = None,
 ) -> list[Array]:
     """From each kept waypoint, skip to the furthest later one a free segment reaches."""
     path = [q for k, q in enumerate(path) if k == 0 or not np.allclose(q, path[k - 1])]
@@ -70,7 +85,7 @@ def drop_waypoints(
     index = 0
     while index < len(path) - 1:
         following = index + 1
-        if time.perf_counter() < deadline:
+        if not _spent(problem, deadline, check_limit):
             for candidate in range(len(path) - 1, index + 1, -1):
                 if problem.segment_valid(path[index], path[candidate], resolution):
                     following = candidate

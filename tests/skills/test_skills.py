@@ -9,7 +9,7 @@ import pytest
 from skills import ControlConfig, ObservationSpec, Section, SectionStatus, SkillRegistry
 from skills.control import apply_action, rotation_vector
 from skills.experts.scripted import scripted_skills
-from skills.observation import observe
+from skills.observation import observe, rotation_6d
 from tamp.errors import SkillError
 from tamp.execution import Outcome, RunConfig, nominal_outcomes, run_episode
 from tamp.streams import PlanAction, SolveConfig, solve
@@ -54,11 +54,21 @@ def test_observations_are_object_centric(world: PyBulletWorld) -> None:
     X_GO = world.grasp_pose().inverse() @ world.pose("nut")
     assert np.allclose(observation["o_pos"], X_GO.xyz, atol=1e-5)
     assert observation["o_quat"][0] >= 0 and observation["eef_quat"][0] >= 0
-    assert spec.flatten(observation).shape == (3 + 4 + 1 + 2 * 7,)
+    assert spec.flatten(observation).shape == (3 + 6 + 1 + 2 * 9,)
     with pytest.raises(ValueError, match="camera"):
         ObservationSpec(("o",), camera="ceiling")
     images = observe(world, ObservationSpec(("o",), camera="wrist"), {"o": "nut"})
     assert images["wrist_image"].shape == (84, 84, 3) and images["wrist_image"].dtype == np.uint8
+
+
+def test_flattened_orientations_are_continuous_where_the_quaternion_flips() -> None:
+    # A top-down gripper: w is near 0, so w >= 0 picks q or -q by the sign of a tiny number.
+    q = np.array([0.002, 0.0, 1.0, 0.007])
+    flipped = -np.array([-0.002, 0.0, 1.0, 0.007])
+    assert np.allclose(rotation_6d(q / np.linalg.norm(q)), rotation_6d(-q), atol=1e-6)
+    assert np.allclose(rotation_6d(q), rotation_6d(flipped), atol=0.02)
+    R = Pose((0, 0, 0), tuple(q / np.linalg.norm(q))).rotation()
+    assert np.allclose(rotation_6d(q), R[:, :2].T.ravel(), atol=1e-6)
 
 
 def test_a_section_succeeds_when_the_effects_hold(

@@ -1,0 +1,174 @@
+"""The training data of one learned action: its handoff sections, read from demo files, as
+(observation, action) pairs, and the normalisation that travels with a policy trained on them."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import h5py
+import numpy as np
+from numpy.typing import NDArray
+
+from learning.datasets import read_demos
+from learning.datasets.hdf5 import Demo
+from skills.observation import CAMERAS, ObservationSpec
+from skills.section import definition_domain
+from tamp.errors import DatasetError
+from worlds.tasks import TASKS
+
+
+@dataclass(frozen=True)
+class Normalizer:
+    """x -> (x - mean) / std per feature; features that never vary keep std 1."""
+
+    mean: NDArray[np.float32]
+    std: NDArray[np.float32]
+
+    @classmethod
+    def fit(cls, x: NDArray[Any]) -> Normalizer:
+        std = x.std(axis=0)
+        return cls(
+            x.mean(axis=0).astype(np.float32), np.where(std < 1e-6, 1.0, std).astype(np.float32)
+        )
+
+    def apply(self, x: NDArray[Any]) -> NDArray[np.float32]:
+        return ((x - self.mean) / self.std).astype(np.float32)
+
+    def invert(self, y: NDArray[Any]) -> NDArray[np.float32]:
+        return (y * self.std + self.mean).astype(np.float32)
+
+    def to_dict(self) -> dict[str, list[float]]:
+        return {"mean": self.mean.tolist(), "std": self.std.tolist()}
+
+    @classmethod
+    def from_dict(cls, values: Mapping[str, Sequence[float]]) -> Normalizer:
+        return cls(
+            np.asarray(values["mean"], dtype=np.float32),
+            np.asarray(values["std"], dtype=np.float32),
+        )
+
+
+@dataclass(frozen=True)
+class SectionData:
+    """Every step of the chosen sections of one learned action."""
+
+    task: str
+    action: str
+    spec: ObservationSpec
+    """The observation layout the sections were recorded with."""
+    low_dim: NDArray[np.float32]
+    """(N, D): `spec.flatten` of each step's observation."""
+    actions: NDArray[np.float32]
+    """(N, 7)."""
+    images: NDArray[np.uint8] | None
+    """(N, H, W, 3) when `spec` has a camera."""
+    demos: int
+    """Sections the steps come from."""
+    history: int = 0
+    """Past steps whose observation changes follow each observation in `low_dim`."""
+
+    @property
+    def size(self) -> int:
+        return len(self.actions)
+
+
+def stack_history(frames: NDArray[np.float32], history: int) -> NDArray[np.float32]:
+    """(T, D) observations of one section -> (T, D * (1 + history)): each followed by the
+    changes over its last `history` steps, newest first (zero before the section starts).
+
+    The changes let a policy see what one observation cannot: that the object has stopped
+    moving (a scripted expert lets go after a few steps stuck).
+    """
+    if history == 0:
+        return frames
+    padded = np.concatenate([np.repeat(frames[:1], history, axis=0), frames])
+    T = len(frames)
+    deltas = [
+        padded[history - k + 1 : history - k + 1 + T] - padded[history - k : history - k + T]
+        for k in range(1, history + 1)
+    ]
+    return np.concatenate([frames, *deltas], axis=1).astype(np.float32)
+
+
+def observation_spec(
+    task: str, action: str, keys: Sequence[str], image_size: int = 84
+) -> ObservationSpec:
+    """The spec a section's observation `keys` were recorded with: the action's object
+    parameters that appear in them, in the PDDL schema's order (`LearnedSkill`'s default)."""
+    schema = next(a for a in definition_domain(TASKS[task]).actions if a.name == action)
+    objects = tuple(
+        p.name.lstrip("?") for p in schema.parameters if f"{p.name.lstrip('?')}_pos" in keys
+    )
+    cameras = [c for c in CAMERAS if f"{c}_image" in keys]
+    return ObservationSpec(objects, cameras[0] if cameras else None, image_size)
+
+
+def load_sections(
+    paths: Sequence[Path | str],
+    action: str,
+    *,
+    successful_only: bool = True,
+    max_demos: int | None = None,
+    history: int = 0,
+) -> SectionData:
+    """The sections of learned action `action` in the demo files `paths`, in file order (the
+    first `max_demos` of them, if given); only the successful ones unless told otherwise; each
+    observation followed by its last `history` changes (`stack_history`)."""
+    demos: list[Demo] = []
+    for path in paths:
+        demos += _read(Path(path), action, successful_only)
+        if max_demos is not None and len(demos) >= max_demos:
+            demos = demos[:max_demos]
+            break
+    where = ", ".join(str(p) for p in paths)
+    if not demos:
+        kind = "successful sections" if successful_only else "sections"
+        raise DatasetError(f"no {kind} of learned action '{action}'", where)
+    tasks = {d.task for d in demos}
+    if len(tasks) > 1:
+        raise DatasetError(f"the files mix tasks {sorted(tasks)}; train on one task", where)
+    task = demos[0].task
+    if task not in TASKS:
+        raise DatasetError(f"the demos are of task {task!r}, which this stack does not know", where)
+    keys = sorted(demos[0].observations)
+    images_of = [demos[0].observations[k] for k in keys if k.endswith("_image")]
+    spec = observation_spec(task, action, keys, images_of[0].shape[1] if images_of else 84)
+    for demo in demos:
+        if sorted(demo.observations) != keys:
+            raise DatasetError(
+                f"demo of seed {demo.seed} observes {sorted(demo.observations)}, not {keys}", where
+            )
+    low_dim = np.concatenate([stack_history(_flatten(spec, d), history) for d in demos])
+    images = None
+    if spec.camera is not None:
+        key = f"{spec.camera}_image"
+        images = np.concatenate([d.observations[key][:-1] for d in demos]).astype(np.uint8)
+    actions = np.concatenate([d.actions for d in demos]).astype(np.float32)
+    return SectionData(task, action, spec, low_dim, actions, images, len(demos), history)
+
+
+def _flatten(spec: ObservationSpec, demo: Demo) -> NDArray[np.float32]:
+    """`spec.flatten` of each observation before a step of `demo`."""
+    steps = range(len(demo.actions))
+    return np.stack([spec.flatten({k: v[t] for k, v in demo.observations.items()}) for t in steps])
+
+
+def _read(path: Path, action: str, successful_only: bool) -> list[Demo]:
+    if not path.is_file():
+        raise DatasetError("no such demo file", str(path))
+    try:
+        with h5py.File(path, "r") as f:
+            mask = f.get("mask")
+            if mask is None or "data" not in f:
+                raise DatasetError("not a demo file (no data/ and mask/ groups)", str(path))
+            names = [n.decode() for n in mask[action][()]] if action in mask else []
+            if successful_only:
+                good = {n.decode() for n in mask["success"][()]} if "success" in mask else set()
+                names = [n for n in names if n in good]
+    except OSError as error:
+        raise DatasetError(f"cannot be read as HDF5 ({error})", str(path)) from error
+    names.sort(key=lambda n: int(n.split("_")[1]))
+    return [d for d in read_demos(path, names) if len(d.actions)]

@@ -1,0 +1,204 @@
+"""A trained policy for one learned action, as deployed: the network with its normalisation and
+observation spec, saved to and loaded from one file (``<action>.pt``), and registered as the
+skill of its action.
+
+    policy = TrainedPolicy.load("runs/square/insert.pt", action="insert")
+    policy.register(registry)             # tamp run square --skills runs/square does this
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+
+from learning.bc.data import Normalizer, stack_history
+from learning.bc.network import GaussianPolicyNet, NetworkConfig
+from skills.control import ACTION_DIM
+from skills.observation import Observation, ObservationSpec
+from skills.registry import SkillRegistry
+from skills.section import Section
+from skills.skill import Policy
+from tamp.errors import SkillError
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks import TASKS
+
+FORMAT = "spire-tamp policy 1"
+"""Written into every policy file; a file without it is not one of ours."""
+
+
+@dataclass
+class TrainedPolicy:
+    task: str
+    action: str
+    spec: ObservationSpec
+    observations: Normalizer
+    actions: Normalizer
+    network: GaussianPolicyNet
+    history: int = 0
+    """Past observation changes the network sees after the observation (`stack_history`)."""
+
+    @classmethod
+    def create(
+        cls,
+        task: str,
+        action: str,
+        spec: ObservationSpec,
+        observations: Normalizer,
+        actions: Normalizer,
+        config: NetworkConfig,
+        history: int = 0,
+    ) -> TrainedPolicy:
+        image = spec.image_size if spec.camera is not None else None
+        network = GaussianPolicyNet(len(observations.mean), ACTION_DIM, config, image)
+        return cls(task, action, spec, observations, actions, network, history)
+
+    def inputs(self, recent: Sequence[Observation]) -> tuple[torch.Tensor, torch.Tensor | None]:
+        """The network's inputs (a batch of one) for the section's observations so far (the
+        last `history` + 1 are used; the newest last)."""
+        frames = np.stack([self.spec.flatten(o) for o in recent[-(self.history + 1) :]])
+        features = stack_history(frames, self.history)[-1]
+        low_dim = torch.from_numpy(self.observations.apply(features))[None]
+        images = None
+        if self.spec.camera is not None:
+            image = np.asarray(recent[-1][f"{self.spec.camera}_image"])
+            images = torch.from_numpy(image)[None]
+        return low_dim, images
+
+    def act(self, recent: Sequence[Observation]) -> NDArray[np.float64]:
+        """The mean action (deterministic), clipped to the action box, after the section's
+        observations `recent` (the newest last)."""
+        with torch.no_grad():
+            mean, _ = self.network(*self.inputs(recent))
+        action = self.actions.invert(mean[0].numpy())
+        return np.clip(action.astype(np.float64), -1.0, 1.0)
+
+    def skill_policy(self, section: Section) -> Policy:
+        return _Deployed(self)
+
+    def register(self, registry: SkillRegistry) -> None:
+        """Make this policy the skill of its learned action in `registry`."""
+        registry.register(self.action, self.skill_policy, self.spec)
+
+    def state(self) -> dict[str, Any]:
+        """Everything `load` needs, as plain types and tensors (loadable with weights_only)."""
+        return {
+            "format": FORMAT,
+            "task": self.task,
+            "action": self.action,
+            "spec": {
+                "objects": list(self.spec.objects),
+                "camera": self.spec.camera,
+                "image_size": self.spec.image_size,
+            },
+            "observations": self.observations.to_dict(),
+            "actions": self.actions.to_dict(),
+            "network": self.network.config.to_dict(),
+            "history": self.history,
+            "weights": self.network.state_dict(),
+        }
+
+    @classmethod
+    def from_state(cls, state: dict[str, Any]) -> TrainedPolicy:
+        spec = ObservationSpec(
+            tuple(state["spec"]["objects"]), state["spec"]["camera"], state["spec"]["image_size"]
+        )
+        policy = cls.create(
+            state["task"],
+            state["action"],
+            spec,
+            Normalizer.from_dict(state["observations"]),
+            Normalizer.from_dict(state["actions"]),
+            NetworkConfig(**state["network"]),
+            int(state["history"]),
+        )
+        policy.network.load_state_dict(state["weights"])
+        policy.network.eval()
+        return policy
+
+    def save(self, path: Path | str) -> None:
+        """Write the policy to `path` atomically (a reader never sees half a file)."""
+        path = Path(path)
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_name(path.name + ".partial")
+        torch.save(self.state(), partial)
+        os.replace(partial, path)
+
+    @classmethod
+    def load(
+        cls, path: Path | str, *, action: str | None = None, task: str | None = None
+    ) -> TrainedPolicy:
+        """The policy in `path`; with `action` (and `task`) given, it must have been trained for
+        that action (of that task)."""
+        path = Path(path)
+        if not path.is_file():
+            raise SkillError(f"{path}: no such policy file")
+        try:
+            state = torch.load(path, weights_only=True)
+        except Exception as error:
+            raise SkillError(
+                f"{path}: not a policy file ({type(error).__name__}: {error})"
+            ) from error
+        if not isinstance(state, dict) or state.get("format") != FORMAT:
+            raise SkillError(f"{path}: not a policy file of this stack (no '{FORMAT}' marker)")
+        if action is not None and state["action"] != action:
+            raise SkillError(
+                f"{path}: this policy was trained for learned action '{state['action']}' "
+                f"of task {state['task']!r}, not for '{action}'"
+            )
+        if task is not None and state["task"] != task:
+            raise SkillError(
+                f"{path}: this policy was trained on task {state['task']!r}, not {task!r} "
+                "(its observations have that task's layout)"
+            )
+        return cls.from_state(state)
+
+
+class _Deployed:
+    """A trained policy as a skill's `Policy`: it reads the observation only."""
+
+    def __init__(self, policy: TrainedPolicy) -> None:
+        self.policy = policy
+        self.recent: list[Observation] = []
+
+    def reset(self, section: Section, rng: np.random.Generator) -> None:
+        self.recent = []
+
+    def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
+        kept = self.recent[-self.policy.history :] if self.policy.history else []
+        self.recent = [*kept, observation]
+        return self.policy.act(self.recent)
+
+
+def load_skills(folder: Path | str, task: str, fill: SkillRegistry | None = None) -> SkillRegistry:
+    """A registry with the policies in `folder` (``<action>.pt``, one per learned action of
+    `task`). A learned action without one takes its skill from `fill` if given; else it is an
+    error that names the missing actions."""
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise SkillError(f"{folder}: no such folder of trained policies")
+    learned = TASKS[task].learned
+    registry = SkillRegistry()
+    missing: list[str] = []
+    for action in learned:
+        path = folder / f"{action}.pt"
+        if path.is_file():
+            TrainedPolicy.load(path, action=action, task=task).register(registry)
+        elif fill is not None:
+            skill = fill.learned(action)
+            registry.register(action, skill.policy, skill.observation, skill.control)
+        else:
+            missing.append(action)
+    if missing:
+        raise SkillError(
+            f"{folder}: no trained policy for learned action(s) {', '.join(missing)} of task "
+            f"{task!r} (expected {', '.join(f'{a}.pt' for a in missing)}; train with "
+            f"`tamp train bc {task} --action NAME --out {folder}`)"
+        )
+    return registry

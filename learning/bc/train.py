@@ -1,0 +1,252 @@
+"""Behaviour cloning of one learned action (the paper's TAMP-gated BC): a Gaussian policy fitted
+by negative log-likelihood to the action's successful handoff sections.
+
+A run writes into its output folder:
+
+    <out>/<action>.pt              the deployable policy (`TrainedPolicy`), rewritten at each
+                                   checkpoint, so `--skills <out>` always finds the latest
+    <out>/<action>/checkpoint.pt   network, optimiser, sampler state and step: a run started
+                                   again with the same output resumes from it, losing nothing
+    <out>/<action>/log.csv         loss, and evaluation success and steps when evaluated
+    <out>/<action>/curves.png      the curves of log.csv
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import torch
+
+from learning.bc.data import Normalizer, load_sections
+from learning.bc.network import NetworkConfig
+from learning.bc.policy import TrainedPolicy
+from learning.curves import CsvLog, plot_curves
+from tamp.errors import SkillError
+
+COLUMNS = ("step", "loss", "eval_success", "eval_steps", "seconds")
+
+
+@dataclass(frozen=True)
+class BCConfig:
+    task: str = "square"
+    action: str = "insert"
+    """The learned action to train (its sections are the dataset)."""
+    data: tuple[Path, ...] = ()
+    """Demo files (robomimic layout, from `tamp collect`)."""
+    out: Path = Path("runs/bc")
+    max_demos: int | None = None
+    """Train on the first this many successful sections only (demo-efficiency sweeps)."""
+    steps: int = 10000
+    """Gradient steps (Square's insert: 40 % success after 3000, 90 % after 10000)."""
+    batch_size: int = 256
+    lr: float = 1e-3
+    weight_decay: float = 0.0
+    network: NetworkConfig = field(default_factory=NetworkConfig)
+    history: int = 4
+    """Past observation changes the policy sees (frame stacking): four let it see that the
+    object has been stuck as long as the scripted experts wait before letting go."""
+    checkpoint_every: int = 500
+    """Steps between checkpoints (and rewrites of the deployable policy)."""
+    eval_every: int = 0
+    """Steps between evaluations on whole-task episodes (0: only at the end, if
+    `eval_episodes` > 0)."""
+    eval_episodes: int = 0
+    """Episodes per evaluation (0: no evaluation); the task's other learned actions run their
+    scripted experts."""
+    eval_seed: int = 1000
+    eval_workers: int = 1
+    seed: int = 0
+    """Seeds the network's initialisation and the batch sampler."""
+
+    def __post_init__(self) -> None:
+        if self.steps < 1 or self.batch_size < 1 or self.checkpoint_every < 1:
+            raise ValueError("steps, batch_size and checkpoint_every must be at least 1")
+        if self.eval_every < 0 or self.eval_episodes < 0 or self.history < 0:
+            raise ValueError("eval_every, eval_episodes and history must not be negative")
+        if not self.data:
+            raise ValueError("no demo files given (data)")
+
+
+@dataclass(frozen=True)
+class BCResult:
+    policy: TrainedPolicy
+    steps: int
+    """Gradient steps taken in all (with those before a resume)."""
+    resumed_from: int
+    """The step the run resumed from (0 for a fresh run)."""
+    final_loss: float
+    demos: int
+    samples: int
+    evaluations: list[dict[str, float]]
+    seconds: float
+
+
+def _paths(config: BCConfig) -> tuple[Path, Path]:
+    folder = config.out / config.action
+    return config.out / f"{config.action}.pt", folder
+
+
+def train_bc(
+    config: BCConfig, progress: Callable[[int, dict[str, float]], None] | None = None
+) -> BCResult:
+    """Train (or resume training) the policy of `config.action`; `progress` sees each step's
+    metrics."""
+    start = time.perf_counter()
+    data = load_sections(
+        config.data, config.action, max_demos=config.max_demos, history=config.history
+    )
+    if data.task != config.task:
+        raise SkillError(f"the demos are of task {data.task!r}, not {config.task!r}")
+    torch.manual_seed(config.seed)
+    policy = TrainedPolicy.create(
+        data.task,
+        data.action,
+        data.spec,
+        Normalizer.fit(data.low_dim),
+        Normalizer.fit(data.actions),
+        config.network,
+        config.history,
+    )
+    network = policy.network
+    optimiser = torch.optim.Adam(network.parameters(), config.lr, weight_decay=config.weight_decay)
+    sampler = torch.Generator().manual_seed(config.seed)
+    policy_path, folder = _paths(config)
+    checkpoint = folder / "checkpoint.pt"
+    step = 0
+    if checkpoint.is_file():
+        step = _restore(checkpoint, config, policy, optimiser, sampler)
+    log = CsvLog(folder / "log.csv", COLUMNS, resume_step=step)
+    resumed_from = step
+    low_dim = torch.from_numpy(policy.observations.apply(data.low_dim))
+    actions = torch.from_numpy(policy.actions.apply(data.actions))
+    images = torch.from_numpy(data.images) if data.images is not None else None
+    evaluations: list[dict[str, float]] = []
+    loss_value = float("nan")
+    network.train()
+    while step < config.steps:
+        batch = torch.randint(0, data.size, (config.batch_size,), generator=sampler)
+        loss = network.nll(
+            low_dim[batch], actions[batch], None if images is None else images[batch]
+        )
+        optimiser.zero_grad()
+        loss.backward()  # type: ignore[no-untyped-call]
+        optimiser.step()
+        step += 1
+        loss_value = loss.item()
+        row: dict[str, float] = {"step": step, "loss": loss_value}
+        last = step == config.steps
+        if step % config.checkpoint_every == 0 or last:
+            _checkpoint(checkpoint, config, policy, optimiser, sampler, step)
+            policy.save(policy_path)
+        evaluate_now = config.eval_episodes > 0 and (
+            last or (config.eval_every > 0 and step % config.eval_every == 0)
+        )
+        if evaluate_now:
+            policy.save(policy_path)
+            row.update(_evaluate(config))
+            evaluations.append(dict(row))
+        row["seconds"] = round(time.perf_counter() - start, 2)
+        if step % 50 == 0 or last or evaluate_now:
+            log.write(row)
+        if progress is not None:
+            progress(step, row)
+    network.eval()
+    plot_curves(log, folder / "curves.png", f"BC {config.task} {config.action}")
+    return BCResult(
+        policy,
+        step,
+        resumed_from,
+        loss_value,
+        data.demos,
+        data.size,
+        evaluations,
+        time.perf_counter() - start,
+    )
+
+
+def _evaluate(config: BCConfig) -> dict[str, float]:
+    from learning.eval import EvalConfig, evaluate
+
+    result = evaluate(
+        EvalConfig(
+            task=config.task,
+            skills=str(config.out),
+            episodes=config.eval_episodes,
+            workers=config.eval_workers,
+            seed=config.eval_seed,
+            fill_scripted=True,
+        )
+    )
+    section = result.sections.get(config.action)
+    return {
+        "eval_success": section.success_rate if section else 0.0,
+        "eval_steps": (section.mean_steps or float("nan")) if section else float("nan"),
+    }
+
+
+def _checkpoint(
+    path: Path,
+    config: BCConfig,
+    policy: TrainedPolicy,
+    optimiser: torch.optim.Optimizer,
+    sampler: torch.Generator,
+    step: int,
+) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    partial = path.with_name(path.name + ".partial")
+    torch.save(
+        {
+            "step": step,
+            "task": config.task,
+            "action": config.action,
+            "policy": policy.state(),
+            "optimiser": optimiser.state_dict(),
+            "sampler": sampler.get_state(),
+            "torch_rng": torch.get_rng_state(),
+        },
+        partial,
+    )
+    os.replace(partial, path)  # a kill mid-write leaves the previous checkpoint
+
+
+def _restore(
+    path: Path,
+    config: BCConfig,
+    policy: TrainedPolicy,
+    optimiser: torch.optim.Optimizer,
+    sampler: torch.Generator,
+) -> int:
+    state: dict[str, Any] = torch.load(path, weights_only=True)
+    if (state["task"], state["action"]) != (config.task, config.action):
+        raise SkillError(
+            f"{path}: a checkpoint of {state['task']} {state['action']}, not of "
+            f"{config.task} {config.action}; use another --out"
+        )
+    saved = state["policy"]
+    # The normalisation is the checkpoint's: the data may have grown since.
+    policy.observations = Normalizer.from_dict(saved["observations"])
+    policy.actions = Normalizer.from_dict(saved["actions"])
+    policy.network.load_state_dict(saved["weights"])
+    optimiser.load_state_dict(state["optimiser"])
+    sampler.set_state(state["sampler"])
+    torch.set_rng_state(state["torch_rng"])
+    return int(state["step"])
+
+
+def result_summary(result: BCResult) -> dict[str, Any]:
+    return {
+        "task": result.policy.task,
+        "action": result.policy.action,
+        "steps": result.steps,
+        "resumed_from": result.resumed_from,
+        "final_loss": round(result.final_loss, 4),
+        "demos": result.demos,
+        "samples": result.samples,
+        "evaluations": result.evaluations,
+        "seconds": round(result.seconds, 1),
+    }

@@ -1,0 +1,190 @@
+"""Evaluating skills on whole tasks: the paper's two metrics, success rate and the mean steps of
+the successful rollouts, per task and per section, over seeded episodes run in parallel.
+
+An episode's result depends only on its seed, so the numbers do not depend on how many worker
+processes share the episodes.
+"""
+
+from __future__ import annotations
+
+import multiprocessing
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from skills.episode import EpisodeConfig, report_json, run_task
+from tamp.execution import RunConfig
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    task: str = "square"
+    skills: str = "scripted"
+    """``scripted`` experts or a folder of trained policies (``<action>.pt``)."""
+    episodes: int = 50
+    workers: int = 1
+    """Processes the episodes are shared among."""
+    seed: int = 1000
+    """Episode k runs seed + k (away from the seeds demos are usually collected on)."""
+    variant: str = "default"
+    fill_scripted: bool = False
+    """Learned actions without a trained policy run their scripted expert (else an error)."""
+    run: RunConfig = field(default_factory=lambda: RunConfig(retry_learned=False))
+    """Episode limits; by default a failed section ends its episode (the paper scores one
+    attempt per section)."""
+
+    def __post_init__(self) -> None:
+        if self.episodes < 1 or self.workers < 1:
+            raise ValueError(f"episodes ({self.episodes}) and workers ({self.workers}): at least 1")
+
+
+@dataclass(frozen=True)
+class SectionStats:
+    attempts: int
+    successes: int
+    mean_steps: float | None
+    """Mean control steps of the successful attempts (None without any)."""
+
+    @property
+    def success_rate(self) -> float:
+        return self.successes / self.attempts if self.attempts else 0.0
+
+
+@dataclass(frozen=True)
+class EvalResult:
+    task: str
+    skills: str
+    episodes: int
+    successes: int
+    mean_steps: float | None
+    """Mean learned-action steps of the successful episodes (the paper's steps metric)."""
+    sections: dict[str, SectionStats]
+    runs: list[dict[str, Any]]
+    """Each episode's `report_json`, in seed order."""
+    seconds: float
+
+    @property
+    def success_rate(self) -> float:
+        return self.successes / self.episodes
+
+    def to_json(self) -> dict[str, Any]:
+        return {
+            "task": self.task,
+            "skills": self.skills,
+            "episodes": self.episodes,
+            "successes": self.successes,
+            "success_rate": self.success_rate,
+            "mean_steps": self.mean_steps,
+            "sections": {
+                name: {
+                    "attempts": s.attempts,
+                    "successes": s.successes,
+                    "success_rate": s.success_rate,
+                    "mean_steps": s.mean_steps,
+                }
+                for name, s in self.sections.items()
+            },
+            "seconds": round(self.seconds, 1),
+            "runs": self.runs,
+        }
+
+
+def _episode(config: EpisodeConfig) -> dict[str, Any]:
+    instance, report = run_task(config)
+    return report_json(instance, report)
+
+
+def _single_threaded() -> None:
+    # Two workers on two cores: each must not spread its tensor maths over both.
+    try:
+        import torch
+
+        torch.set_num_threads(1)
+    except ImportError:
+        pass
+
+
+def evaluate(
+    config: EvalConfig, progress: Callable[[dict[str, Any]], None] | None = None
+) -> EvalResult:
+    """Run `config.episodes` seeded episodes; `progress` sees each episode's result as it ends."""
+    start = time.perf_counter()
+    episodes = [
+        EpisodeConfig(
+            task=config.task,
+            seed=config.seed + k,
+            variant=config.variant,
+            skills=config.skills,
+            fill_scripted=config.fill_scripted,
+            run=config.run,
+        )
+        for k in range(config.episodes)
+    ]
+    from skills.episode import load_registry
+
+    load_registry(episodes[0])  # bad skills fail here, once, not in every worker
+    runs: list[dict[str, Any]] = []
+    if config.workers == 1:
+        for episode in episodes:
+            runs.append(_episode(episode))
+            if progress is not None:
+                progress(runs[-1])
+    else:
+        context = multiprocessing.get_context("spawn")
+        with context.Pool(min(config.workers, len(episodes)), _single_threaded) as pool:
+            for run in pool.imap(_episode, episodes):
+                runs.append(run)
+                if progress is not None:
+                    progress(run)
+    return summarize(config.task, config.skills, runs, time.perf_counter() - start)
+
+
+def summarize(
+    task: str, skills: str, runs: Sequence[dict[str, Any]], seconds: float = 0.0
+) -> EvalResult:
+    """The metrics of episode results (`report_json`s)."""
+    successful = [r for r in runs if r["success"]]
+    steps = [sum(h["steps"] for h in r["handoffs"]) for r in successful]
+    sections: dict[str, SectionStats] = {}
+    names = dict.fromkeys(h["action"] for r in runs for h in r["handoffs"])
+    for name in names:
+        handoffs = [h for r in runs for h in r["handoffs"] if h["action"] == name]
+        done = [h["steps"] for h in handoffs if h["success"]]
+        sections[name] = SectionStats(
+            len(handoffs), len(done), float(np.mean(done)) if done else None
+        )
+    return EvalResult(
+        task,
+        skills,
+        len(runs),
+        len(successful),
+        float(np.mean(steps)) if steps else None,
+        sections,
+        list(runs),
+        seconds,
+    )
+
+
+def markdown_table(results: Sequence[EvalResult], labels: Sequence[str] | None = None) -> str:
+    """The paper's layout: one row per task and method, success rate and mean steps, then one
+    row per section."""
+    labels = labels or [r.skills for r in results]
+    lines = [
+        "| task | skills | success | steps | sections (success, steps) |",
+        "|---|---|---|---|---|",
+    ]
+    for result, label in zip(results, labels, strict=True):
+        steps = f"{result.mean_steps:.1f}" if result.mean_steps is not None else "-"
+        sections = "; ".join(
+            f"{name} {s.success_rate:.0%} ({s.successes}/{s.attempts}), "
+            + (f"{s.mean_steps:.1f}" if s.mean_steps is not None else "-")
+            for name, s in result.sections.items()
+        )
+        lines.append(
+            f"| {result.task} | {label} | {result.success_rate:.1%} "
+            f"({result.successes}/{result.episodes}) | {steps} | {sections} |"
+        )
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,210 @@
+"""Behaviour cloning: the dataset of one action's sections, training, the saved policy, resume."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from learning.bc import BCConfig, NetworkConfig, TrainedPolicy, load_sections, load_skills, train_bc
+from learning.datasets import DemoWriter
+from learning.datasets.hdf5 import Demo
+from skills.observation import ObservationSpec
+from skills.registry import SkillRegistry
+from tamp.errors import DatasetError, SkillError
+
+KEYS = {"eef_pos": 3, "eef_quat": 4, "gripper": 1, "o_pos": 3, "o_quat": 4, "h_pos": 3, "h_quat": 4}
+"""Square's insert observes the nut (?o) and the peg (?h)."""
+
+
+def _section(rng: np.random.Generator, steps: int, image: int | None = None) -> Demo:
+    """A section whose action is a fixed linear function of the observation, plus a little
+    noise: learnable, so the loss must fall."""
+    observations = {k: rng.normal(size=(steps + 1, n)).astype(np.float32) for k, n in KEYS.items()}
+    if image is not None:
+        observations["wrist_image"] = rng.integers(0, 255, (steps + 1, image, image, 3), np.uint8)
+    o_pos = observations["o_pos"][:-1]
+    actions = np.concatenate([-o_pos, np.zeros((steps, 3)), np.ones((steps, 1))], axis=1)
+    actions = np.clip(actions * 0.3 + rng.normal(scale=0.01, size=actions.shape), -1, 1)
+    return Demo(
+        action="insert",
+        section=0,
+        task="square",
+        seed=int(rng.integers(1000)),
+        success=True,
+        observations=observations,
+        actions=actions,
+        rewards=np.r_[np.zeros(steps - 1), 1.0],
+        dones=np.r_[np.zeros(steps - 1, dtype=bool), True],
+        states=np.zeros((steps, 4)),
+    )
+
+
+@pytest.fixture
+def demos(tmp_path: Path) -> Path:
+    path = tmp_path / "demos.hdf5"
+    writer = DemoWriter(path, {"env_name": "square"})
+    rng = np.random.default_rng(0)
+    for _ in range(6):
+        writer.add(_section(rng, 20))
+    failed = _section(rng, 5)
+    writer.add(Demo(**{**failed.__dict__, "success": False}))
+    return path
+
+
+def _config(tmp_path: Path, data: Path, **changes: object) -> BCConfig:
+    options: dict[str, object] = {
+        "task": "square",
+        "action": "insert",
+        "data": (data,),
+        "out": tmp_path / "policies",
+        "steps": 200,
+        "batch_size": 64,
+        "checkpoint_every": 100,
+        "network": NetworkConfig(hidden=32),
+    }
+    options.update(changes)
+    return BCConfig(**options)  # type: ignore[arg-type]
+
+
+def test_the_dataset_is_the_successful_sections_in_the_skills_layout(demos: Path) -> None:
+    data = load_sections([demos], "insert")
+    assert data.demos == 6 and data.size == 120
+    assert data.spec == ObservationSpec(("o", "h"))
+    assert data.low_dim.shape == (120, 28) and data.actions.shape == (120, 7)
+    assert load_sections([demos], "insert", successful_only=False).demos == 7
+    assert load_sections([demos], "insert", max_demos=2).size == 40
+
+
+def test_bad_data_names_the_file(demos: Path, tmp_path: Path) -> None:
+    with pytest.raises(DatasetError, match="no successful sections of learned action 'hang'"):
+        load_sections([demos], "hang")
+    with pytest.raises(DatasetError, match=r"missing\.hdf5: no such demo file"):
+        load_sections([tmp_path / "missing.hdf5"], "insert")
+    junk = tmp_path / "junk.hdf5"
+    junk.write_text("not hdf5")
+    with pytest.raises(DatasetError, match=r"junk\.hdf5: cannot be read as HDF5"):
+        load_sections([junk], "insert")
+
+
+def test_training_reduces_the_loss_and_writes_its_log(demos: Path, tmp_path: Path) -> None:
+    config = _config(tmp_path, demos)
+    data = load_sections([demos], "insert", history=config.history)
+    torch.manual_seed(0)
+    untrained = TrainedPolicy.create(
+        "square", "insert", data.spec, *(_norms(data)), config.network, config.history
+    )
+    before = _nll(untrained, data)
+    result = train_bc(config)
+    after = _nll(result.policy, data)
+    assert after < before - 1.0, (before, after)
+    folder = config.out / "insert"
+    assert (config.out / "insert.pt").is_file() and (folder / "checkpoint.pt").is_file()
+    assert (folder / "curves.png").stat().st_size > 1000
+    rows = (folder / "log.csv").read_text().splitlines()
+    assert rows[0].startswith("step,loss") and len(rows) == 1 + 200 // 50
+
+
+def _norms(data):  # type: ignore[no-untyped-def]
+    from learning.bc import Normalizer
+
+    return Normalizer.fit(data.low_dim), Normalizer.fit(data.actions)
+
+
+def _nll(policy: TrainedPolicy, data) -> float:  # type: ignore[no-untyped-def]
+    with torch.no_grad():
+        low_dim = torch.from_numpy(policy.observations.apply(data.low_dim))
+        actions = torch.from_numpy(policy.actions.apply(data.actions))
+        return float(policy.network.nll(low_dim, actions))
+
+
+def test_a_saved_policy_reloads_and_acts_identically(demos: Path, tmp_path: Path) -> None:
+    result = train_bc(_config(tmp_path, demos, steps=50))
+    again = TrainedPolicy.load(tmp_path / "policies" / "insert.pt", action="insert")
+    data = load_sections([demos], "insert")
+    rng = np.random.default_rng(1)
+    for _ in range(5):
+        observation = {k: rng.normal(size=n).astype(np.float32) for k, n in KEYS.items()}
+        first, second = result.policy.act([observation]), again.act([observation])
+        assert first.shape == (7,) and np.all(np.abs(first) <= 1.0)
+        assert np.array_equal(first, second)
+    assert again.spec == data.spec
+
+
+def test_a_policy_refuses_to_load_for_another_action_or_task(demos: Path, tmp_path: Path) -> None:
+    train_bc(_config(tmp_path, demos, steps=10))
+    path = tmp_path / "policies" / "insert.pt"
+    with pytest.raises(
+        SkillError,
+        match=r"insert.pt: this policy was trained for learned action 'insert' of task 'square', not for 'hang'",
+    ):
+        TrainedPolicy.load(path, action="hang")
+    with pytest.raises(SkillError, match="trained on task 'square', not 'tool_hang'"):
+        TrainedPolicy.load(path, action="insert", task="tool_hang")
+    junk = tmp_path / "junk.pt"
+    torch.save({"weights": 1}, junk)
+    with pytest.raises(SkillError, match=r"junk\.pt: not a policy file of this stack"):
+        TrainedPolicy.load(junk)
+
+
+def test_a_resumed_run_ends_where_an_uninterrupted_one_does(demos: Path, tmp_path: Path) -> None:
+    straight = train_bc(_config(tmp_path / "a", demos, steps=200))
+    train_bc(_config(tmp_path / "b", demos, steps=100))  # "interrupted" at its checkpoint
+    resumed = train_bc(_config(tmp_path / "b", demos, steps=200))
+    assert resumed.resumed_from == 100 and resumed.steps == 200
+    for a, b in zip(
+        straight.policy.network.state_dict().values(),
+        resumed.policy.network.state_dict().values(),
+        strict=True,
+    ):
+        assert torch.equal(a, b)
+    rows = (tmp_path / "b" / "policies" / "insert" / "log.csv").read_text().splitlines()
+    assert [r.split(",")[0] for r in rows[1:]] == ["50", "100", "150", "200"]
+
+
+def test_a_checkpoint_of_another_action_is_not_resumed(demos: Path, tmp_path: Path) -> None:
+    train_bc(_config(tmp_path, demos, steps=10))
+    checkpoint = tmp_path / "policies" / "insert" / "checkpoint.pt"
+    state = torch.load(checkpoint, weights_only=True)
+    state["action"] = "hang"
+    torch.save(state, checkpoint)
+    with pytest.raises(SkillError, match="a checkpoint of square hang"):
+        train_bc(_config(tmp_path, demos, steps=20))
+
+
+def test_an_image_policy_trains_through_the_drq_encoder(tmp_path: Path) -> None:
+    path = tmp_path / "images.hdf5"
+    writer = DemoWriter(path, {"env_name": "square"})
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        writer.add(_section(rng, 8, image=16))
+    result = train_bc(_config(tmp_path, path, steps=20, batch_size=8))
+    assert result.policy.spec.camera == "wrist" and result.policy.spec.image_size == 16
+    assert result.policy.network.encoder is not None
+    observation = {k: np.zeros(n, np.float32) for k, n in KEYS.items()}
+    observation["wrist_image"] = np.zeros((16, 16, 3), np.uint8)
+    assert result.policy.act([observation]).shape == (7,)
+
+
+def test_a_policy_folder_registers_its_actions_or_names_the_missing_ones(
+    demos: Path, tmp_path: Path
+) -> None:
+    train_bc(_config(tmp_path, demos, steps=10))
+    registry = load_skills(tmp_path / "policies", "square")
+    assert registry.learned_actions == ("insert",)
+    assert registry.learned("insert").observation == ObservationSpec(("o", "h"))
+    (tmp_path / "empty").mkdir()
+    with pytest.raises(
+        SkillError,
+        match=r"no trained policy for learned action\(s\) insert, hang of task 'tool_hang'",
+    ):
+        load_skills(tmp_path / "empty", "tool_hang")
+    fill = SkillRegistry()
+    fill.register("insert", lambda section: None)  # type: ignore[arg-type,return-value]
+    fill.register("hang", lambda section: None)  # type: ignore[arg-type,return-value]
+    filled = load_skills(tmp_path / "empty", "tool_hang", fill)
+    assert filled.learned_actions == ("insert", "hang")
+    with pytest.raises(SkillError, match="no such folder of trained policies"):
+        load_skills(tmp_path / "nowhere", "square")
