@@ -41,16 +41,17 @@ class CsvLog:
             ]
 
 
-def plot_curves(log: CsvLog, out: Path, title: str) -> None:
-    """One panel per logged column against the step column."""
+def plot_curves(log: CsvLog, out: Path, title: str, columns: Sequence[str] | None = None) -> None:
+    """One panel per logged column (those of `columns`, if given) against the step column;
+    columns never logged get no panel."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     rows = log.rows()
-    step, *columns = log.columns
-    panels = [c for c in columns if any(c in r for r in rows)]
+    step, *logged = log.columns
+    panels = [c for c in (columns or logged) if any(c in r for r in rows)]
     if not panels:
         return
     width = min(3, len(panels))

@@ -4,6 +4,9 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
+
+from learning.datasets.hdf5 import Demo
 from tamp.language import Task, load_task, parse_task
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -31,3 +34,30 @@ def example_domain_text(folder: str) -> str:
 
 def task_from(domain: str, problem: str) -> Task:
     return parse_task(domain, problem)
+
+
+KEYS = {"eef_pos": 3, "eef_quat": 4, "gripper": 1, "o_pos": 3, "o_quat": 4, "h_pos": 3, "h_quat": 4}
+"""Square's insert observes the nut (?o) and the peg (?h)."""
+
+
+def synthetic_section(rng: np.random.Generator, steps: int, image: int | None = None) -> Demo:
+    """A section whose action is a fixed linear function of the observation, plus a little
+    noise: learnable, so the loss must fall."""
+    observations = {k: rng.normal(size=(steps + 1, n)).astype(np.float32) for k, n in KEYS.items()}
+    if image is not None:
+        observations["wrist_image"] = rng.integers(0, 255, (steps + 1, image, image, 3), np.uint8)
+    o_pos = observations["o_pos"][:-1]
+    actions = np.concatenate([-o_pos, np.zeros((steps, 3)), np.ones((steps, 1))], axis=1)
+    actions = np.clip(actions * 0.3 + rng.normal(scale=0.01, size=actions.shape), -1, 1)
+    return Demo(
+        action="insert",
+        section=0,
+        task="square",
+        seed=int(rng.integers(1000)),
+        success=True,
+        observations=observations,
+        actions=actions,
+        rewards=np.r_[np.zeros(steps - 1), 1.0],
+        dones=np.r_[np.zeros(steps - 1, dtype=bool), True],
+        states=np.zeros((steps, 4)),
+    )

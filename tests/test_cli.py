@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from tamp.cli import main
-from tests.helpers import EXAMPLES
+from tests.helpers import EXAMPLES, synthetic_section
 from tests.search.test_planners import HAVE_FD, UNSOLVABLE
 
 BW = EXAMPLES / "blocksworld"
@@ -250,3 +250,29 @@ def test_run_collect_train_and_eval_bad_input_exits_2(
 ) -> None:
     code, _, err = run(capsys, *args)
     assert code == 2 and message in err
+
+
+def test_train_then_evaluate_from_the_command_line(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    import numpy as np
+
+    from learning.datasets import DemoWriter
+
+    data = tmp_path / "demos.hdf5"
+    writer = DemoWriter(data, {"env_name": "square"})
+    rng = np.random.default_rng(0)
+    for _ in range(3):
+        writer.add(synthetic_section(rng, 12))
+    out = tmp_path / "policies"
+    args = ("train", "bc", "square", "--data", data, "--action", "insert", "--out", out)
+    code, stdout, _ = run(capsys, *args, "--steps", "60", "--hidden", "16", "--json")
+    summary = json.loads(stdout)
+    assert code == 0 and summary["steps"] == 60 and summary["demos"] == 3
+    assert (out / "insert.pt").is_file() and (out / "insert" / "curves.png").is_file()
+    code, stdout, _ = run(capsys, "eval", "square", "--skills", out, "--episodes", "1", "--json")
+    payload = json.loads(stdout)
+    # A policy cloned from noise does not insert the nut; what matters is that it ran.
+    assert code == 0 and payload["episodes"] == 1
+    assert payload["sections"]["insert"]["attempts"] == 1
+    assert payload["runs"][0]["handoffs"][0]["steps"] > 0

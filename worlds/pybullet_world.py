@@ -31,6 +31,12 @@ from worlds.urdf import body_urdf, table_body
 FINGER_FRICTION = 1.5
 """The fingertips' friction coefficient (Bullet's default of 0.5 lets a 0.2 kg nut slip)."""
 
+FIXTURE_JOINT_FRICTION = 0.3
+"""Newton-metres (newtons for a drawer) a fixture's joint resists with: enough to hold an open
+lid where it was left, little enough for the hand to push it. Bullet otherwise drives every URDF
+joint with a velocity motor at zero speed, which held the coffee lid against the arm's push.
+"""
+
 
 @dataclass(frozen=True)
 class Camera:
@@ -100,6 +106,15 @@ class PyBulletWorld:
             for link in body.links[1:]:
                 assert link.joint is not None
                 self.set_joint(body.name, f"{link.name}_joint", link.joint.initial)
+                body_id = self.bodies[body.name]
+                p.setJointMotorControl2(
+                    body_id,
+                    self._joints[body_id][f"{link.name}_joint"],
+                    p.VELOCITY_CONTROL,
+                    targetVelocity=0.0,
+                    force=FIXTURE_JOINT_FRICTION,
+                    physicsClientId=c,
+                )
         for finger in FINGER_LINKS:  # rubber fingertips: objects are held by friction
             p.changeDynamics(
                 self.robot,

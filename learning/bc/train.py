@@ -62,10 +62,13 @@ class BCConfig:
     eval_workers: int = 1
     seed: int = 0
     """Seeds the network's initialisation and the batch sampler."""
+    threads: int = 1
+    """Torch threads while training: one is fastest for these small networks (10 ms a step
+    against 42 ms with two, measured on this 2-core machine beside two other processes)."""
 
     def __post_init__(self) -> None:
-        if self.steps < 1 or self.batch_size < 1 or self.checkpoint_every < 1:
-            raise ValueError("steps, batch_size and checkpoint_every must be at least 1")
+        if min(self.steps, self.batch_size, self.checkpoint_every, self.threads) < 1:
+            raise ValueError("steps, batch_size, checkpoint_every and threads must be at least 1")
         if self.eval_every < 0 or self.eval_episodes < 0 or self.history < 0:
             raise ValueError("eval_every, eval_episodes and history must not be negative")
         if not self.data:
@@ -96,6 +99,15 @@ def train_bc(
 ) -> BCResult:
     """Train (or resume training) the policy of `config.action`; `progress` sees each step's
     metrics."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(config.threads)
+    try:
+        return _train(config, progress)
+    finally:
+        torch.set_num_threads(threads)  # the process's setting, as it was
+
+
+def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] | None) -> BCResult:
     start = time.perf_counter()
     data = load_sections(
         config.data, config.action, max_demos=config.max_demos, history=config.history
@@ -156,7 +168,7 @@ def train_bc(
         if progress is not None:
             progress(step, row)
     network.eval()
-    plot_curves(log, folder / "curves.png", f"BC {config.task} {config.action}")
+    plot_curves(log, folder / "curves.png", f"BC {config.task} {config.action}", COLUMNS[1:-1])
     return BCResult(
         policy,
         step,

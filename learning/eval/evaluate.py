@@ -91,6 +91,23 @@ class EvalResult:
             "runs": self.runs,
         }
 
+    @classmethod
+    def from_json(cls, payload: dict[str, Any]) -> EvalResult:
+        sections = {
+            name: SectionStats(s["attempts"], s["successes"], s["mean_steps"])
+            for name, s in payload["sections"].items()
+        }
+        return cls(
+            payload["task"],
+            payload["skills"],
+            payload["episodes"],
+            payload["successes"],
+            payload["mean_steps"],
+            sections,
+            payload.get("runs", []),
+            payload["seconds"],
+        )
+
 
 def _episode(config: EpisodeConfig) -> dict[str, Any]:
     instance, report = run_task(config)

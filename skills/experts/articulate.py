@@ -80,7 +80,15 @@ class ArticulateExpert:
         self.phase, self.counter, self.contact, self.last = "reach", 0, None, None
 
     def _start(self, world: PyBulletWorld) -> Pose:
-        return world.link_pose(self.link, self.fixture) @ self.spec.X_HT
+        X_WT = world.link_pose(self.link, self.fixture) @ self.spec.X_HT
+        return Pose(X_WT.xyz, self._rotation(world, X_WT).wxyz)
+
+    def _rotation(self, world: PyBulletWorld, turned: Pose) -> Pose:
+        """G's orientation at a point of the link's path: turned with the link, or held in the
+        fixture's base frame (`PreActionSpec.base_rotation`)."""
+        if self.spec.base_rotation is None:
+            return turned
+        return world.pose(self.fixture) @ self.spec.base_rotation
 
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         config = self.config
@@ -108,7 +116,10 @@ class ArticulateExpert:
             # arm swung wide through its joint limits.
             turn = len(self.waypoints) <= 1
             R = start.rotation() if turn else self.held_rotation
-            action = servo_action(world, goal, R, 1.0, config.control)
+            # Fingers open while lifting clear: after an insertion they still straddle the pod,
+            # and closing them there carried it off.
+            lifting = len(self.waypoints) == 3
+            action = servo_action(world, goal, R, -1.0 if lifting else 1.0, config.control)
             if self.waypoints and (np.linalg.norm(here - goal) < 0.01 or self.counter > 60):
                 self.waypoints.pop(0)
             if not self.waypoints and np.linalg.norm(here - np.array(start.xyz)) < 0.006:
@@ -129,11 +140,13 @@ class ArticulateExpert:
             now = X_WL @ self.contact
             ahead = X_WL @ joint_motion(self.joint, delta) @ self.contact
             motion = np.array(ahead.xyz) - np.array(now.xyz)
-            pushing = float(motion @ now.rotation()[:, 2]) >= 0.0
-            press = now.rotation()[:, 2] * (_PRESS if pushing else 0.0)
-            action = servo_action(
-                world, np.array(ahead.xyz) + press, ahead.rotation(), 1.0, config.control
-            )
+            if self.spec.base_rotation is None:
+                pushing = float(motion @ now.rotation()[:, 2]) >= 0.0
+                press = now.rotation()[:, 2] * (_PRESS if pushing else 0.0)
+            else:  # the fingers push sideways: lead along the motion
+                press = motion / max(float(np.linalg.norm(motion)), 1e-9) * _PRESS
+            R = self._rotation(world, ahead).rotation()
+            action = servo_action(world, np.array(ahead.xyz) + press, R, 1.0, config.control)
             tolerance = 0.05 if self.joint.kind == "revolute" else 0.005
             if abs(self.goal - position) < tolerance or self.counter > 60:
                 self.phase, self.counter = "release", 0

@@ -64,6 +64,10 @@ class PreActionSpec:
     outcome: Pose | None = None
     """X_HO: where the object ends up, nominally (None if the action moves no object)."""
     holding: bool = True
+    base_rotation: Pose | None = None
+    """G's orientation in the holder's base frame, kept while the link moves, instead of
+    X_HT's (which turns with the link): the fingers hang straight down to push a lid shut from
+    behind, where a hand turned with the open lid met the arm's joint limits."""
 
 
 @dataclass
@@ -218,7 +222,10 @@ class RobotStreams:
         if spec.link == "base":
             return X_WH @ spec.X_HT
         world = self.scene.world
-        return X_WH @ world.pose(holder).inverse() @ world.link_pose(spec.link, holder) @ spec.X_HT
+        X_WT = X_WH @ world.pose(holder).inverse() @ world.link_pose(spec.link, holder) @ spec.X_HT
+        if spec.base_rotation is None:
+            return X_WT
+        return Pose(X_WT.xyz, (X_WH @ spec.base_rotation).wxyz)
 
     def _targets(
         self, spec: PreActionSpec, frame: Pose, rng: np.random.Generator

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from pathlib import Path
 
 import numpy as np
@@ -10,36 +11,10 @@ import torch
 
 from learning.bc import BCConfig, NetworkConfig, TrainedPolicy, load_sections, load_skills, train_bc
 from learning.datasets import DemoWriter
-from learning.datasets.hdf5 import Demo
 from skills.observation import ObservationSpec
 from skills.registry import SkillRegistry
 from tamp.errors import DatasetError, SkillError
-
-KEYS = {"eef_pos": 3, "eef_quat": 4, "gripper": 1, "o_pos": 3, "o_quat": 4, "h_pos": 3, "h_quat": 4}
-"""Square's insert observes the nut (?o) and the peg (?h)."""
-
-
-def _section(rng: np.random.Generator, steps: int, image: int | None = None) -> Demo:
-    """A section whose action is a fixed linear function of the observation, plus a little
-    noise: learnable, so the loss must fall."""
-    observations = {k: rng.normal(size=(steps + 1, n)).astype(np.float32) for k, n in KEYS.items()}
-    if image is not None:
-        observations["wrist_image"] = rng.integers(0, 255, (steps + 1, image, image, 3), np.uint8)
-    o_pos = observations["o_pos"][:-1]
-    actions = np.concatenate([-o_pos, np.zeros((steps, 3)), np.ones((steps, 1))], axis=1)
-    actions = np.clip(actions * 0.3 + rng.normal(scale=0.01, size=actions.shape), -1, 1)
-    return Demo(
-        action="insert",
-        section=0,
-        task="square",
-        seed=int(rng.integers(1000)),
-        success=True,
-        observations=observations,
-        actions=actions,
-        rewards=np.r_[np.zeros(steps - 1), 1.0],
-        dones=np.r_[np.zeros(steps - 1, dtype=bool), True],
-        states=np.zeros((steps, 4)),
-    )
+from tests.helpers import KEYS, synthetic_section
 
 
 @pytest.fixture
@@ -48,9 +23,9 @@ def demos(tmp_path: Path) -> Path:
     writer = DemoWriter(path, {"env_name": "square"})
     rng = np.random.default_rng(0)
     for _ in range(6):
-        writer.add(_section(rng, 20))
-    failed = _section(rng, 5)
-    writer.add(Demo(**{**failed.__dict__, "success": False}))
+        writer.add(synthetic_section(rng, 20))
+    failed = synthetic_section(rng, 5)
+    writer.add(dataclasses.replace(failed, success=False))
     return path
 
 
@@ -179,7 +154,7 @@ def test_an_image_policy_trains_through_the_drq_encoder(tmp_path: Path) -> None:
     writer = DemoWriter(path, {"env_name": "square"})
     rng = np.random.default_rng(2)
     for _ in range(3):
-        writer.add(_section(rng, 8, image=16))
+        writer.add(synthetic_section(rng, 8, image=16))
     result = train_bc(_config(tmp_path, path, steps=20, batch_size=8))
     assert result.policy.spec.camera == "wrist" and result.policy.spec.image_size == 16
     assert result.policy.network.encoder is not None

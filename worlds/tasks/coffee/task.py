@@ -20,6 +20,10 @@ HOLDER_BOTTOM, LID_BOTTOM = 0.064, 0.15
 LID_PUSH = Pose.from_rpy((0.085, 0.0, 0.03), (math.pi, 0.0, 0.0))
 """Where the hand starts pushing a lid shut: above its front edge, in the lid's frame."""
 
+FINGERS_DOWN = Pose.from_rpy(rpy=(math.pi, 0.0, 0.0))
+"""The gripper pointing straight down, fingers across the machine: it pushes an open lid's back
+(which faces backwards and down) with the side of its fingers."""
+
 
 def pod_in_machine(world: PyBulletWorld) -> bool:
     """The pod within (r_holder - r_pod) of the holder's axis horizontally, its bottom above the
@@ -60,7 +64,9 @@ DEFINITION = TaskDefinition(
             yaw_noise=math.pi,
             outcome=HOLDER,
         ),
-        "close": PreActionSpec(LID_PUSH, height=(0.0, 0.02), link="lid", holding=False),
+        "close": PreActionSpec(
+            LID_PUSH, height=(0.0, 0.02), link="lid", holding=False, base_rotation=FINGERS_DOWN
+        ),
     },
     grasp_parts={},
     achievements={

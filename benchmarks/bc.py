@@ -1,0 +1,144 @@
+"""TAMP-gated behaviour cloning, the paper's BC baseline, on this machine (issue 7):
+
+    python benchmarks/bc.py [--tasks square,tool_hang] [--demos 200] [--sweep 10,50]
+                            [--episodes 50] [--steps 10000] [--workers 2]
+
+Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
+on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present), train BC
+for each learned action on all of them (`tamp train bc`), evaluate `--episodes` whole-task
+rollouts on seeds 1000.. (`tamp eval`: each section gets one attempt), then repeat training and
+evaluation on the first 10 and 50 sections (the demo-efficiency sweep). The minimum demos for
+80 % success is the smallest count of the sweep that reaches it. Goal: BC at least the paper's BC
+success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "benchmarks" / "data"
+PAPER_BC = {"square": 0.924, "coffee": 0.968, "three_piece": 0.636, "tool_hang": 0.092}
+"""Mean BC success over 5 seeds in the paper (tasks.md); Coffee Preparation gives none."""
+
+
+def collect(task: str, episodes: int) -> tuple[list[Path], float]:
+    """The task's demo files, collected (two processes side by side) unless already there."""
+    folder = DATA / task
+    folder.mkdir(parents=True, exist_ok=True)
+    half = episodes // 2
+    files = [folder / f"demos-{seed}.hdf5" for seed in (0, half)]
+    start = time.perf_counter()
+    jobs = []
+    for seed, path in zip((0, half), files, strict=True):
+        if path.exists():
+            continue
+        count = half if seed == 0 else episodes - half
+        command = [sys.executable, "-m", "tamp.cli", "collect", task, "--episodes", str(count)]
+        command += ["--seed", str(seed), "--max-seconds", "60", "--out", str(path)]
+        jobs.append(subprocess.Popen(command, stdout=subprocess.DEVNULL))
+    for job in jobs:
+        if job.wait() != 0:
+            raise RuntimeError(f"collection for {task} failed ({job.args})")
+    return files, time.perf_counter() - start
+
+
+def train_and_evaluate(
+    task: str, files: list[Path], demos: int | None, args: argparse.Namespace
+) -> dict[str, Any]:
+    from learning.bc import BCConfig, train_bc
+    from learning.bc.train import result_summary
+    from learning.eval import EvalConfig, evaluate
+    from worlds.tasks import TASKS
+
+    out = DATA / task / f"bc-{demos or 'all'}"
+    trained = {}
+    start = time.perf_counter()
+    for action in TASKS[task].learned:
+        config = BCConfig(
+            task=task, action=action, data=tuple(files), out=out, steps=args.steps, max_demos=demos
+        )
+        trained[action] = result_summary(train_bc(config))
+    training = time.perf_counter() - start
+    result = evaluate(
+        EvalConfig(task=task, skills=str(out), episodes=args.episodes, workers=args.workers)
+    )
+    payload = result.to_json()
+    del payload["runs"]
+    return {
+        "demos": demos,
+        "training": trained,
+        "training_seconds": round(training, 1),
+        "evaluation": payload,
+        "failures": [
+            {"seed": r["seed"], "outcome": r["outcome"], "reason": r["reason"]}
+            for r in result.runs
+            if not r["success"]
+        ],
+    }
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser()
+    parser.add_argument("--tasks", default="square")
+    parser.add_argument("--demos", type=int, default=200, help="episodes collected per task")
+    parser.add_argument("--sweep", default="10,50", help="smaller section counts to train on")
+    parser.add_argument("--episodes", type=int, default=50, help="evaluation rollouts")
+    parser.add_argument("--steps", type=int, default=10000, help="gradient steps per action")
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
+    args = parser.parse_args()
+    from learning.eval import EvalResult, markdown_table
+
+    results: dict[str, Any] = {}
+    if args.out.exists():  # tasks run earlier stay in the file
+        results = json.loads(args.out.read_text()).get("tasks", {})
+    for task in [t for t in args.tasks.split(",") if t]:
+        start = time.perf_counter()
+        files, collecting = collect(task, args.demos)
+        runs = [train_and_evaluate(task, files, None, args)]
+        for count in sorted(int(n) for n in args.sweep.split(",") if n):
+            runs.append(train_and_evaluate(task, files, count, args))
+        sections = runs[0]["training"]
+        reached = [
+            r["training"][next(iter(r["training"]))]["demos"]
+            for r in sorted(runs, key=lambda r: r["demos"] or 10**9)
+            if r["evaluation"]["success_rate"] >= 0.8
+        ]
+        results[task] = {
+            "collected_episodes": args.demos,
+            "sections_per_action": {a: s["demos"] for a, s in sections.items()},
+            "collection_seconds": round(collecting, 1),
+            "success_rate": runs[0]["evaluation"]["success_rate"],
+            "mean_steps": runs[0]["evaluation"]["mean_steps"],
+            "paper_bc_success": PAPER_BC.get(task),
+            "min_demos_for_80_percent": reached[0] if reached else None,
+            "runs": runs,
+            "seconds": round(time.perf_counter() - start, 1),
+        }
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(
+            json.dumps({"benchmark": "bc", "steps": args.steps, "tasks": results}, indent=2) + "\n"
+        )
+        print(
+            f"{task}: BC {results[task]['success_rate']:.0%} over {args.episodes} rollouts "
+            f"(paper {PAPER_BC.get(task)}), min demos for 80 %: "
+            f"{results[task]['min_demos_for_80_percent']}",
+            flush=True,
+        )
+    tables, labels = [], []
+    for row in results.values():
+        for run in row["runs"]:
+            tables.append(EvalResult.from_json(run["evaluation"]))
+            labels.append(f"BC, {run['demos'] or 'all'} demos")
+    args.out.with_suffix(".md").write_text(markdown_table(tables, labels))
+
+
+if __name__ == "__main__":
+    main()
