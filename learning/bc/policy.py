@@ -43,6 +43,9 @@ class TrainedPolicy:
     network: GaussianPolicyNet
     history: int = 0
     """Past observation changes the network sees after the observation (`stack_history`)."""
+    sample: bool = True
+    """As a skill, draw each action from the Gaussian (seeded by the episode) rather than take
+    its mean."""
 
     @classmethod
     def create(
@@ -71,12 +74,17 @@ class TrainedPolicy:
             images = torch.from_numpy(image)[None]
         return low_dim, images
 
-    def act(self, recent: Sequence[Observation]) -> NDArray[np.float64]:
-        """The mean action (deterministic), clipped to the action box, after the section's
-        observations `recent` (the newest last)."""
+    def act(
+        self, recent: Sequence[Observation], rng: np.random.Generator | None = None
+    ) -> NDArray[np.float64]:
+        """The action after the section's observations `recent` (the newest last), clipped to
+        the action box: drawn from the policy's Gaussian with `rng`, else its mean."""
         with torch.no_grad():
-            mean, _ = self.network(*self.inputs(recent))
-        action = self.actions.invert(mean[0].numpy())
+            mean, log_std = self.network(*self.inputs(recent))
+        z = mean[0].numpy()
+        if rng is not None:
+            z = z + np.exp(log_std[0].numpy()) * rng.standard_normal(z.shape)
+        action = self.actions.invert(z)
         return np.clip(action.astype(np.float64), -1.0, 1.0)
 
     def skill_policy(self, section: Section) -> Policy:
@@ -166,14 +174,16 @@ class _Deployed:
     def __init__(self, policy: TrainedPolicy) -> None:
         self.policy = policy
         self.recent: list[Observation] = []
+        self.rng = np.random.default_rng(0)
 
     def reset(self, section: Section, rng: np.random.Generator) -> None:
         self.recent = []
+        self.rng = rng
 
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         kept = self.recent[-self.policy.history :] if self.policy.history else []
         self.recent = [*kept, observation]
-        return self.policy.act(self.recent)
+        return self.policy.act(self.recent, self.rng if self.policy.sample else None)
 
 
 def load_skills(folder: Path | str, task: str, fill: SkillRegistry | None = None) -> SkillRegistry:

@@ -105,6 +105,8 @@ def test_a_saved_policy_reloads_and_acts_identically(demos: Path, tmp_path: Path
         first, second = result.policy.act([observation]), again.act([observation])
         assert first.shape == (7,) and np.all(np.abs(first) <= 1.0)
         assert np.array_equal(first, second)
+        drawn = [p.act([observation], np.random.default_rng(3)) for p in (result.policy, again)]
+        assert np.array_equal(*drawn) and not np.array_equal(drawn[0], first)
     assert again.spec == data.spec
 
 

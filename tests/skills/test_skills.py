@@ -163,6 +163,14 @@ def test_a_policy_that_raises_fails_its_section_only(
     assert report.outcome is Outcome.REPLAN_LIMIT
     assert "RuntimeError: the network is on fire" in report.reason
     assert [h.steps for h in report.handoffs] == [0, 0]
+    # Scoring one attempt per section (an evaluation), the failure ends the episode.
+    world.set_arm(square.spec.robot.home)
+    for name, pose in square.poses.items():
+        world.set_pose(name, pose)
+    once = RunConfig(max_plans=2, retry_learned=False)
+    report = run_episode(world, square, registry.handler(square, np.random.default_rng(0)), once)
+    assert report.outcome is Outcome.ACTION_FAILED and len(report.plans) == 1
+    assert "the network is on fire" in report.reason
 
 
 def test_the_scripted_experts_run_a_task_end_to_end() -> None:
@@ -172,6 +180,27 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
     assert report.outcome is Outcome.SUCCESS, report.reason
     assert [h.action for h in report.handoffs] == ["insert"]
     assert all(h.success and 0 < h.steps <= instance.section_steps for h in report.handoffs)
+
+
+def test_the_coffee_experts_insert_the_pod_and_close_the_lid_in_one_section() -> None:
+    from skills.episode import EpisodeConfig, run_task
+
+    instance, report = run_task(EpisodeConfig(task="coffee", seed=1))
+    assert report.outcome is Outcome.SUCCESS, report.reason
+    assert [(h.action, h.success) for h in report.handoffs] == [("insert", True), ("close", True)]
+    assert report.replans == 0
+
+
+def test_a_lid_stays_where_it_was_left() -> None:
+    # (that it yields to a push is the coffee episode above: the close expert shuts it)
+    from worlds.tasks import sample_task
+
+    instance = sample_task(TASKS["coffee"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for angle in (2.0, 1.0):
+            world.set_joint("machine", "lid_joint", angle)
+            world.step(240)  # a second
+            assert abs(world.joint("machine", "lid_joint") - angle) < 0.05
 
 
 def test_joint_motions_follow_the_urdf_convention() -> None:

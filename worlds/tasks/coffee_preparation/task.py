@@ -9,7 +9,7 @@ from tamp.kinematics._streams import PreActionSpec
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks._task import TaskDefinition
-from worlds.tasks.coffee.task import HOLDER, LID_PUSH, pod_in_machine
+from worlds.tasks.coffee.task import FINGERS_DOWN, HOLDER, LID_PUSH, pod_in_machine
 
 MUG_SPOT = Pose((0.11, 0.0, 0.0201))
 """The mug on the machine's base, in front of the holder, in the machine frame."""
@@ -77,7 +77,9 @@ DEFINITION = TaskDefinition(
         "insert": PreActionSpec(
             HOLDER, height=(0.07, 0.09), radius=0.003, yaw_noise=math.pi, outcome=HOLDER
         ),
-        "close": PreActionSpec(LID_PUSH, height=(0.0, 0.02), link="lid", holding=False),
+        "close": PreActionSpec(
+            LID_PUSH, height=(0.0, 0.02), link="lid", holding=False, base_rotation=FINGERS_DOWN
+        ),
     },
     grasp_parts={"mug": "body"},
     achievements={
