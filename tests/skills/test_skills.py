@@ -185,7 +185,7 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
 def test_the_coffee_experts_insert_the_pod_and_close_the_lid_in_one_section() -> None:
     from skills.episode import EpisodeConfig, run_task
 
-    instance, report = run_task(EpisodeConfig(task="coffee", seed=1))
+    _, report = run_task(EpisodeConfig(task="coffee", seed=1))
     assert report.outcome is Outcome.SUCCESS, report.reason
     assert [(h.action, h.success) for h in report.handoffs] == [("insert", True), ("close", True)]
     assert report.replans == 0
