@@ -266,9 +266,15 @@ def test_train_then_evaluate_from_the_command_line(
         writer.add(synthetic_section(rng, 12))
     out = tmp_path / "policies"
     args = ("train", "bc", "square", "--data", data, "--action", "insert", "--out", out)
-    code, stdout, _ = run(capsys, *args, "--steps", "60", "--hidden", "16", "--json")
+    evaluating = ("--eval-every", "30", "--eval-episodes", "1")
+    code, stdout, _ = run(capsys, *args, "--steps", "60", "--hidden", "16", *evaluating, "--json")
     summary = json.loads(stdout)
     assert code == 0 and summary["steps"] == 60 and summary["demos"] == 3
+    # evaluated on whole-task episodes at steps 30 and 60, logged with the loss
+    assert [e["step"] for e in summary["evaluations"]] == [30, 60]
+    log = (out / "insert" / "log.csv").read_text().splitlines()
+    assert log[0] == "step,loss,eval_success,eval_steps,seconds"
+    assert sum(1 for row in log[1:] if row.split(",")[2] != "") == 2
     assert (out / "insert.pt").is_file() and (out / "insert" / "curves.png").is_file()
     code, stdout, _ = run(capsys, "eval", "square", "--skills", out, "--episodes", "1", "--json")
     payload = json.loads(stdout)
