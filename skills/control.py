@@ -111,3 +111,16 @@ def _saturate(vector: NDArray[np.float64]) -> NDArray[np.float64]:
     """`vector` scaled down to norm 1 if longer (keeps the direction, unlike clipping)."""
     norm = float(np.linalg.norm(vector))
     return vector / norm if norm > 1.0 else vector
+
+
+def retreat(
+    world: PyBulletWorld, distance: float, grip: float, config: ControlConfig, steps: int = 20
+) -> None:
+    """Raise the grasp frame `distance` metres straight up, orientation kept, the gripper
+    commanded `grip` throughout (for at most `steps` control steps)."""
+    X_WG = world.grasp_pose()
+    goal = np.array(X_WG.xyz) + np.array([0.0, 0.0, distance])
+    for _ in range(steps):
+        if float(np.linalg.norm(goal - np.array(world.grasp_pose().xyz))) < 0.005:
+            break
+        apply_action(world, servo_action(world, goal, X_WG.rotation(), grip, config), config)

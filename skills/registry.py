@@ -14,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from skills.control import ControlConfig
+from skills.control import ControlConfig, retreat
 from skills.observation import ObservationSpec
 from skills.section import Section
 from skills.skill import ClassicalSkill, LearnedSkill, Policy, Recorder
@@ -23,11 +23,14 @@ from tamp.execution import CLASSICAL, ExecutionConfig, Handoff, LearnedHandler
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TaskInstance
+from worlds.tasks._success import pinched
 
 
 class SkillRegistry:
-    def __init__(self, execution: ExecutionConfig | None = None) -> None:
+    def __init__(self, execution: ExecutionConfig | None = None, retreat: float = 0.05) -> None:
+        """`retreat`: metres the hand rises after a learned section that failed (0: not)."""
         config = execution or ExecutionConfig()
+        self.retreat = retreat
         self._classical = {name: ClassicalSkill(name, config) for name in CLASSICAL}
         self._learned: dict[str, LearnedSkill] = {}
 
@@ -77,6 +80,11 @@ class SkillRegistry:
             skill = self.learned(action.name)
             section = Section.of(instance, action, instance.section_steps)
             result = skill.run(world, section, rng, recorder)
+            if not result.success and self.retreat > 0:
+                # A section cut short leaves the hand against something; the replan cannot
+                # start a motion in collision. What the hand holds, it keeps.
+                holding = any(pinched(world, body.name) for body in world.spec.objects)
+                retreat(world, self.retreat, 1.0 if holding else -1.0, skill.control)
             return Handoff(action.name, action.args, result.success, result.steps, result.reason)
 
         return handle

@@ -76,6 +76,10 @@ class SymbolicState:
     """X_WO of every movable object not held."""
     held: tuple[str, Grasp] | None = None
     achieved: tuple[str, ...] = ()
+    joints: Mapping[tuple[str, str], float] = field(default_factory=dict)
+    """(fixture, joint) -> position, as observed (empty: the spec's initial positions). A
+    section that fails leaves a lid half shut; planning with it where the spec starts it put
+    the arm, still beside the real lid, inside the model's."""
 
 
 @dataclass
@@ -109,7 +113,12 @@ class TaskInstance:
             else:
                 poses[body.name] = X_WO.rounded()
         achieved = tuple(fact for fact, test in self.definition.achievements.items() if test(world))
-        return SymbolicState(world.arm_positions(), poses, held, achieved)
+        joints = {
+            (body.name, f"{link.name}_joint"): world.joint(body.name, f"{link.name}_joint")
+            for body in self.spec.fixtures
+            for link in body.links[1:]
+        }
+        return SymbolicState(world.arm_positions(), poses, held, achieved, joints)
 
     def problem_text(self, state: SymbolicState | None = None) -> str:
         state = state or self.initial_state()
@@ -167,6 +176,8 @@ class TaskInstance:
         state = state or self.initial_state()
         scene.set_poses(state.poses)
         scene.world.set_arm(state.conf)
+        for (body, joint), value in state.joints.items():
+            scene.world.set_joint(body, joint, value)
         folder = self.definition.folder
         domain = load_domain(folder / "domain.pddl")
         name = f"<{self.spec.name} seed {self.seed}>"
