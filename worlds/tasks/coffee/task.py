@@ -17,7 +17,7 @@ HOLDER_HALF, POD_RADIUS, POD_HEIGHT = 0.0295, 0.0243, 0.0462
 HOLDER_BOTTOM, LID_BOTTOM = 0.064, 0.15
 """Heights in the machine frame."""
 
-LID_PUSH = Pose.from_rpy((0.1, 0.0, 0.03), (math.pi, 0.0, 0.0))
+LID_PUSH = Pose.from_rpy((0.085, 0.0, 0.03), (math.pi, 0.0, 0.0))
 """Where the hand starts pushing a lid shut: above its front edge, in the lid's frame."""
 
 FINGERS_DOWN = Pose.from_rpy(rpy=(math.pi, 0.0, 0.0))
