@@ -116,12 +116,9 @@ def _episode(config: EpisodeConfig) -> dict[str, Any]:
 
 def _single_threaded() -> None:
     # Two workers on two cores: each must not spread its tensor maths over both.
-    try:
-        import torch
+    import torch
 
-        torch.set_num_threads(1)
-    except ImportError:
-        pass
+    torch.set_num_threads(1)
 
 
 def evaluate(
