@@ -152,14 +152,15 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         loss_value = loss.item()
         row: dict[str, float] = {"step": step, "loss": loss_value}
         last = step == config.steps
-        if step % config.checkpoint_every == 0 or last:
-            _checkpoint(checkpoint, config, policy, optimiser, sampler, step)
-            policy.save(policy_path)
+        checkpoint_now = step % config.checkpoint_every == 0 or last
         evaluate_now = config.eval_episodes > 0 and (
             last or (config.eval_every > 0 and step % config.eval_every == 0)
         )
-        if evaluate_now:
+        if checkpoint_now:
+            _checkpoint(checkpoint, config, policy, optimiser, sampler, step)
+        if checkpoint_now or evaluate_now:  # the evaluation loads the policy from its file
             policy.save(policy_path)
+        if evaluate_now:
             row.update(_evaluate(config))
             evaluations.append(dict(row))
         row["seconds"] = round(time.perf_counter() - start, 2)
