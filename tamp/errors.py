@@ -19,7 +19,8 @@ names the file, line and column. The hierarchy lets callers catch a whole stage 
     │   └── BackendUnavailableError
     ├── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
     ├── SkillError                 (a skill cannot be found, registered or loaded)
-    └── DatasetError               (a demo file is missing, malformed or lacks what is asked)
+    ├── DatasetError               (a demo file is missing, malformed or lacks what is asked)
+    └── SchedulerError             (the TAMP workers keep failing, or are asked the impossible)
 """
 
 from __future__ import annotations
@@ -125,3 +126,8 @@ class DatasetError(TampError):
         self.message = message
         self.path = path
         super().__init__(f"{path}: {message}" if path else message)
+
+
+class SchedulerError(TampError):
+    """The multi-worker scheduler cannot go on: its workers fail faster than they are replaced,
+    or a worker was asked for something it does not have (names the worker and its last error)."""

@@ -1,0 +1,179 @@
+"""A TAMP worker: owns a world, runs TAMP (the paper's Algorithm 1) until the plan hands the
+trained action a section, reports it to the scheduler and waits; then either starts over or
+runs the section with the learner's actions, one message per step. A solved section lets the
+episode go on to its next section; an unsolved one ends the episode.
+
+The section runs through the same `LearnedSkill` loop a deployed policy does, with the learner
+behind the policy's `act`, so what the learner trains on is what it will be deployed in.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import dataclasses
+import itertools
+import time
+import traceback
+
+import numpy as np
+from numpy.typing import NDArray
+
+from learning.scheduler.backend import LinkBroken, WorkerEnd
+from learning.scheduler.config import SchedulerConfig
+from learning.scheduler.messages import (
+    Abandon,
+    Accept,
+    Act,
+    SectionReady,
+    Transition,
+    WorkerError,
+)
+from skills.episode import EpisodeConfig, load_registry
+from skills.observation import Observation, observe
+from skills.section import Section
+from skills.skill import SectionResult, Step
+from tamp.execution import Handoff, run_episode
+from tamp.streams import PlanAction
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks import TASKS, TaskInstance, sample_task
+
+
+class _EndEpisode(BaseException):
+    """The section was rejected or abandoned: the episode stops here. A BaseException, so that
+    the skill loop's guard against policy bugs lets it through."""
+
+
+class PhysicsBlowUp(BaseException):
+    """The simulation produced a non-finite state: the worker cannot be trusted any more."""
+
+
+def run_worker(number: int, config: SchedulerConfig, link: WorkerEnd) -> None:
+    """The worker process: episodes until it is killed or the scheduler goes away; an error is
+    reported, then raised."""
+    try:
+        _Worker(number, config, link).serve()
+    except LinkBroken:
+        return  # the scheduler is gone: nobody to work for
+    except BaseException:
+        link.send(WorkerError(number, traceback.format_exc()))
+        raise
+
+
+class _Worker:
+    def __init__(self, number: int, config: SchedulerConfig, link: WorkerEnd) -> None:
+        self.number, self.config, self.link = number, config, link
+        self.action = config.action or TASKS[config.task].learned[0]
+        if config.fill != "scripted":
+            import torch  # a trained fill policy: one thread, the other cores are other workers'
+
+            torch.set_num_threads(1)
+        episode = EpisodeConfig(
+            task=config.task,
+            variant=config.variant,
+            skills=config.fill,
+            fill_scripted=config.fill != "scripted",
+            run=config.run,
+            experts=config.experts,
+        )
+        self.registry = load_registry(episode)
+        self.skill = self.registry.learned(self.action)
+        self.since = time.perf_counter()
+
+    def serve(self) -> None:
+        for k in itertools.count():
+            seed = self.config.seed + 100_000 * self.number + k
+            instance = sample_task(TASKS[self.config.task], seed, self.config.variant)
+            with contextlib.suppress(_EndEpisode):
+                self._episode(instance, k)
+
+    def _episode(self, instance: TaskInstance, k: int) -> None:
+        rng = np.random.default_rng(instance.seed)
+        with PyBulletWorld(instance.spec) as world:
+            for name, pose in instance.poses.items():
+                world.set_pose(name, pose)
+            fill = self.registry.handler(instance, rng)
+            handoffs = itertools.count()
+
+            def handle(world: PyBulletWorld, action: PlanAction) -> Handoff:
+                index = next(handoffs)
+                if action.name != self.action:
+                    handoff = fill(world, action)
+                else:
+                    handoff = self._section(world, instance, action, index, k, rng)
+                if handoff.success:  # the replan that follows is slow too
+                    time.sleep(self.config.planning_delay)
+                return handoff
+
+            time.sleep(self.config.planning_delay)
+            run_episode(world, instance, handle, self.config.run)
+
+    def _section(
+        self,
+        world: PyBulletWorld,
+        instance: TaskInstance,
+        action: PlanAction,
+        index: int,
+        k: int,
+        rng: np.random.Generator,
+    ) -> Handoff:
+        steps = self.config.step_limit or instance.section_steps
+        section = Section.of(instance, action, steps)
+        spec = self.skill.observation_for(section)
+        observation = observe(world, spec, section.bound)
+        _check_finite(observation)
+        planning = time.perf_counter() - self.since
+        ready = SectionReady(
+            self.number, index, k, instance.seed, observation, planning, time.time()
+        )
+        self.link.send(ready)
+        command = self.link.recv()
+        self.since = time.perf_counter()
+        if not isinstance(command, Accept):
+            raise _EndEpisode  # Reject, or an Abandon that overtook the Accept
+        link = _LearnerLink(self.number, self.link)
+        skill = dataclasses.replace(self.skill, policy=lambda section: link)
+        try:
+            result = skill.run(world, section, rng, link)
+        finally:
+            self.since = time.perf_counter()
+        return Handoff(action.name, action.args, result.success, result.steps, result.reason)
+
+
+def _check_finite(observation: Observation) -> None:
+    for key, value in observation.items():
+        if not np.all(np.isfinite(value)):
+            raise PhysicsBlowUp(f"observation {key!r} is not finite: {value}")
+
+
+class _LearnerLink:
+    """The policy and recorder of a section run by the learner: `act` answers the previous step
+    and waits for the next action; `end` answers the last."""
+
+    def __init__(self, number: int, link: WorkerEnd) -> None:
+        self.number, self.link = number, link
+        self.steps = 0
+
+    def reset(self, section: Section, rng: np.random.Generator) -> None:
+        pass
+
+    def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
+        _check_finite(observation)
+        if self.steps > 0:  # the first observation went out with SectionReady
+            self.link.send(Transition(self.number, observation, 0.0, False, False))
+        self.steps += 1
+        command = self.link.recv()
+        if isinstance(command, Act):
+            return np.asarray(command.action, dtype=np.float64)
+        if isinstance(command, Abandon):
+            raise _EndEpisode
+        raise RuntimeError(f"worker {self.number}: {command!r} in the middle of a section")
+
+    def step(self, section: Section, step: Step) -> None:
+        pass
+
+    def end(self, section: Section, observation: Observation, result: SectionResult) -> None:
+        _check_finite(observation)
+        solved = result.success
+        self.link.send(
+            Transition(self.number, observation, float(solved), solved, not solved, result.reason)
+        )
