@@ -12,6 +12,8 @@
     tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted] [--json]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
     tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
+    tamp bench scheduler [--workers 1,2,4] [--tasks square] [--sections N] [--backend local|ray]
+                         [--slow-delay S] [--json] [--out F]
 
 Exit status: 0 solved, 1 no plan (unsolvable or timed out, with the reason), 2 bad input.
 """
@@ -147,7 +149,7 @@ def _parser() -> argparse.ArgumentParser:
     evaluation.add_argument("--out", type=Path, default=None, help="also write the JSON here")
 
     bench = commands.add_parser("bench", help="run a benchmark that ships with the package")
-    bench.add_argument("name", choices=("motion", "execution"))
+    bench.add_argument("name", choices=("motion", "execution", "scheduler"))
     bench.add_argument(
         "--queries", type=int, default=50, help="motion: queries of each kind (free, holding)"
     )
@@ -159,8 +161,27 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument("--time-limit", type=float, default=5.0, help="motion: seconds per query")
     bench.add_argument("--seeds", type=int, default=20, help="execution: episodes per task")
     bench.add_argument("--variant", choices=("default", "broad"), default="default")
-    bench.add_argument("--workers", type=int, default=2, help="execution: processes")
-    bench.add_argument("--tasks", default="", help="comma-separated task names (default: all)")
+    bench.add_argument(
+        "--workers",
+        default="",
+        help="execution: processes (default 2); scheduler: comma-separated worker counts"
+        " (default 1,2,4)",
+    )
+    bench.add_argument(
+        "--tasks",
+        default="",
+        help="comma-separated task names (default: all; scheduler: one task, default square)",
+    )
+    bench.add_argument(
+        "--sections", type=int, default=24, help="scheduler: sections per worker count"
+    )
+    bench.add_argument("--backend", choices=("local", "ray"), default="local")
+    bench.add_argument(
+        "--slow-delay",
+        type=float,
+        default=1.5,
+        help="scheduler: seconds each plan is held back in the slow-planner run (0: skip it)",
+    )
     bench.add_argument("--seed", type=int, default=0, help="motion: the query sampler's seed")
     bench.add_argument("--json", action="store_true", help="print the whole result as JSON")
     bench.add_argument("--out", type=Path, default=None, help="also write the JSON here")
@@ -173,16 +194,37 @@ def _bench(args: argparse.Namespace) -> int:
     tasks = tuple(t for t in args.tasks.split(",") if t)
     unknown = [t for t in tasks if t not in TASKS]
     problem = f"no task {unknown[0]!r}" if unknown else ""
-    for option in ("queries", "seeds", "workers"):
+    try:
+        args.workers = tuple(int(w) for w in args.workers.split(",") if w)
+    except ValueError:
+        print(
+            f"tamp bench: --workers {args.workers!r}: comma-separated whole numbers",
+            file=sys.stderr,
+        )
+        return EXIT_BAD_INPUT
+    for option in ("queries", "seeds", "sections"):
         if getattr(args, option) < 1:
             problem = f"--{option} must be at least 1"
+    if any(w < 1 for w in args.workers):
+        problem = "--workers must be at least 1"
     if args.time_limit <= 0:
         problem = "--time-limit must be positive"
+    if args.slow_delay < 0:
+        problem = "--slow-delay must be 0 or more"
+    if args.name != "scheduler" and len(args.workers) > 1:
+        problem = f"--workers: one process count for {args.name}"
+    if args.name == "scheduler" and len(tasks) > 1:
+        problem = "--tasks: the scheduler benchmark runs one task"
     if problem:
         print(f"tamp bench: {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    benchmark = {
+        "motion": _bench_motion,
+        "execution": _bench_execution,
+        "scheduler": _bench_scheduler,
+    }[args.name]
     try:
-        result, lines = (_bench_motion if args.name == "motion" else _bench_execution)(args, tasks)
+        result, lines = benchmark(args, tasks)
     except ValueError as error:
         print(f"tamp bench: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
@@ -229,7 +271,7 @@ def _bench_execution(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[
     from tamp.bench import ExecutionBenchConfig, execution_benchmark
 
     config = ExecutionBenchConfig(
-        seeds=args.seeds, tasks=tasks, variant=args.variant, workers=args.workers
+        seeds=args.seeds, tasks=tasks, variant=args.variant, workers=(*args.workers, 2)[0]
     )
     result = execution_benchmark(config)
     lines = [f"{args.seeds} seeds per task, learned actions skipped (nominal outcomes)"]
@@ -243,6 +285,21 @@ def _bench_execution(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[
         for failure in row["failures"]:
             lines.append(f"    seed {failure['seed']}: {failure['outcome']}: {failure['reason']}")
     return result, lines
+
+
+def _bench_scheduler(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[Any, list[str]]:
+    from learning.scheduler.bench import SchedulerBenchConfig, scheduler_benchmark, summary_lines
+
+    config = SchedulerBenchConfig(
+        task=(*tasks, "square")[0],
+        workers=args.workers or (1, 2, 4),
+        sections=args.sections,
+        backend=args.backend,
+        slow_delay=args.slow_delay,
+        seed=args.seed,
+    )
+    result = scheduler_benchmark(config)
+    return result, summary_lines(result)
 
 
 def _known_task(command: str, name: str) -> bool:

@@ -193,6 +193,21 @@ def test_bench_execution_reports_each_episode(capsys: pytest.CaptureFixture[str]
     assert episode["max_final_joint_error"] < 0.01
 
 
+def test_bench_scheduler_reports_fps_per_worker_count(
+    capsys: pytest.CaptureFixture[str],
+) -> None:
+    args = ("bench", "scheduler", "--workers", "1,2", "--sections", "2", "--slow-delay", "0")
+    code, text, _ = run(capsys, *args, "--json")
+    assert code == 0
+    real = json.loads(text)["real"]
+    assert [row["workers"] for row in real["runs"]] == [1, 2]
+    for row in real["runs"]:
+        assert row["fps"] > 0 and row["frames"] >= 2 * 100 and row["crashed"] == 0
+    assert real["single_worker_planning_seconds"] > 0 < real["single_worker_section_seconds"]
+    assert real["formula_speedup"] == pytest.approx(real["k"] + 1, abs=0.01)
+    assert real["runs"][1]["predicted_speedup"] == pytest.approx(min(2, real["k"] + 1), abs=0.01)
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
@@ -201,6 +216,11 @@ def test_bench_execution_reports_each_episode(capsys: pytest.CaptureFixture[str]
         (("motion", "--planners", "nonsense"), "nonsense"),
         (("execution", "--seeds", "0"), "--seeds must be at least 1"),
         (("motion", "--time-limit", "-1"), "--time-limit must be positive"),
+        (("scheduler", "--workers", "1,x"), "--workers '1,x': comma-separated whole numbers"),
+        (("scheduler", "--workers", "0,2"), "--workers must be at least 1"),
+        (("scheduler", "--tasks", "square,coffee"), "the scheduler benchmark runs one task"),
+        (("scheduler", "--slow-delay", "-1"), "--slow-delay must be 0 or more"),
+        (("execution", "--workers", "1,2"), "--workers: one process count for execution"),
     ],
 )
 def test_bench_bad_input_exits_2(

@@ -1,0 +1,24 @@
+"""The multi-worker TAMP scheduler's throughput (issue 9): learner-side frames per second with
+1, 2 and 4 workers on Square, random actions (every section runs to its step limit, every
+episode is planned afresh), and the same with a deliberately slow planner against the paper's
+formula (speed-up k + 1, k = T / (t H)).
+
+    python benchmarks/scheduler.py [--workers 1,2,4] [--sections 24] [--slow-delay 1.5]
+                                   (the same as `tamp bench scheduler --out ...`)
+
+Goals: 2 workers give at least 1.8x one worker's rate; with the slow planner, enough workers
+give the formula's speed-up within 15 %. Results: benchmarks/results/scheduler.json.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from tamp.cli import main
+
+ROOT = Path(__file__).resolve().parent.parent
+
+if __name__ == "__main__":
+    out = ["--out", str(ROOT / "benchmarks" / "results" / "scheduler.json")]
+    sys.exit(main(["bench", "scheduler", *sys.argv[1:], *out]))
