@@ -9,6 +9,8 @@
     tamp run TASK [--seed N] [--variant V] [--skills scripted|DIR] [--gif F] [--json]
     tamp collect TASK --episodes N --out FILE.hdf5 [--source scripted|keyboard]
     tamp train bc TASK --data F.hdf5 [F2 ...] --action NAME --out DIR [--steps N] [--eval-episodes E]
+    tamp train rl TASK --action NAME --bc DIR --out DIR [--residual] [--kl-alpha A] [--workers K]
+                  [--frames N] [--scratch] [--eval-episodes E]
     tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted] [--json]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
     tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
@@ -130,6 +132,27 @@ def _parser() -> argparse.ArgumentParser:
     bc.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
     bc.add_argument("--seed", type=int, default=0)
     bc.add_argument("--json", action="store_true", help="print the summary as JSON")
+    rl = methods.add_parser("rl", help="RL finetuning anchored to a BC policy (SPIRE)")
+    rl.add_argument("task")
+    rl.add_argument("--action", required=True, help="the learned action, e.g. insert")
+    rl.add_argument("--bc", type=Path, default=None, help="folder of the task's BC policies")
+    rl.add_argument("--out", type=Path, required=True, help="folder of the finetuned policies")
+    rl.add_argument("--residual", action="store_true", help="train a residual on the fixed BC mean")
+    rl.add_argument("--scratch", action="store_true", help="RL from scratch (no BC; the baseline)")
+    rl.add_argument("--kl-alpha", type=float, default=None, help="weight of KL(pi || pi_BC)")
+    rl.add_argument("--frames", type=int, default=20000, help="environment steps in all")
+    rl.add_argument("--seed-frames", type=int, default=4000, help="frames before updates")
+    rl.add_argument("--workers", type=int, default=2, help="TAMP workers")
+    rl.add_argument("--backend", choices=("local", "ray"), default="local")
+    rl.add_argument("--strategy", choices=("permissive", "sequential"), default="permissive")
+    rl.add_argument("--step-limit", type=int, default=0, help="steps per section (0: the task's)")
+    rl.add_argument("--lr", type=float, default=1e-4)
+    rl.add_argument("--batch-size", type=int, default=256)
+    rl.add_argument("--checkpoint-every", type=int, default=2000, help="frames")
+    rl.add_argument("--eval-every", type=int, default=0, help="frames between evaluations")
+    rl.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
+    rl.add_argument("--seed", type=int, default=0)
+    rl.add_argument("--json", action="store_true", help="print the summary as JSON")
 
     evaluation = commands.add_parser(
         "eval", help="success rate and mean steps of skills on whole-task episodes"
@@ -179,7 +202,7 @@ def _parser() -> argparse.ArgumentParser:
     bench.add_argument(
         "--slow-delay",
         type=float,
-        default=1.5,
+        default=5.0,
         help="scheduler: seconds each plan is held back in the slow-planner run (0: skip it)",
     )
     bench.add_argument("--seed", type=int, default=0, help="motion: the query sampler's seed")
@@ -394,15 +417,10 @@ def _collect(args: argparse.Namespace) -> int:
 
 
 def _train(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
-    from learning.bc import BCConfig, NetworkConfig, train_bc
-    from learning.bc.train import result_summary
-    from tamp.errors import DatasetError, SkillError
-    from worlds.tasks import TASKS
-
     if not _known_task("train", args.task):
         return EXIT_BAD_INPUT
+    from worlds.tasks import TASKS
+
     if args.action not in TASKS[args.task].learned:
         learned = ", ".join(TASKS[args.task].learned)
         print(
@@ -410,6 +428,92 @@ def _train(args: argparse.Namespace) -> int:
             file=sys.stderr,
         )
         return EXIT_BAD_INPUT
+    return _train_rl(args) if args.method == "rl" else _train_bc(args)
+
+
+def _train_rl(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from learning.rl import AgentConfig, RLConfig, train_rl
+    from learning.rl.train import result_summary
+    from tamp.errors import SchedulerError, SkillError
+
+    if args.residual and args.scratch:
+        print("tamp train: --residual and --scratch exclude each other", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if args.scratch and args.bc is not None:
+        print("tamp train: --scratch learns without BC: drop --bc", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    mode = "scratch" if args.scratch else "residual" if args.residual else "init"
+    options: dict[str, Any] = {"mode": mode, "lr": args.lr, "batch_size": args.batch_size}
+    if args.scratch:  # DrQ-v2's schedule: there is no BC to explore around
+        options |= {"kl_alpha": 0.0, "std_start": 1.0, "std_end": 0.1}
+    if args.kl_alpha is not None:
+        options["kl_alpha"] = args.kl_alpha
+    try:
+        config = RLConfig(
+            task=args.task,
+            action=args.action,
+            bc=args.bc,
+            out=args.out,
+            agent=AgentConfig(**options),
+            frames=args.frames,
+            seed_frames=args.seed_frames,
+            workers=args.workers,
+            backend=args.backend,
+            strategy=args.strategy,
+            step_limit=args.step_limit,
+            checkpoint_every=args.checkpoint_every,
+            eval_every=args.eval_every,
+            eval_episodes=args.eval_episodes,
+            seed=args.seed,
+        )
+    except ValueError as error:
+        print(f"tamp train: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    bar = tqdm(
+        total=config.frames,
+        desc=f"rl {args.action}",
+        unit="frame",
+        file=sys.stderr,
+        mininterval=1.0,
+    )
+    with bar:
+        shown: dict[str, str] = {}
+
+        def progress(frame: int, row: dict[str, float]) -> None:
+            shown["success"] = f"{row['success_rate']:.0%}"
+            if "deviation" in row:
+                shown["deviation"] = f"{row['deviation']:.3f}"
+            if "eval_success" in row:
+                shown["eval"] = f"{row['eval_success']:.0%}"
+            bar.set_postfix(shown, refresh=False)
+            bar.update(frame - bar.n)
+
+        try:
+            result = train_rl(config, progress)
+        except (SkillError, SchedulerError) as error:
+            print(f"tamp train: {error}", file=sys.stderr)
+            return EXIT_BAD_INPUT
+    summary = result_summary(result)
+    if args.json:
+        print(json.dumps(summary, indent=2))
+    else:
+        print(
+            f"{args.action} ({mode}): {summary['frames']} frames, {summary['episodes']} sections, "
+            f"success {summary['success_rate']:.0%} over the last sections, "
+            f"{summary['seconds']} s; policy {args.out / (args.action + '.pt')}"
+        )
+    return EXIT_SOLVED
+
+
+def _train_bc(args: argparse.Namespace) -> int:
+    from tqdm import tqdm
+
+    from learning.bc import BCConfig, NetworkConfig, train_bc
+    from learning.bc.train import result_summary
+    from tamp.errors import DatasetError, SkillError
+
     try:
         config = BCConfig(
             task=args.task,

@@ -1,11 +1,12 @@
 """The scheduler benchmark: learner-side frames per second with 1, 2, 4... TAMP workers, against
 the paper's efficiency remark.
 
-The learner plays uniformly random actions, so every section runs to its step limit H and every
-episode needs a fresh plan: planning dominates. With one worker the learner waits T (planning,
-classical execution) for each section of t H seconds, H / (T + t H) frames per second; with
-enough workers it never waits, 1 / t: a speed-up of k + 1 where k = T / (t H). With n workers
-that plan on their own cores the bound is min(n, k + 1).
+The learner moves the arm at random with the gripper kept closed, so no section is solved,
+every section runs its step limit H and every episode needs a fresh plan: planning dominates.
+With one worker the learner waits T (planning, classical execution) for each section of t H
+seconds, H / (T + t H) frames per second; with enough workers it never waits, 1 / t: a
+speed-up of k + 1 where k = T / (t H). With n workers that plan on their own cores the bound
+is min(n, k + 1); on c cores, min(n, k + 1, c).
 
 Two measurements. `real`: the planner as it is; on a 2-core machine the workers' planning shares
 the cores, so the speed-up is bounded by them. `slow`: each plan held back by a sleep
@@ -15,6 +16,7 @@ enough workers is the formula's k + 1 and not the cores'.
 
 from __future__ import annotations
 
+import os
 import statistics
 import time
 from dataclasses import dataclass, replace
@@ -27,6 +29,9 @@ from learning.scheduler.rollout import run_frames
 from learning.scheduler.scheduler import TampScheduler
 
 
+POLICY = "random arm motions, the gripper kept closed: every section runs its H steps unsolved"
+
+
 @dataclass(frozen=True)
 class SchedulerBenchConfig:
     task: str = "square"
@@ -36,11 +41,14 @@ class SchedulerBenchConfig:
     """Sections measured per worker count (after a warm-up of one section per worker)."""
     step_limit: int = 100
     """H of the `real` measurement."""
-    slow_delay: float = 1.5
-    """Seconds of sleep per plan in the `slow` measurement (0: skip it)."""
-    slow_step_limit: int = 600
-    """H of the `slow` measurement: long sections, so that the planning's CPU fits beside them."""
+    slow_delay: float = 5.0
+    """Seconds of sleep per plan in the `slow` measurement (0: skip it): with `slow_step_limit`
+    it makes k about 2, so that 4 workers are more than the k + 1 the formula needs."""
+    slow_step_limit: int = 2000
+    """H of the `slow` measurement: sections long enough that the real planning's CPU (about
+    1.2 s a plan on Square) fits beside the stepping on two cores."""
     slow_workers: tuple[int, ...] = (1, 4)
+    slow_sections: int = 8
     backend: str = "local"
     seed: int = 0
 
@@ -51,7 +59,9 @@ def measure(config: SchedulerConfig, sections: int, seed: int = 0) -> dict[str, 
     rng = np.random.default_rng(seed)
 
     def policy(observation: Any) -> np.ndarray[Any, Any]:
-        return rng.uniform(-1.0, 1.0, 7)
+        action = rng.uniform(-1.0, 1.0, 7)
+        action[6] = 1.0  # the hand never lets go, so no section is solved by chance
+        return action
 
     start = time.perf_counter()
     with TampScheduler(config) as env:
@@ -67,6 +77,8 @@ def measure(config: SchedulerConfig, sections: int, seed: int = 0) -> dict[str, 
         "seconds": round(stats.seconds, 2),
         "fps": round(stats.fps, 1),
         "sections": stats.episodes,
+        "mean_planning_seconds": round(statistics.mean(planning), 3),
+        "mean_section_seconds": round(statistics.mean(stats.section_seconds), 3),
         "median_planning_seconds": round(statistics.median(planning), 3),
         "median_section_seconds": round(statistics.median(stats.section_seconds), 3),
         "median_wait_seconds": round(statistics.median(stats.wait_seconds), 3),
@@ -76,13 +88,17 @@ def measure(config: SchedulerConfig, sections: int, seed: int = 0) -> dict[str, 
     }
 
 
-def _series(base: SchedulerConfig, counts: tuple[int, ...], sections: int) -> dict[str, Any]:
+def _series(
+    base: SchedulerConfig, counts: tuple[int, ...], sections: int, cores: int | None
+) -> dict[str, Any]:
+    """`cores`: the planning uses the CPU, so no more than that many workers plan at once
+    (None: it sleeps)."""
     rows = [measure(replace(base, workers=n), sections) for n in counts]
     single = next((r for r in rows if r["workers"] == 1), None)
     result: dict[str, Any] = {"runs": rows}
     if single is None:
         return result
-    T, tH = single["median_planning_seconds"], single["median_section_seconds"]
+    T, tH = single["mean_planning_seconds"], single["mean_section_seconds"]
     k = T / tH
     result |= {
         "single_worker_planning_seconds": T,
@@ -92,7 +108,7 @@ def _series(base: SchedulerConfig, counts: tuple[int, ...], sections: int) -> di
     }
     for row in rows:
         row["speedup"] = round(row["fps"] / single["fps"], 2)
-        row["predicted_speedup"] = round(min(row["workers"], k + 1), 2)
+        row["predicted_speedup"] = round(min(row["workers"], k + 1, cores or row["workers"]), 2)
         row["error_vs_prediction"] = round(row["speedup"] / row["predicted_speedup"] - 1, 3)
     return result
 
@@ -107,15 +123,17 @@ def scheduler_benchmark(config: SchedulerBenchConfig | None = None) -> dict[str,
         "benchmark": "scheduler",
         "task": config.task,
         "backend": config.backend,
-        "policy": "uniform random actions (every section runs to its step limit)",
-        "real": {"step_limit": config.step_limit} | _series(base, config.workers, config.sections),
+        "policy": POLICY,
+        "cores": os.cpu_count(),
+        "real": {"step_limit": config.step_limit}
+        | _series(base, config.workers, config.sections, os.cpu_count()),
     }
     if config.slow_delay > 0:
         slow = replace(base, planning_delay=config.slow_delay, step_limit=config.slow_step_limit)
         result["slow"] = {
             "planning_delay": config.slow_delay,
             "step_limit": config.slow_step_limit,
-        } | _series(slow, config.slow_workers, max(8, config.sections // 2))
+        } | _series(slow, config.slow_workers, config.slow_sections, None)
     result["seconds"] = round(time.perf_counter() - start, 1)
     return result
 

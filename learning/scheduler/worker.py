@@ -130,7 +130,7 @@ class _Worker:
         self.since = time.perf_counter()
         if not isinstance(command, Accept):
             raise _EndEpisode  # Reject, or an Abandon that overtook the Accept
-        link = _LearnerLink(self.number, self.link)
+        link = LearnerLink(self.number, self.link)
         skill = dataclasses.replace(self.skill, policy=lambda section: link)
         try:
             result = skill.run(world, section, rng, link)
@@ -145,7 +145,7 @@ def _check_finite(observation: Observation) -> None:
             raise PhysicsBlowUp(f"observation {key!r} is not finite: {value}")
 
 
-class _LearnerLink:
+class LearnerLink:
     """The policy and recorder of a section run by the learner: `act` answers the previous step
     and waits for the next action; `end` answers the last."""
 
