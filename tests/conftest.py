@@ -7,6 +7,7 @@ from typing import TYPE_CHECKING
 import pytest
 
 if TYPE_CHECKING:
+    from tamp.streams import PlanAction
     from worlds.pybullet_world import PyBulletWorld
     from worlds.tasks import TaskInstance
 
@@ -25,6 +26,16 @@ def square() -> TaskInstance:
     from worlds.tasks import TASKS, sample_task
 
     return sample_task(TASKS["square"], 0)
+
+
+@pytest.fixture(scope="module")
+def insert(square: TaskInstance) -> PlanAction:
+    """The insert action of a plan for `square`."""
+    from tamp.streams import SolveConfig, solve
+
+    result = solve(square.stream_problem(square.scene()), SolveConfig(max_time=60, seed=0))
+    assert result.solved, result.reason
+    return next(a for a in result.plan if a.name == "insert")
 
 
 @pytest.fixture

@@ -46,6 +46,12 @@ class TrainedPolicy:
     sample: bool = True
     """As a skill, draw each action from the Gaussian (seeded by the episode) rather than take
     its mean."""
+    residual: GaussianPolicyNet | None = None
+    """An RL residual (`tamp train rl --residual`): its mean is added to the network's."""
+    action_std: float | None = None
+    """The standard deviation (in action units) the actions are drawn with; None: the
+    network's own (BC). An RL actor has no trained deviation: it keeps its last exploration
+    one."""
 
     @classmethod
     def create(
@@ -79,13 +85,18 @@ class TrainedPolicy:
     ) -> NDArray[np.float64]:
         """The action after the section's observations `recent` (the newest last), clipped to
         the action box: drawn from the policy's Gaussian with `rng`, else its mean."""
+        inputs = self.inputs(recent)
         with torch.no_grad():
-            mean, log_std = self.network(*self.inputs(recent))
+            mean, log_std = self.network(*inputs)
+            if self.residual is not None:
+                mean = mean + self.residual(*inputs)[0]
         z = mean[0].numpy()
-        if rng is not None:
+        if rng is not None and self.action_std is None:
             z = z + np.exp(log_std[0].numpy()) * rng.standard_normal(z.shape)
-        action = self.actions.invert(z)
-        return np.clip(action.astype(np.float64), -1.0, 1.0)
+        action = self.actions.invert(z).astype(np.float64)
+        if rng is not None and self.action_std is not None:
+            action = action + self.action_std * rng.standard_normal(action.shape)
+        return np.clip(action, -1.0, 1.0)
 
     def skill_policy(self, section: Section) -> Policy:
         return _Deployed(self)
@@ -110,6 +121,8 @@ class TrainedPolicy:
             "network": self.network.config.to_dict(),
             "history": self.history,
             "weights": self.network.state_dict(),
+            "residual": None if self.residual is None else self.residual.state_dict(),
+            "action_std": self.action_std,
         }
 
     @classmethod
@@ -128,7 +141,22 @@ class TrainedPolicy:
         )
         policy.network.load_state_dict(state["weights"])
         policy.network.eval()
+        if state.get("residual") is not None:
+            policy.residual = policy.make_residual()
+            policy.residual.load_state_dict(state["residual"])
+            policy.residual.eval()
+        policy.action_std = state.get("action_std")
         return policy
+
+    def make_residual(self) -> GaussianPolicyNet:
+        """A network shaped like this one whose mean starts at exactly zero."""
+        image = self.spec.image_size if self.spec.camera is not None else None
+        residual = GaussianPolicyNet(
+            len(self.observations.mean), ACTION_DIM, self.network.config, image
+        )
+        torch.nn.init.zeros_(residual.mean.weight)
+        torch.nn.init.zeros_(residual.mean.bias)
+        return residual
 
     def save(self, path: Path | str) -> None:
         """Write the policy to `path` atomically (a reader never sees half a file)."""

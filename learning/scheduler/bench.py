@@ -28,7 +28,6 @@ from learning.scheduler.config import SchedulerConfig
 from learning.scheduler.rollout import run_frames
 from learning.scheduler.scheduler import TampScheduler
 
-
 POLICY = "random arm motions, the gripper kept closed: every section runs its H steps unsolved"
 
 

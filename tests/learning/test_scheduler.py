@@ -86,7 +86,7 @@ def test_strategies_by_name_and_bad_names() -> None:
 def test_bad_configs_are_refused_before_any_worker_starts(tmp_path: Any) -> None:
     with pytest.raises(SchedulerError, match="no task 'squar'"):
         TampScheduler(_config(task="squar"))
-    with pytest.raises(SchedulerError, match="no learned action 'hang'.*learned: insert"):
+    with pytest.raises(SchedulerError, match=r"no learned action 'hang'.*learned: insert"):
         TampScheduler(_config(action="hang"))
     with pytest.raises(SchedulerError, match="neither 'scripted' nor a folder"):
         TampScheduler(_config(fill=str(tmp_path / "missing")))
@@ -119,7 +119,7 @@ def test_sections_from_two_workers_through_the_gymnasium_interface() -> None:
         assert set(env.observation_space.spaces) >= {"eef_pos", "gripper", "o_pos", "h_pos"}
         assert env.action_space.shape == (7,)
         stats = run_frames(env, _random(), frames=4 * STEPS, store=store)
-        observation, info = env.reset()
+        observation, _ = env.reset()
         assert env.observation_space.contains(observation)
         env.reset()  # abandons the section in progress; the next one comes from a worker
         scheduler = env.stats
@@ -169,8 +169,8 @@ def test_a_hung_worker_is_killed_after_its_step_timeout_and_replaced() -> None:
         assert current is not None
         handle = env.workers[current.worker]
         os.kill(handle.pid, signal.SIGSTOP)  # type: ignore[attr-defined]
-        observation, reward, terminated, truncated, info = env.step(np.zeros(7))
-        assert truncated and info["discarded"] and reward == 0.0
+        _, reward, terminated, truncated, info = env.step(np.zeros(7))
+        assert truncated and not terminated and info["discarded"] and reward == 0.0
         assert env.stats.hung == 1 and env.stats.replaced == 1
         assert "stopped answering" in env.stats.errors[0]
         env.reset()  # the replacement plans its way to a section

@@ -12,18 +12,11 @@ from skills.experts.scripted import scripted_skills
 from skills.observation import observe, rotation_6d
 from tamp.errors import SkillError
 from tamp.execution import Outcome, RunConfig, nominal_outcomes, run_episode
-from tamp.streams import PlanAction, SolveConfig, solve
+from tamp.streams import PlanAction
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS, TaskInstance
 from worlds.tasks._success import pinched
-
-
-@pytest.fixture(scope="module")
-def insert(square: TaskInstance) -> PlanAction:
-    result = solve(square.stream_problem(square.scene()), SolveConfig(max_time=60, seed=0))
-    assert result.solved, result.reason
-    return next(a for a in result.plan if a.name == "insert")
 
 
 def test_an_action_moves_the_grasp_frame_by_its_scaled_delta(world: PyBulletWorld) -> None:

@@ -1,0 +1,278 @@
+"""The actor-critic of RL finetuning, in the DrQ-v2 style: a deterministic actor explored with a
+scheduled Gaussian standard deviation, twin critics with a slowly tracking target, n-step
+returns; anchored to a BC policy (SPIRE) by warm starting and a KL penalty.
+
+The actor acts in the BC policy's space: it reads the BC policy's input features (normalised
+observation and its last changes) and its mean is a normalised action, mapped to the 7-D action
+by the BC normalisation. Three ways to start:
+
+- ``init``: the actor is a copy of the BC network, finetuned (the paper's initialisation);
+- ``residual``: the BC network stays fixed and a residual network, whose mean starts at exactly
+  zero, is added to its mean (the paper's residual policy);
+- ``scratch``: a fresh network, no BC (the Plan-Seq-Learn-style baseline), on unnormalised
+  observations.
+
+The actor loss is DrQ-v2's, -min(Q1, Q2)(s, a) with a = clip(mu + clip(sigma eps)), plus
+a penalty on a mean outside the action box (the actor is not tanh-squashed, to start exactly at
+the BC policy), plus alpha * KL(pi_theta || pi_BC), pi_theta = N(mu, sigma^2) with the scheduled sigma and pi_BC the BC
+policy's Gaussian (both in action units); with a fixed sigma its gradient pulls mu towards the
+BC mean, each dimension weighted by the inverse of the BC variance.
+"""
+
+from __future__ import annotations
+
+import copy
+import math
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import torch
+from numpy.typing import NDArray
+from torch import nn
+
+from learning.bc.data import Normalizer
+from learning.bc.network import GaussianPolicyNet, NetworkConfig
+from learning.bc.policy import TrainedPolicy
+from learning.rl.replay import Batch
+from skills.control import ACTION_DIM
+from skills.observation import ObservationSpec
+
+MODES = ("init", "residual", "scratch")
+
+
+@dataclass(frozen=True)
+class AgentConfig:
+    mode: str = "residual"
+    """``init`` (the actor starts as the BC network), ``residual`` (a residual on the fixed
+    BC mean) or ``scratch`` (no BC)."""
+    kl_alpha: float = 0.05
+    """Weight of KL(pi_theta || pi_BC) in the actor loss (0: no anchor)."""
+    lr: float = 1e-4
+    discount: float = 0.99
+    nstep: int = 3
+    batch_size: int = 256
+    critic_hidden: int = 256
+    """Units of the critics' two hidden layers (the paper's 1024 is for image features on a
+    GPU; 256 serves low-dimensional observations on a CPU)."""
+    actor_hidden: int = 256
+    """Hidden units of a ``scratch`` actor (a warm-started one has the BC network's shape)."""
+    tau: float = 0.01
+    """Rate at which the target critics track the critics."""
+    std_start: float = 0.2
+    std_end: float = 0.05
+    std_frames: int = 50_000
+    """The exploration standard deviation (action units) falls linearly from `std_start` to
+    `std_end` over these frames (DrQ-v2: 1.0 to 0.1, from scratch)."""
+    std_clip: float = 0.3
+    """Exploration noise is clipped to this in the losses (DrQ-v2's stddev_clip)."""
+
+    def __post_init__(self) -> None:
+        if self.mode not in MODES:
+            raise ValueError(f"mode {self.mode!r}: expected one of {', '.join(MODES)}")
+        if self.mode == "scratch" and self.kl_alpha > 0:
+            raise ValueError("RL from scratch has no BC policy to stay near: kl_alpha must be 0")
+        if self.kl_alpha < 0 or not 0 < self.discount <= 1 or self.nstep < 1:
+            raise ValueError("kl_alpha >= 0, discount in (0, 1], nstep >= 1")
+        if min(self.batch_size, self.critic_hidden, self.actor_hidden, self.std_frames) < 1:
+            raise ValueError("batch_size, hidden sizes and std_frames must be at least 1")
+
+    def std(self, frame: int) -> float:
+        fraction = min(1.0, frame / self.std_frames)
+        return self.std_start + fraction * (self.std_end - self.std_start)
+
+
+class TwinCritic(nn.Module):
+    def __init__(self, features: int, hidden: int) -> None:
+        super().__init__()
+
+        def head() -> nn.Sequential:
+            return nn.Sequential(
+                nn.Linear(features + ACTION_DIM, hidden),
+                nn.LayerNorm(hidden),
+                nn.Tanh(),
+                nn.Linear(hidden, hidden),
+                nn.ReLU(),
+                nn.Linear(hidden, 1),
+            )
+
+        self.q1, self.q2 = head(), head()
+
+    def forward(self, x: torch.Tensor, a: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        xa = torch.cat([x, a], dim=-1)
+        return self.q1(xa).squeeze(-1), self.q2(xa).squeeze(-1)
+
+
+class Agent:
+    def __init__(
+        self,
+        config: AgentConfig,
+        reference: TrainedPolicy | None,
+        spec: ObservationSpec,
+        features: int,
+        task: str,
+        action: str,
+        history: int,
+        seed: int = 0,
+    ) -> None:
+        """`reference`: the BC policy (None for ``scratch``); `features`: the input size."""
+        if config.mode != "scratch" and reference is None:
+            raise ValueError(f"mode {config.mode!r} needs a BC policy to start from")
+        if spec.camera is not None:
+            raise ValueError(
+                "RL finetuning reads low-dimensional observations only; this policy observes "
+                f"the {spec.camera} camera"
+            )
+        self.config, self.reference = config, reference
+        with torch.random.fork_rng():  # initialisation seeded without touching the caller's RNG
+            torch.manual_seed(seed)
+            if reference is not None:
+                observations, actions = reference.observations, reference.actions
+                self.base: GaussianPolicyNet | None = reference.network
+                self.base.requires_grad_(False)
+                if config.mode == "init":
+                    self.actor = copy.deepcopy(reference.network).requires_grad_(True)
+                else:
+                    self.actor = reference.make_residual()
+            else:
+                observations = Normalizer(
+                    np.zeros(features, np.float32), np.ones(features, np.float32)
+                )
+                actions = Normalizer(
+                    np.zeros(ACTION_DIM, np.float32), np.ones(ACTION_DIM, np.float32)
+                )
+                self.base = None
+                self.actor = GaussianPolicyNet(
+                    features, ACTION_DIM, NetworkConfig(hidden=config.actor_hidden)
+                )
+            self.critic = TwinCritic(features, config.critic_hidden)
+        self.critic_target = copy.deepcopy(self.critic).requires_grad_(False)
+        self.policy = TrainedPolicy(
+            task, action, spec, observations, actions, self._deployed_network(), history
+        )
+        self.action_mean = torch.from_numpy(actions.mean)
+        self.action_scale = torch.from_numpy(actions.std)
+        self.actor_optimiser = torch.optim.Adam(self.actor.parameters(), config.lr)
+        self.critic_optimiser = torch.optim.Adam(self.critic.parameters(), config.lr)
+        self.updates = 0
+
+    def _deployed_network(self) -> GaussianPolicyNet:
+        return self.base if self.config.mode == "residual" and self.base is not None else self.actor
+
+    # --- acting ---------------------------------------------------------------------------
+
+    def mean(self, x: torch.Tensor) -> torch.Tensor:
+        """The actor's mean action (action units, unclipped) for normalised features `x`."""
+        z: torch.Tensor = self.actor(x)[0]
+        if self.config.mode == "residual" and self.base is not None:
+            z = z + self.base(x)[0]
+        return z * self.action_scale + self.action_mean
+
+    def reference_gaussian(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        """The BC policy's mean and standard deviation, in action units."""
+        assert self.base is not None
+        with torch.no_grad():
+            z, log_std = self.base(x)
+        return z * self.action_scale + self.action_mean, log_std.exp() * self.action_scale
+
+    def act(
+        self, x: NDArray[np.float32], frame: int, rng: np.random.Generator | None
+    ) -> NDArray[np.float32]:
+        """The action for features `x`: the mean plus exploration noise drawn with `rng` (the
+        mean alone without it), clipped to the action box."""
+        with torch.no_grad():
+            mean = self.mean(torch.from_numpy(x)[None])[0].numpy().astype(np.float64)
+        if rng is not None:
+            mean = mean + self.config.std(frame) * rng.standard_normal(ACTION_DIM)
+        return np.clip(mean, -1.0, 1.0).astype(np.float32)
+
+    def deployable(self, frame: int) -> TrainedPolicy:
+        """The policy as a skill: the actor's mean, drawn with the current exploration std."""
+        policy = copy.copy(self.policy)
+        policy.network = copy.deepcopy(self._deployed_network())
+        policy.residual = copy.deepcopy(self.actor) if self.config.mode == "residual" else None
+        policy.action_std = self.config.std(frame)
+        return policy
+
+    # --- learning -------------------------------------------------------------------------
+
+    def _noisy(self, mean: torch.Tensor, std: float, generator: torch.Generator) -> torch.Tensor:
+        noise = torch.randn(mean.shape, generator=generator) * std
+        # A plain clamp, not DrQ-v2's straight-through one: that let the critic push an
+        # unsquashed mean on beyond the box (to |mu| ~ 13 in 150 updates without the KL).
+        return (mean + noise.clamp(-self.config.std_clip, self.config.std_clip)).clamp(-1.0, 1.0)
+
+    def kl(self, x: torch.Tensor, mean: torch.Tensor, std: float) -> torch.Tensor:
+        """KL(N(mean, std^2) || pi_BC(. | x)) per state (zero without a BC policy)."""
+        if self.base is None:
+            return torch.zeros(len(x))
+        reference, scale = self.reference_gaussian(x)
+        terms = torch.log(scale / std) + (std**2 + (mean - reference) ** 2) / (2 * scale**2) - 0.5
+        return terms.sum(-1)
+
+    def update(self, batch: Batch, frame: int, generator: torch.Generator) -> dict[str, float]:
+        """One critic and one actor step on `batch`; the losses and the deviation from BC."""
+        config = self.config
+        x = torch.from_numpy(batch.features)
+        a = torch.from_numpy(batch.actions)
+        returns = torch.from_numpy(batch.returns)
+        discounts = torch.from_numpy(batch.discounts)
+        x_next = torch.from_numpy(batch.next_features)
+        std = config.std(frame)
+        with torch.no_grad():
+            a_next = self._noisy(self.mean(x_next), std, generator)
+            target = returns + discounts * torch.min(*self.critic_target(x_next, a_next))
+        q1, q2 = self.critic(x, a)
+        critic_loss = (q1 - target).pow(2).mean() + (q2 - target).pow(2).mean()
+        self.critic_optimiser.zero_grad()
+        critic_loss.backward()
+        self.critic_optimiser.step()
+
+        mean = self.mean(x)
+        q = torch.min(*self.critic(x, self._noisy(mean, std, generator)))
+        kl = self.kl(x, mean, std)
+        outside = (mean.abs() - 1.0).clamp(min=0.0).pow(2).sum(-1)  # keeps the mean in the box
+        actor_loss = -q.mean() + config.kl_alpha * kl.mean() + outside.mean()
+        self.actor_optimiser.zero_grad()
+        actor_loss.backward()
+        self.actor_optimiser.step()
+
+        with torch.no_grad():
+            for target_p, p in zip(
+                self.critic_target.parameters(), self.critic.parameters(), strict=True
+            ):
+                target_p.lerp_(p, config.tau)
+            deviation = (
+                (mean - self.reference_gaussian(x)[0]).norm(dim=-1).mean().item()
+                if self.base is not None
+                else math.nan
+            )
+        self.updates += 1
+        return {
+            "critic_loss": critic_loss.item(),
+            "actor_loss": actor_loss.item(),
+            "q": q.mean().item(),
+            "kl": kl.mean().item(),
+            "deviation": deviation,
+            "std": std,
+        }
+
+    # --- checkpoints ----------------------------------------------------------------------
+
+    def state_dict(self) -> dict[str, Any]:
+        return {
+            "actor": self.actor.state_dict(),
+            "critic": self.critic.state_dict(),
+            "critic_target": self.critic_target.state_dict(),
+            "actor_optimiser": self.actor_optimiser.state_dict(),
+            "critic_optimiser": self.critic_optimiser.state_dict(),
+            "updates": self.updates,
+        }
+
+    def load_state_dict(self, state: dict[str, Any]) -> None:
+        self.actor.load_state_dict(state["actor"])
+        self.critic.load_state_dict(state["critic"])
+        self.critic_target.load_state_dict(state["critic_target"])
+        self.actor_optimiser.load_state_dict(state["actor_optimiser"])
+        self.critic_optimiser.load_state_dict(state["critic_optimiser"])
+        self.updates = int(state["updates"])

@@ -1,0 +1,384 @@
+"""RL finetuning of one learned action (SPIRE), fed by the multi-worker TAMP scheduler.
+
+    <out>/<action>.pt              the deployable policy (`TrainedPolicy`: the actor's mean, drawn
+                                   with the last exploration std), rewritten at each checkpoint
+    <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters
+    <out>/<action>/log.csv         one row per section played
+    <out>/<action>/curves.png      success rate, deviation from BC, actor loss, reward
+
+A checkpoint is written at the end of a section, so it holds no half-played one; a resumed run
+continues the agent, its buffer and its random streams exactly. The TAMP workers' own state is
+not restored: after a resume they start new episodes (seeded by the frame count, so not the
+ones already played).
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from collections import deque
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from gymnasium import spaces
+
+from learning.bc.data import observation_spec
+from learning.bc.policy import TrainedPolicy
+from learning.curves import CsvLog, plot_curves
+from learning.rl.agent import Agent, AgentConfig
+from learning.rl.replay import ReplayBuffer, StoredEpisode
+from learning.scheduler import SchedulerConfig, TampScheduler
+from skills.observation import Observation
+from tamp.errors import SkillError
+from worlds.tasks import TASKS
+
+COLUMNS = (
+    "frame",
+    "episode",
+    "success_rate",
+    "reward",
+    "steps",
+    "deviation",
+    "kl",
+    "actor_loss",
+    "critic_loss",
+    "q",
+    "std",
+    "eval_success",
+    "seconds",
+)
+
+
+@dataclass(frozen=True)
+class RLConfig:
+    task: str = "square"
+    action: str = ""
+    """The learned action; empty: the task's first."""
+    bc: Path | None = None
+    """The folder of BC policies (``<action>.pt``) to start from and stay near; None with
+    ``agent.mode = "scratch"``."""
+    out: Path = Path("policies/rl")
+    agent: AgentConfig = field(default_factory=AgentConfig)
+    frames: int = 20_000
+    """Environment steps (learner-side frames) in all, those before a resume included."""
+    seed_frames: int = 4000
+    """Frames collected before the first update (the paper's 4000). From scratch they are
+    uniformly random actions; warm started, the BC-anchored actor's."""
+    update_every: int = 2
+    """Frames per update (DrQ-v2's update_every_steps)."""
+    workers: int = 2
+    """TAMP workers feeding the learner (`learning.scheduler`)."""
+    backend: str = "local"
+    strategy: str = "permissive"
+    fill: str = ""
+    """What runs the task's other learned actions: empty for the BC folder's policies (with
+    scripted experts for any missing), ``scripted``, or another folder."""
+    step_limit: int = 0
+    """Steps per section; 0: the task's."""
+    replay_capacity: int = 1_000_000
+    history: int = 4
+    """From scratch: the observation changes the actor sees (warm started: the BC policy's)."""
+    checkpoint_every: int = 2000
+    """Frames between checkpoints (each written at the end of a section)."""
+    eval_every: int = 0
+    """Frames between whole-task evaluations of the policy (0: only at the end, if
+    `eval_episodes`)."""
+    eval_episodes: int = 0
+    eval_seed: int = 1000
+    window: int = 20
+    """Sections the logged success rate is taken over."""
+    seed: int = 0
+    threads: int = 1
+    """Torch threads of the learner (the workers have the other cores)."""
+
+    def __post_init__(self) -> None:
+        if self.agent.mode != "scratch" and self.bc is None:
+            raise ValueError(f"mode {self.agent.mode!r} starts from a BC policy: give bc")
+        if min(self.frames, self.update_every, self.checkpoint_every, self.window) < 1:
+            raise ValueError("frames, update_every, checkpoint_every and window: at least 1")
+        if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
+            raise ValueError("seed_frames, eval_every, eval_episodes and history: not negative")
+
+
+@dataclass(frozen=True)
+class RLResult:
+    policy: TrainedPolicy
+    frames: int
+    resumed_from: int
+    episodes: int
+    """Sections played (with those before a resume)."""
+    success_rate: float
+    """Over the last `window` sections."""
+    evaluations: list[dict[str, float]]
+    seconds: float
+    scheduler: dict[str, Any]
+    """The scheduler's counts: accepted, rejected, crashed, replaced, discarded."""
+
+
+@dataclass
+class TrainingState:
+    """Everything a checkpoint holds: a run restored from it makes the same next update."""
+
+    agent: Agent
+    buffer: ReplayBuffer
+    rng: np.random.Generator
+    """Exploration noise and batch sampling."""
+    generator: torch.Generator
+    """The noise inside the losses."""
+    frame: int = 0
+    episodes: int = 0
+    successes: deque[bool] = field(default_factory=deque)
+
+    @classmethod
+    def fresh(cls, agent: Agent, config: RLConfig) -> TrainingState:
+        return cls(
+            agent,
+            ReplayBuffer(config.replay_capacity),
+            np.random.default_rng(config.seed),
+            torch.Generator().manual_seed(config.seed),
+            successes=deque(maxlen=config.window),
+        )
+
+    def save(self, path: Path) -> None:
+        """Write the state to `path` atomically."""
+        path.parent.mkdir(parents=True, exist_ok=True)
+        partial = path.with_name(path.name + ".partial")
+        torch.save(
+            {
+                "agent": self.agent.state_dict(),
+                "replay": self.buffer.state(),
+                "rng": self.rng.bit_generator.state,
+                "generator": self.generator.get_state(),
+                "frame": self.frame,
+                "episodes": self.episodes,
+                "successes": list(self.successes),
+            },
+            partial,
+        )
+        os.replace(partial, path)
+
+    def restore(self, saved: dict[str, Any]) -> None:
+        """Take on the state `save` wrote (read with ``torch.load(weights_only=False)``: the
+        file is this run's own, and holds numpy arrays)."""
+        self.agent.load_state_dict(saved["agent"])
+        self.buffer = ReplayBuffer.from_state(saved["replay"])
+        self.rng.bit_generator.state = saved["rng"]
+        self.generator.set_state(saved["generator"])
+        self.frame, self.episodes = int(saved["frame"]), int(saved["episodes"])
+        self.successes.clear()
+        self.successes.extend(bool(s) for s in saved["successes"])
+
+
+def train_rl(
+    config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None = None
+) -> RLResult:
+    """Train (or resume training) the RL policy of `config.action`; `progress` sees each
+    section's row of the log."""
+    threads = torch.get_num_threads()
+    torch.set_num_threads(config.threads)
+    try:
+        return _train(config, progress)
+    finally:
+        torch.set_num_threads(threads)
+
+
+def _reference(config: RLConfig, action: str) -> TrainedPolicy | None:
+    if config.bc is None:
+        return None
+    path = config.bc / f"{action}.pt"
+    if not path.is_file():
+        raise SkillError(f"{config.bc}: no BC policy for '{action}' (expected {path.name})")
+    return TrainedPolicy.load(path, action=action, task=config.task)
+
+
+def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None) -> RLResult:
+    start = time.perf_counter()
+    definition = TASKS.get(config.task)
+    if definition is None:
+        raise SkillError(f"no task {config.task!r} (tasks: {', '.join(TASKS)})")
+    action = config.action or definition.learned[0]
+    if action not in definition.learned:
+        raise SkillError(
+            f"{config.task} has no learned action {action!r} "
+            f"(learned: {', '.join(definition.learned)})"
+        )
+    reference = _reference(config, action)
+    folder = config.out / action
+    checkpoint = folder / "checkpoint.pt"
+    saved = torch.load(checkpoint, weights_only=False) if checkpoint.is_file() else None
+    frame = int(saved["frame"]) if saved else 0
+    fill = config.fill or (str(config.bc) if config.bc is not None else "scripted")
+    scheduler = SchedulerConfig(
+        task=config.task,
+        action=action,
+        workers=config.workers,
+        backend=config.backend,
+        strategy=config.strategy,
+        fill=fill,
+        seed=config.seed + frame,
+        step_limit=config.step_limit,
+    )
+    with TampScheduler(scheduler) as env:
+        state = TrainingState.fresh(_agent(config, reference, action, env), config)
+        if saved is not None:
+            state.restore(saved)
+        agent, buffer, rng, generator = state.agent, state.buffer, state.rng, state.generator
+        successes = state.successes
+        resumed_from = frame
+        log = CsvLog(folder / "log.csv", COLUMNS, resume_step=frame if saved else None)
+        policy_path = config.out / f"{action}.pt"
+        next_checkpoint = frame + config.checkpoint_every
+        next_eval = frame + config.eval_every if config.eval_every else config.frames
+        evaluations: list[dict[str, float]] = []
+        metrics: dict[str, float] = {}
+        while frame < config.frames:
+            observation, _ = env.reset()
+            recent = [observation]
+            features = [_features(agent, recent)]
+            actions: list[np.ndarray[Any, Any]] = []
+            rewards: list[float] = []
+            terminated = complete = False
+            while True:
+                if reference is None and frame < config.seed_frames:
+                    a = rng.uniform(-1.0, 1.0, 7).astype(np.float32)
+                else:
+                    a = agent.act(features[-1], frame, rng)
+                observation, reward, terminated, truncated, info = env.step(a)
+                frame += 1
+                if info.get("discarded"):
+                    break
+                recent = [*recent[-agent.policy.history :], observation]
+                features.append(_features(agent, recent))
+                actions.append(a)
+                rewards.append(float(reward))
+                if frame > config.seed_frames and frame % config.update_every == 0 and len(buffer):
+                    batch = buffer.sample(
+                        agent.config.batch_size, agent.config.nstep, agent.config.discount, rng
+                    )
+                    metrics = agent.update(batch, frame, generator)
+                if terminated or truncated:
+                    complete = True
+                    break
+            if not complete:
+                continue  # a failed worker's section: nothing of it is kept
+            buffer.add(
+                StoredEpisode(
+                    np.stack(features),
+                    np.stack(actions),
+                    np.asarray(rewards, dtype=np.float32),
+                    bool(terminated),
+                )
+            )
+            state.episodes += 1
+            successes.append(bool(terminated))
+            state.frame = frame
+            row: dict[str, float] = {
+                "frame": frame,
+                "episode": state.episodes,
+                "success_rate": sum(successes) / len(successes),
+                "reward": sum(rewards),
+                "steps": len(actions),
+                **{k: v for k, v in metrics.items() if k in COLUMNS},
+            }
+            last = frame >= config.frames
+            if frame >= next_checkpoint or last:
+                next_checkpoint = frame + config.checkpoint_every
+                agent.deployable(frame).save(policy_path)
+                state.save(checkpoint)
+            if config.eval_episodes and (frame >= next_eval or last):
+                next_eval = frame + config.eval_every if config.eval_every else config.frames
+                agent.deployable(frame).save(policy_path)
+                row["eval_success"] = _evaluate(config, action, fill)
+                evaluations.append(dict(row))
+            row["seconds"] = round(time.perf_counter() - start, 2)
+            log.write(row)
+            if progress is not None:
+                progress(frame, row)
+        counts = {
+            "accepted": sum(env.stats.accepted.values()),
+            "rejected": sum(env.stats.rejected.values()),
+            "crashed": env.stats.crashed,
+            "hung": env.stats.hung,
+            "replaced": env.stats.replaced,
+            "discarded": env.stats.discarded,
+        }
+    plot_curves(
+        log,
+        folder / "curves.png",
+        f"RL {config.agent.mode} {config.task} {action}",
+        ("success_rate", "deviation", "actor_loss", "reward", "eval_success"),
+    )
+    return RLResult(
+        agent.deployable(frame),
+        frame,
+        resumed_from,
+        state.episodes,
+        sum(successes) / len(successes) if successes else 0.0,
+        evaluations,
+        time.perf_counter() - start,
+        counts,
+    )
+
+
+def _agent(
+    config: RLConfig, reference: TrainedPolicy | None, action: str, env: TampScheduler
+) -> Agent:
+    if reference is not None:
+        spec, history = reference.spec, reference.history
+        size = len(reference.observations.mean)
+    else:
+        space = env.observation_space
+        assert isinstance(space, spaces.Dict)
+        spec, history = observation_spec(config.task, action, list(space.spaces)), config.history
+        sample = {key: entry.sample() for key, entry in space.spaces.items()}
+        size = len(spec.flatten(sample)) * (1 + history)
+    return Agent(config.agent, reference, spec, size, config.task, action, history, config.seed)
+
+
+def _features(agent: Agent, recent: list[Observation]) -> np.ndarray[Any, Any]:
+    return agent.policy.inputs(recent)[0][0].numpy()
+
+
+def _evaluate(config: RLConfig, action: str, fill: str) -> float:
+    """The learned action's section success over whole-task episodes, the other actions run
+    as in training (their BC policies, or scripted)."""
+    import shutil
+    import tempfile
+
+    from learning.eval import EvalConfig, evaluate
+
+    with tempfile.TemporaryDirectory() as folder:
+        if fill not in ("", "scripted"):
+            for other in TASKS[config.task].learned:
+                if other != action and (Path(fill) / f"{other}.pt").is_file():
+                    shutil.copy(Path(fill) / f"{other}.pt", folder)
+        shutil.copy(config.out / f"{action}.pt", folder)
+        result = evaluate(
+            EvalConfig(
+                task=config.task,
+                skills=folder,
+                episodes=config.eval_episodes,
+                seed=config.eval_seed,
+                fill_scripted=True,
+            )
+        )
+    section = result.sections.get(action)
+    return section.success_rate if section else 0.0
+
+
+def result_summary(result: RLResult) -> dict[str, Any]:
+    return {
+        "task": result.policy.task,
+        "action": result.policy.action,
+        "frames": result.frames,
+        "resumed_from": result.resumed_from,
+        "episodes": result.episodes,
+        "success_rate": round(result.success_rate, 3),
+        "evaluations": result.evaluations,
+        "scheduler": result.scheduler,
+        "seconds": round(result.seconds, 1),
+    }

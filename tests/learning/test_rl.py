@@ -1,0 +1,282 @@
+"""RL finetuning: the replay buffer's n-step returns, the warm starts (the residual starts at the
+BC action), the KL anchor, exact resumption, the sparse reward, and `train_rl` over real
+TAMP workers."""
+
+from __future__ import annotations
+
+import dataclasses
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import pytest
+import torch
+
+from learning.bc.data import Normalizer
+from learning.bc.network import NetworkConfig
+from learning.bc.policy import TrainedPolicy
+from learning.rl import (
+    Agent,
+    AgentConfig,
+    ReplayBuffer,
+    RLConfig,
+    StoredEpisode,
+    TrainingState,
+    train_rl,
+)
+from learning.scheduler.messages import Act, Transition
+from learning.scheduler.worker import LearnerLink
+from skills.experts.scripted import scripted_skills
+from skills.observation import ObservationSpec
+from skills.section import Section
+from tamp.execution import nominal_outcomes
+from tamp.streams import PlanAction
+from worlds.pybullet_world import PyBulletWorld
+from worlds.tasks import TASKS, TaskInstance
+
+SPEC = ObservationSpec(("o", "h"))
+FEATURES = 3 + 6 + 1 + 2 * 9  # Square's insert observation, flattened, no history
+
+
+def _bc(seed: int = 0) -> TrainedPolicy:
+    """A small untrained BC policy for Square's insert, with non-trivial normalisation."""
+    rng = np.random.default_rng(seed)
+    torch.manual_seed(seed)
+    observations = Normalizer(
+        rng.normal(size=FEATURES).astype(np.float32), np.full(FEATURES, 0.5, np.float32)
+    )
+    actions = Normalizer(np.full(7, 0.1, np.float32), np.full(7, 0.3, np.float32))
+    return TrainedPolicy.create(
+        "square", "insert", SPEC, observations, actions, NetworkConfig(hidden=32)
+    )
+
+
+def _agent(mode: str, kl_alpha: float = 0.05, seed: int = 0, **changes: Any) -> Agent:
+    config = AgentConfig(mode=mode, kl_alpha=kl_alpha, critic_hidden=32, batch_size=32, **changes)
+    reference = None if mode == "scratch" else _bc()
+    return Agent(config, reference, SPEC, FEATURES, "square", "insert", 0, seed)
+
+
+def _buffer(episodes: int = 20, seed: int = 0) -> ReplayBuffer:
+    """Sections of 10 steps; those whose first action pushes +x are solved (reward 1)."""
+    rng = np.random.default_rng(seed)
+    buffer = ReplayBuffer()
+    for _ in range(episodes):
+        actions = rng.uniform(-1, 1, (10, 7)).astype(np.float32)
+        solved = bool(actions[0, 0] > 0)
+        rewards = np.zeros(10, np.float32)
+        rewards[-1] = float(solved)
+        features = rng.normal(size=(11, FEATURES)).astype(np.float32)
+        buffer.add(StoredEpisode(features, actions, rewards, solved))
+    return buffer
+
+
+# --- the replay buffer --------------------------------------------------------------------------
+
+
+def test_n_step_returns_stop_at_a_solved_section_and_bootstrap_past_a_step_limit() -> None:
+    buffer = ReplayBuffer()
+    t = np.arange(5, dtype=np.float32)[:, None]
+    buffer.add(StoredEpisode(t, np.zeros((4, 7), np.float32), np.array([0, 0, 0, 1.0]), True))
+    buffer.add(StoredEpisode(t + 100, np.zeros((4, 7), np.float32), np.zeros(4), False))
+    batch = buffer.sample(400, nstep=3, discount=0.5, rng=np.random.default_rng(0))
+    for x, R, d, following in zip(
+        batch.features[:, 0], batch.returns, batch.discounts, batch.next_features[:, 0], strict=True
+    ):
+        if x < 100:  # solved at step 3
+            k = min(3, 4 - int(x))
+            assert following == x + k
+            expected = 0.5 ** (3 - x) if x + k == 4 else 0.0
+            assert expected == pytest.approx(R)
+            assert d == (0.0 if x + k == 4 else 0.5**3)
+        else:  # the step limit: bootstrapped from wherever the section stopped
+            k = min(3, 104 - int(x))
+            assert following == x + k and R == 0.0 and d == pytest.approx(0.5**k)
+    with pytest.raises(ValueError, match="needs 5 feature rows"):
+        StoredEpisode(t[:4], np.zeros((4, 7), np.float32), np.zeros(4), False)
+
+
+def test_the_buffer_drops_whole_old_episodes_and_round_trips() -> None:
+    buffer = _buffer(5)
+    small = ReplayBuffer(capacity=25)
+    for episode in buffer._episodes:
+        small.add(episode)
+    assert len(small) == 20 and small.episodes == 2
+    again = ReplayBuffer.from_state(small.state())
+    assert len(again) == 20
+    a = small.sample(8, 3, 0.99, np.random.default_rng(1))
+    b = again.sample(8, 3, 0.99, np.random.default_rng(1))
+    assert np.array_equal(a.features, b.features) and np.array_equal(a.returns, b.returns)
+
+
+# --- warm starts and the anchor -----------------------------------------------------------------
+
+
+@pytest.mark.parametrize("mode", ["residual", "init"])
+def test_the_warm_started_policy_starts_at_the_bc_action(mode: str) -> None:
+    agent = _agent(mode)
+    x = torch.from_numpy(np.random.default_rng(2).normal(size=(16, FEATURES)).astype(np.float32))
+    bc_mean, _ = agent.reference_gaussian(x)
+    with torch.no_grad():
+        assert torch.equal(agent.mean(x), bc_mean)
+    if mode == "residual":
+        assert torch.count_nonzero(agent.actor(x)[0]) == 0  # the residual is exactly zero
+    observation = {
+        "eef_pos": np.zeros(3, np.float32),
+        "eef_quat": np.array([0, 1, 0, 0], np.float32),
+        "gripper": np.array([0.02], np.float32),
+        "o_pos": np.array([0, 0, 0.05], np.float32),
+        "o_quat": np.array([1, 0, 0, 0], np.float32),
+        "h_pos": np.array([0.1, 0, -0.1], np.float32),
+        "h_quat": np.array([1, 0, 0, 0], np.float32),
+    }
+    deployed = agent.deployable(frame=0)
+    assert np.allclose(deployed.act([observation]), _bc().act([observation]), atol=1e-6)
+    assert deployed.action_std == agent.config.std_start
+
+
+def test_the_residual_policy_saves_and_reloads_with_its_residual(tmp_path: Path) -> None:
+    agent = _agent("residual")
+    with torch.no_grad():
+        agent.actor.mean.bias.fill_(0.05)  # as if trained
+    path = tmp_path / "insert.pt"
+    agent.deployable(frame=10).save(path)
+    loaded = TrainedPolicy.load(path, action="insert", task="square")
+    assert loaded.residual is not None and loaded.action_std == agent.config.std(10)
+    x = np.random.default_rng(3).normal(size=FEATURES).astype(np.float32)
+    with torch.no_grad():
+        z = (
+            loaded.network(torch.from_numpy(x)[None])[0]
+            + loaded.residual(torch.from_numpy(x)[None])[0]
+        )
+        expected = agent.mean(torch.from_numpy(x)[None])
+    assert torch.allclose(z * agent.action_scale + agent.action_mean, expected, atol=1e-6)
+
+
+def _deviation_after(agent: Agent, buffer: ReplayBuffer, updates: int) -> float:
+    rng, generator = np.random.default_rng(0), torch.Generator().manual_seed(0)
+    for _ in range(updates):
+        metrics = agent.update(buffer.sample(32, 3, 0.99, rng), 0, generator)
+    return float(metrics["deviation"])
+
+
+def test_a_large_kl_alpha_keeps_the_finetuned_policy_near_bc() -> None:
+    buffer = _buffer()
+    free = _deviation_after(_agent("init", kl_alpha=0.0, lr=1e-3), buffer, 150)
+    anchored = _deviation_after(_agent("init", kl_alpha=100.0, lr=1e-3), buffer, 150)
+    assert anchored < 0.02 < free < 2 * 7**0.5  # the free mean moves, within the box
+    assert anchored < free / 5
+
+
+def test_scratch_needs_no_bc_and_refuses_an_anchor() -> None:
+    agent = _agent("scratch", kl_alpha=0.0)
+    metrics = agent.update(
+        _buffer().sample(32, 3, 0.99, np.random.default_rng(0)), 0, torch.Generator()
+    )
+    assert np.isnan(metrics["deviation"]) and metrics["kl"] == 0.0
+    with pytest.raises(ValueError, match="no BC policy to stay near"):
+        AgentConfig(mode="scratch", kl_alpha=0.1)
+    with pytest.raises(ValueError, match="needs a BC policy"):
+        Agent(AgentConfig(mode="init"), None, SPEC, FEATURES, "square", "insert", 0)
+
+
+def test_a_checkpoint_resumes_to_the_same_next_update(tmp_path: Path) -> None:
+    config = RLConfig(bc=tmp_path, seed=4)
+    state = TrainingState.fresh(_agent("residual"), config)
+    for episode in _buffer(6)._episodes:
+        state.buffer.add(episode)
+
+    def update(state: TrainingState) -> None:
+        batch = state.buffer.sample(32, 3, 0.99, state.rng)
+        state.agent.update(batch, 100, state.generator)
+
+    for _ in range(3):
+        update(state)
+    state.frame, state.episodes = 60, 6
+    state.save(tmp_path / "checkpoint.pt")
+    update(state)  # the uninterrupted run's next update
+
+    restored = TrainingState.fresh(_agent("residual", seed=9), dataclasses.replace(config, seed=9))
+    restored.restore(torch.load(tmp_path / "checkpoint.pt", weights_only=False))
+    assert restored.frame == 60 and len(restored.buffer) == 60 and restored.agent.updates == 3
+    update(restored)
+    for a, b in zip(state.agent.actor.parameters(), restored.agent.actor.parameters(), strict=True):
+        assert torch.equal(a, b)
+    for a, b in zip(
+        state.agent.critic.parameters(), restored.agent.critic.parameters(), strict=True
+    ):
+        assert torch.equal(a, b)
+
+
+# --- the reward -----------------------------------------------------------------------------------
+
+
+def test_the_reward_is_one_exactly_when_the_effects_hold(
+    world: PyBulletWorld, square: TaskInstance, insert: PlanAction
+) -> None:
+    """A learner's section as a worker runs it: the effects are made to hold during the third
+    step (the nut set on the peg, the hand opened), and only that step is rewarded."""
+
+    class Link:
+        def __init__(self) -> None:
+            self.sent: list[Any] = []
+            self.commands = 0
+
+        def send(self, message: Any) -> None:
+            self.sent.append(message)
+
+        def recv(self) -> Any:
+            self.commands += 1
+            if self.commands == 3:
+                nominal_outcomes(square)(world, insert)
+            return Act(np.zeros(7))
+
+    link = Link()
+    learner = LearnerLink(0, link)
+    skill = scripted_skills(TASKS["square"]).learned("insert")
+    skill = dataclasses.replace(skill, policy=lambda section: learner)
+    section = Section.of(square, insert, 10)
+    assert not section.succeeded(world)
+    result = skill.run(world, section, np.random.default_rng(0), learner)
+    assert result.success and result.steps == 3
+    transitions = [m for m in link.sent if isinstance(m, Transition)]
+    assert [t.reward for t in transitions] == [0.0, 0.0, 1.0]
+    assert [t.terminated for t in transitions] == [False, False, True]
+    assert not any(t.truncated for t in transitions)
+
+
+# --- the whole loop over TAMP workers ------------------------------------------------------------
+
+
+def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes(
+    tmp_path: Path,
+) -> None:
+    bc = tmp_path / "bc"
+    _bc().save(bc / "insert.pt")
+    config = RLConfig(
+        task="square",
+        action="insert",
+        bc=bc,
+        out=tmp_path / "rl",
+        agent=AgentConfig(mode="residual", critic_hidden=32, batch_size=16),
+        frames=24,
+        seed_frames=8,
+        workers=1,
+        step_limit=8,
+        checkpoint_every=8,
+        fill="scripted",
+    )
+    result = train_rl(config)
+    assert result.frames >= 24 and result.resumed_from == 0 and result.episodes >= 3
+    assert result.scheduler["crashed"] == 0 and result.scheduler["discarded"] == 0
+    folder = tmp_path / "rl" / "insert"
+    assert (folder / "checkpoint.pt").is_file() and (folder / "curves.png").is_file()
+    rows = (folder / "log.csv").read_text().splitlines()
+    assert rows[0].startswith("frame,episode,success_rate") and len(rows) == result.episodes + 1
+    policy = TrainedPolicy.load(tmp_path / "rl" / "insert.pt", action="insert", task="square")
+    assert policy.residual is not None and policy.action_std is not None
+
+    longer = train_rl(dataclasses.replace(config, frames=40))
+    assert longer.resumed_from == result.frames and longer.frames >= 40
+    assert longer.episodes > result.episodes
+    assert len((folder / "log.csv").read_text().splitlines()) == longer.episodes + 1
