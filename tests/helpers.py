@@ -3,11 +3,15 @@
 from __future__ import annotations
 
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from learning.datasets.hdf5 import Demo
 from tamp.language import Task, load_task, parse_task
+
+if TYPE_CHECKING:
+    from learning.bc.policy import TrainedPolicy
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples" / "pddl"
@@ -60,4 +64,30 @@ def synthetic_section(rng: np.random.Generator, steps: int, image: int | None = 
         rewards=np.r_[np.zeros(steps - 1), 1.0],
         dones=np.r_[np.zeros(steps - 1, dtype=bool), True],
         states=np.zeros((steps, 4)),
+    )
+
+
+SQUARE_INSERT_FEATURES = 3 + 6 + 1 + 2 * 9
+"""Square's insert observation, flattened (eef, gripper, nut and peg), without history."""
+
+
+def untrained_square_policy(seed: int = 0) -> TrainedPolicy:
+    """A small untrained BC policy for Square's insert, with non-trivial normalisation."""
+    import torch
+
+    from learning.bc.data import Normalizer
+    from learning.bc.network import NetworkConfig
+    from learning.bc.policy import TrainedPolicy
+    from skills.observation import ObservationSpec
+
+    rng = np.random.default_rng(seed)
+    torch.manual_seed(seed)
+    size = SQUARE_INSERT_FEATURES
+    observations = Normalizer(
+        rng.normal(size=size).astype(np.float32), np.full(size, 0.5, np.float32)
+    )
+    actions = Normalizer(np.full(7, 0.1, np.float32), np.full(7, 0.3, np.float32))
+    spec = ObservationSpec(("o", "h"))
+    return TrainedPolicy.create(
+        "square", "insert", spec, observations, actions, NetworkConfig(hidden=32)
     )

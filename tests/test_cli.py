@@ -262,6 +262,47 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
             "/no/x.hdf5: no such demo file",
         ),
         (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
+        (
+            ("train", "rl", "square", "--action", "insert", "--out", "o"),
+            "mode 'init' starts from a BC policy: give bc",
+        ),
+        (
+            (
+                "train",
+                "rl",
+                "square",
+                "--action",
+                "insert",
+                "--out",
+                "o",
+                "--scratch",
+                "--residual",
+            ),
+            "--residual and --scratch exclude each other",
+        ),
+        (
+            ("train", "rl", "square", "--action", "insert", "--out", "o", "--scratch", "--bc", "b"),
+            "--scratch learns without BC: drop --bc",
+        ),
+        (
+            ("train", "rl", "square", "--action", "insert", "--out", "o", "--bc", "/no/bc"),
+            "/no/bc: no BC policy for 'insert' (expected insert.pt)",
+        ),
+        (
+            (
+                "train",
+                "rl",
+                "square",
+                "--action",
+                "insert",
+                "--out",
+                "o",
+                "--scratch",
+                "--kl-alpha",
+                "1",
+            ),
+            "RL from scratch has no BC policy to stay near",
+        ),
         (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
     ],
 )
@@ -270,6 +311,21 @@ def test_run_collect_train_and_eval_bad_input_exits_2(
 ) -> None:
     code, _, err = run(capsys, *args)
     assert code == 2 and message in err
+
+
+def test_train_rl_from_the_command_line(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    from tests.helpers import untrained_square_policy
+
+    untrained_square_policy().save(tmp_path / "bc" / "insert.pt")
+    args = ("train", "rl", "square", "--action", "insert", "--bc", str(tmp_path / "bc"))
+    args += ("--out", str(tmp_path / "rl"), "--residual", "--frames", "10", "--seed-frames", "4")
+    args += ("--workers", "1", "--step-limit", "5", "--batch-size", "8", "--json")
+    code, text, _ = run(capsys, *args)
+    assert code == 0
+    summary = json.loads(text)
+    assert summary["frames"] >= 10 and summary["episodes"] >= 2
+    assert summary["scheduler"]["crashed"] == 0
+    assert (tmp_path / "rl" / "insert.pt").is_file()
 
 
 def test_train_then_evaluate_from_the_command_line(

@@ -12,8 +12,6 @@ import numpy as np
 import pytest
 import torch
 
-from learning.bc.data import Normalizer
-from learning.bc.network import NetworkConfig
 from learning.bc.policy import TrainedPolicy
 from learning.rl import (
     Agent,
@@ -31,24 +29,16 @@ from skills.observation import ObservationSpec
 from skills.section import Section
 from tamp.execution import nominal_outcomes
 from tamp.streams import PlanAction
+from tests.helpers import SQUARE_INSERT_FEATURES, untrained_square_policy
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS, TaskInstance
 
 SPEC = ObservationSpec(("o", "h"))
-FEATURES = 3 + 6 + 1 + 2 * 9  # Square's insert observation, flattened, no history
+FEATURES = SQUARE_INSERT_FEATURES
 
 
 def _bc(seed: int = 0) -> TrainedPolicy:
-    """A small untrained BC policy for Square's insert, with non-trivial normalisation."""
-    rng = np.random.default_rng(seed)
-    torch.manual_seed(seed)
-    observations = Normalizer(
-        rng.normal(size=FEATURES).astype(np.float32), np.full(FEATURES, 0.5, np.float32)
-    )
-    actions = Normalizer(np.full(7, 0.1, np.float32), np.full(7, 0.3, np.float32))
-    return TrainedPolicy.create(
-        "square", "insert", SPEC, observations, actions, NetworkConfig(hidden=32)
-    )
+    return untrained_square_policy(seed)
 
 
 def _agent(mode: str, kl_alpha: float = 0.05, seed: int = 0, **changes: Any) -> Agent:
