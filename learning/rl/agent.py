@@ -59,13 +59,18 @@ class AgentConfig:
     """Hidden units of a ``scratch`` actor (a warm-started one has the BC network's shape)."""
     tau: float = 0.01
     """Rate at which the target critics track the critics."""
-    std_start: float = 0.2
-    std_end: float = 0.05
+    std_start: float = 0.05
+    std_end: float = 0.02
     std_frames: int = 50_000
     """The exploration standard deviation (action units) falls linearly from `std_start` to
-    `std_end` over these frames (DrQ-v2: 1.0 to 0.1, from scratch)."""
+    `std_end` over these frames (DrQ-v2's 1.0 to 0.1 from scratch; around a BC policy 0.2
+    already halved Square's success before any update)."""
     std_clip: float = 0.3
     """Exploration noise is clipped to this in the losses (DrQ-v2's stddev_clip)."""
+    kl_std_floor: float = 0.05
+    """The BC policy's standard deviation is taken as at least this in the KL. BC fitted on
+    scripted experts is nearly deterministic (0.002 on Square), and the KL's 1 / sigma_BC^2
+    would pin the actor to it whatever alpha."""
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:
