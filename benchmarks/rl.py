@@ -1,0 +1,120 @@
+"""RL finetuning against BC and RL from scratch, the paper's main comparison, on this machine
+(issue 8):
+
+    python benchmarks/rl.py [--tasks square] [--bc bc-10] [--frames 20000] [--modes init,scratch]
+                            [--kl-alphas ""] [--episodes 50] [--workers 2]
+
+Per task and mode: `tamp train rl` for each learned action, from the BC policies of
+benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
+seeds 1000.. (each section one attempt), beside the BC policies' own evaluation. `--kl-alphas`
+adds runs of the default mode with other KL weights (the paper's ablation: 0). Goal: finetuned
+success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
+Markdown table beside it.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from dataclasses import replace
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+DATA = ROOT / "benchmarks" / "data"
+PAPER = {  # tasks.md: BC, SPIRE (success %)
+    "square": (92.4, 100.0),
+    "coffee": (96.8, 100.0),
+    "three_piece": (63.6, 96.0),
+    "tool_hang": (9.2, 94.0),
+}
+
+
+def evaluate(task: str, skills: Path, episodes: int, workers: int) -> dict[str, Any]:
+    from learning.eval import EvalConfig, evaluate
+
+    result = evaluate(
+        EvalConfig(
+            task=task, skills=str(skills), episodes=episodes, workers=workers, fill_scripted=True
+        )
+    )
+    payload = result.to_json()
+    del payload["runs"]
+    return payload
+
+
+def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, args: Any) -> float:
+    """Train every learned action of `task` in `mode`; the training seconds."""
+    from learning.rl import AgentConfig, RLConfig, train_rl
+    from worlds.tasks import TASKS
+
+    agent = AgentConfig(mode=mode, kl_alpha=0.0) if mode == "scratch" else AgentConfig(mode=mode)
+    if mode == "scratch":
+        agent = replace(agent, std_start=1.0, std_end=0.1)
+    if alpha is not None:
+        agent = replace(agent, kl_alpha=alpha)
+    start = time.perf_counter()
+    for action in TASKS[task].learned:
+        config = RLConfig(
+            task=task,
+            action=action,
+            bc=None if mode == "scratch" else bc,
+            out=out,
+            agent=agent,
+            frames=args.frames,
+            workers=args.workers,
+            fill="scripted" if mode == "scratch" else str(bc),
+        )
+        train_rl(config)
+    return time.perf_counter() - start
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    parser.add_argument("--tasks", default="square")
+    parser.add_argument("--bc", default="bc-10", help="the BC folder under benchmarks/data/TASK")
+    parser.add_argument("--frames", type=int, default=20000)
+    parser.add_argument("--modes", default="init,scratch")
+    parser.add_argument("--kl-alphas", default="", help="ablation: comma-separated weights")
+    parser.add_argument("--episodes", type=int, default=50)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
+    args = parser.parse_args()
+    results: dict[str, Any] = {"frames": args.frames, "bc": args.bc, "tasks": {}}
+    for task in (t for t in args.tasks.split(",") if t):
+        bc = DATA / task / args.bc
+        if not bc.is_dir():
+            print(f"no BC policies in {bc}: run benchmarks/bc.py first", file=sys.stderr)
+            return 2
+        rows: dict[str, Any] = {"bc": evaluate(task, bc, args.episodes, args.workers)}
+        runs = [(mode, None) for mode in args.modes.split(",") if mode]
+        runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
+        for mode, alpha in runs:
+            name = mode if alpha is None else f"{mode}-kl{alpha:g}"
+            out = DATA / task / f"rl-{args.bc}-{name}"
+            seconds = finetune(task, bc, out, mode, alpha, args)
+            rows[name] = evaluate(task, out, args.episodes, args.workers)
+            rows[name]["training_seconds"] = round(seconds, 1)
+        rows["paper"] = {"bc": PAPER[task][0], "spire": PAPER[task][1]} if task in PAPER else None
+        results["tasks"][task] = rows
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(json.dumps(results, indent=2) + "\n")
+    lines = ["| task | method | success | mean steps |", "|---|---|---|---|"]
+    for task, rows in results["tasks"].items():
+        for name, row in rows.items():
+            if name == "paper" or row is None:
+                continue
+            steps = row.get("mean_steps")
+            lines.append(
+                f"| {task} | {name} | {row['success_rate']:.0%} | "
+                f"{'-' if steps is None else f'{steps:.1f}'} |"
+            )
+    args.out.with_suffix(".md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
