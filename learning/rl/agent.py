@@ -174,11 +174,14 @@ class Agent:
         return z * self.action_scale + self.action_mean
 
     def reference_gaussian(self, x: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
-        """The BC policy's mean and standard deviation, in action units."""
+        """The BC policy's mean, clipped to the action box as its actions are when it acts,
+        and its standard deviation, in action units. Unclipped, the mean of a BC network on
+        states its demos never saw reached tens of units and the KL millions."""
         assert self.base is not None
         with torch.no_grad():
             z, log_std = self.base(x)
-        return z * self.action_scale + self.action_mean, log_std.exp() * self.action_scale
+        mean = (z * self.action_scale + self.action_mean).clamp(-1.0, 1.0)
+        return mean, log_std.exp() * self.action_scale
 
     def act(
         self, x: NDArray[np.float32], frame: int, rng: np.random.Generator | None
