@@ -29,6 +29,9 @@ from tamp.errors import SkillError
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS
 
+INPUT_CLIP = 10.0
+"""Normalised inputs are clipped to +-this (standard deviations of the demos)."""
+
 FORMAT = "spire-tamp policy 1"
 """Written into every policy file; a file without it is not one of ours."""
 
@@ -73,7 +76,10 @@ class TrainedPolicy:
         last `history` + 1 are used; the newest last)."""
         frames = np.stack([self.spec.flatten(o) for o in recent[-(self.history + 1) :]])
         features = stack_history(frames, self.history)[-1]
-        low_dim = torch.from_numpy(self.observations.apply(features))[None]
+        # Beyond 10 standard deviations is off the demos: a feature the demos barely varied
+        # (the gripper holding a nut) would otherwise enter at thousands.
+        normalised = np.clip(self.observations.apply(features), -INPUT_CLIP, INPUT_CLIP)
+        low_dim = torch.from_numpy(normalised)[None]
         images = None
         if self.spec.camera is not None:
             image = np.asarray(recent[-1][f"{self.spec.camera}_image"])

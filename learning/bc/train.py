@@ -20,11 +20,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import torch
 
 from learning.bc.data import Normalizer, load_sections
 from learning.bc.network import NetworkConfig
-from learning.bc.policy import TrainedPolicy
+from learning.bc.policy import INPUT_CLIP, TrainedPolicy
 from learning.curves import CsvLog, plot_curves
 from tamp.errors import SkillError
 
@@ -134,7 +135,8 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         step = _restore(checkpoint, config, policy, optimiser, sampler)
     log = CsvLog(folder / "log.csv", COLUMNS, resume_step=step)
     resumed_from = step
-    low_dim = torch.from_numpy(policy.observations.apply(data.low_dim))
+    normalised = policy.observations.apply(data.low_dim)
+    low_dim = torch.from_numpy(np.clip(normalised, -INPUT_CLIP, INPUT_CLIP))
     actions = torch.from_numpy(policy.actions.apply(data.actions))
     images = torch.from_numpy(data.images) if data.images is not None else None
     evaluations: list[dict[str, float]] = []
