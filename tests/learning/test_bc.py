@@ -185,3 +185,23 @@ def test_a_policy_folder_registers_its_actions_or_names_the_missing_ones(
     assert filled.learned_actions == ("insert", "hang")
     with pytest.raises(SkillError, match="no such folder of trained policies"):
         load_skills(tmp_path / "nowhere", "square")
+
+
+def test_inputs_far_off_the_demos_are_clipped_at_ten_deviations() -> None:
+    from tests.helpers import untrained_square_policy
+
+    policy = untrained_square_policy()
+    observation = {
+        "eef_pos": np.zeros(3, np.float32),
+        "eef_quat": np.array([0, 1, 0, 0], np.float32),
+        "gripper": np.array([0.02], np.float32),
+        "o_pos": np.zeros(3, np.float32),
+        "o_quat": np.array([1, 0, 0, 0], np.float32),
+        "h_pos": np.zeros(3, np.float32),
+        "h_quat": np.array([1, 0, 0, 0], np.float32),
+    }
+    far = dict(observation, gripper=np.array([1e6], np.float32))
+    edge = dict(observation, gripper=np.array([10.0], np.float32))  # well past 10 deviations
+    low_dim, _ = policy.inputs([far])
+    assert float(low_dim.abs().max()) == 10.0
+    assert np.array_equal(policy.act([far]), policy.act([edge]))
