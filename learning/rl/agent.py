@@ -215,6 +215,7 @@ class Agent:
         if self.base is None:
             return torch.zeros(len(x))
         reference, scale = self.reference_gaussian(x)
+        scale = scale.clamp(min=self.config.kl_std_floor)
         terms = torch.log(scale / std) + (std**2 + (mean - reference) ** 2) / (2 * scale**2) - 0.5
         return terms.sum(-1)
 

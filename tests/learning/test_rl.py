@@ -158,6 +158,19 @@ def test_a_large_kl_alpha_keeps_the_finetuned_policy_near_bc() -> None:
     assert anchored < free / 5
 
 
+def test_the_kl_takes_bc_as_at_least_its_floor_deviation() -> None:
+    agent = _agent("init")  # the untrained BC policy's deviation is about 0.3 (action units)
+    x = torch.from_numpy(np.random.default_rng(5).normal(size=(8, FEATURES)).astype(np.float32))
+    reference, scale = agent.reference_gaussian(x)
+    mean = reference + 0.1
+    with torch.no_grad():
+        agent.base.log_std.bias.fill_(-20.0)  # type: ignore[union-attr]  # nearly deterministic
+    kl = agent.kl(x, mean, std=0.05)
+    floor = agent.config.kl_std_floor
+    expected = 7 * (np.log(floor / 0.05) + (0.05**2 + 0.1**2) / (2 * floor**2) - 0.5)
+    assert torch.allclose(kl, torch.full((8,), float(expected)), rtol=1e-4)
+
+
 def test_scratch_needs_no_bc_and_refuses_an_anchor() -> None:
     agent = _agent("scratch", kl_alpha=0.0)
     metrics = agent.update(
