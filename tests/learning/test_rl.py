@@ -161,7 +161,7 @@ def test_a_large_kl_alpha_keeps_the_finetuned_policy_near_bc() -> None:
 def test_the_kl_takes_bc_as_at_least_its_floor_deviation() -> None:
     agent = _agent("init")  # the untrained BC policy's deviation is about 0.3 (action units)
     x = torch.from_numpy(np.random.default_rng(5).normal(size=(8, FEATURES)).astype(np.float32))
-    reference, scale = agent.reference_gaussian(x)
+    reference, _ = agent.reference_gaussian(x)
     mean = reference + 0.1
     with torch.no_grad():
         agent.base.log_std.bias.fill_(-20.0)  # type: ignore[union-attr]  # nearly deterministic
