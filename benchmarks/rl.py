@@ -6,7 +6,8 @@
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
-seeds 1000.. (each section one attempt), beside the BC policies' own evaluation. `--kl-alphas`
+seeds 1000.. (each section one attempt), beside the BC policies' own evaluation and the BC
+policies drawing with the finetuned ones' exploration deviation (a control for the noise). `--kl-alphas`
 adds runs of the default mode with other KL weights (the paper's ablation: 0). Goal: finetuned
 success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
 Markdown table beside it.
@@ -71,6 +72,19 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
     return time.perf_counter() - start
 
 
+def bc_at_rl_std(task: str, bc: Path, rl: Path, out: Path) -> Path:
+    """The BC policies, drawing their actions with the finetuned policies' deviation: the
+    control that tells what RL changed from what its exploration noise alone does."""
+    from learning.bc.policy import TrainedPolicy
+    from worlds.tasks import TASKS
+
+    for action in TASKS[task].learned:
+        policy = TrainedPolicy.load(bc / f"{action}.pt", action=action, task=task)
+        policy.action_std = TrainedPolicy.load(rl / f"{action}.pt").action_std
+        policy.save(out / f"{action}.pt")
+    return out
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--tasks", default="square")
@@ -97,6 +111,9 @@ def main() -> int:
             seconds = finetune(task, bc, out, mode, alpha, args)
             rows[name] = evaluate(task, out, args.episodes, args.workers)
             rows[name]["training_seconds"] = round(seconds, 1)
+            if mode != "scratch" and alpha is None:
+                control = bc_at_rl_std(task, bc, out, DATA / task / f"{args.bc}-at-{name}-std")
+                rows[f"bc-at-{name}-std"] = evaluate(task, control, args.episodes, args.workers)
         rows["paper"] = {"bc": PAPER[task][0], "spire": PAPER[task][1]} if task in PAPER else None
         results["tasks"][task] = rows
         args.out.parent.mkdir(parents=True, exist_ok=True)
