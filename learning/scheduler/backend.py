@@ -194,15 +194,15 @@ class RayBackend:
                 configure_logging=False,
             )
         self._cpus = cpus_per_worker
+        self._queues: list[Any] = []
 
     def link(self) -> tuple[WorkerEnd, SchedulerEnd]:
         from ray.util.queue import Queue
 
         # Queue actors hold no CPU while they run, so they fit beside workers on every CPU.
-        to_worker, to_scheduler = (
-            Queue(actor_options={"num_cpus": 0}),
-            Queue(actor_options={"num_cpus": 0}),
-        )
+        to_worker = Queue(actor_options={"num_cpus": 0})
+        to_scheduler = Queue(actor_options={"num_cpus": 0})
+        self._queues += [to_worker, to_scheduler]
         return _RayEnd(to_worker, to_scheduler), _RayEnd(to_scheduler, to_worker)
 
     def start(self, target: Callable[..., None], args: tuple[Any, ...]) -> WorkerHandle:
@@ -222,6 +222,9 @@ class RayBackend:
     def close(self) -> None:
         import ray
 
+        for queue in self._queues:  # a cluster that outlives us keeps no stray queue actors
+            ray.kill(queue.actor)
+        self._queues.clear()
         if self._started and ray.is_initialized():
             ray.shutdown()
 
