@@ -21,6 +21,7 @@ from learning.scheduler import (
     make_strategy,
     run_frames,
 )
+from learning.scheduler.messages import WorkerError
 from tamp.errors import SchedulerError
 
 STEPS = 8
@@ -198,3 +199,30 @@ def test_the_ray_backend_runs_the_same_job() -> None:
         _assert_complete(episode)
     assert scheduler.crashed == scheduler.hung == 0
     assert isinstance(LocalBackend().name, str) and backend.name == "ray"
+
+
+def test_a_physics_blow_up_is_reported_and_ends_the_worker(monkeypatch: pytest.MonkeyPatch) -> None:
+    """In-process: the world's state turns non-finite at the handoff; the worker sends its
+    traceback and stops (the scheduler then replaces it, as in the tests above)."""
+    from learning.scheduler import worker
+
+    def exploded(world: Any, spec: Any, bound: Any) -> dict[str, np.ndarray]:
+        return {"eef_pos": np.array([np.nan, 0.0, 0.0], np.float32)}
+
+    class Link:
+        def __init__(self) -> None:
+            self.sent: list[Any] = []
+
+        def send(self, message: Any) -> None:
+            self.sent.append(message)
+
+        def recv(self) -> Any:
+            raise AssertionError("a blown-up worker asks for nothing")
+
+    monkeypatch.setattr(worker, "observe", exploded)
+    link = Link()
+    with pytest.raises(worker.PhysicsBlowUp, match="'eef_pos' is not finite"):
+        worker.run_worker(0, _config(workers=1), link)
+    (message,) = link.sent
+    assert isinstance(message, WorkerError) and message.worker == 0
+    assert "PhysicsBlowUp" in message.error
