@@ -226,8 +226,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         state = TrainingState.fresh(_agent(config, reference, action, env), config)
         if saved is not None:
             state.restore(saved)
-        agent, buffer, rng, generator = state.agent, state.buffer, state.rng, state.generator
-        successes = state.successes
+        agent, buffer, successes = state.agent, state.buffer, state.successes
         resumed_from = frame
         log = CsvLog(folder / "log.csv", COLUMNS, resume_step=frame if saved else None)
         policy_path = config.out / f"{action}.pt"
@@ -236,52 +235,19 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         evaluations: list[dict[str, float]] = []
         metrics: dict[str, float] = {}
         while frame < config.frames:
-            observation, _ = env.reset()
-            recent = [observation]
-            features = [_features(agent, recent)]
-            actions: list[np.ndarray[Any, Any]] = []
-            rewards: list[float] = []
-            terminated = complete = False
-            while True:
-                if reference is None and frame < config.seed_frames:
-                    a = rng.uniform(-1.0, 1.0, 7).astype(np.float32)
-                else:
-                    a = agent.act(features[-1], frame, rng)
-                observation, reward, terminated, truncated, info = env.step(a)
-                frame += 1
-                if info.get("discarded"):
-                    break
-                recent = [*recent[-agent.policy.history :], observation]
-                features.append(_features(agent, recent))
-                actions.append(a)
-                rewards.append(float(reward))
-                if frame > config.seed_frames and frame % config.update_every == 0 and len(buffer):
-                    batch = buffer.sample(
-                        agent.config.batch_size, agent.config.nstep, agent.config.discount, rng
-                    )
-                    metrics = agent.update(batch, frame, generator)
-                if terminated or truncated:
-                    complete = True
-                    break
-            if not complete:
+            episode, frame, metrics = _play_section(env, state, config, frame, metrics)
+            if episode is None:
                 continue  # a failed worker's section: nothing of it is kept
-            buffer.add(
-                StoredEpisode(
-                    np.stack(features),
-                    np.stack(actions),
-                    np.asarray(rewards, dtype=np.float32),
-                    bool(terminated),
-                )
-            )
+            buffer.add(episode)
             state.episodes += 1
-            successes.append(bool(terminated))
+            successes.append(episode.terminated)
             state.frame = frame
             row: dict[str, float] = {
                 "frame": frame,
                 "episode": state.episodes,
                 "success_rate": sum(successes) / len(successes),
-                "reward": sum(rewards),
-                "steps": len(actions),
+                "reward": float(episode.rewards.sum()),
+                "steps": len(episode.actions),
                 **{k: v for k, v in metrics.items() if k in COLUMNS},
             }
             last = frame >= config.frames
@@ -322,6 +288,49 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         time.perf_counter() - start,
         counts,
     )
+
+
+def _play_section(
+    env: TampScheduler,
+    state: TrainingState,
+    config: RLConfig,
+    frame: int,
+    metrics: dict[str, float],
+) -> tuple[StoredEpisode | None, int, dict[str, float]]:
+    """One section, acting and updating as it goes: the episode (None if its worker failed),
+    the frame count after it, and the last update's metrics."""
+    agent, rng = state.agent, state.rng
+    observation, _ = env.reset()
+    recent = [observation]
+    features = [_features(agent, recent)]
+    actions: list[np.ndarray[Any, Any]] = []
+    rewards: list[float] = []
+    while True:
+        if agent.config.mode == "scratch" and frame < config.seed_frames:
+            a = rng.uniform(-1.0, 1.0, 7).astype(np.float32)
+        else:
+            a = agent.act(features[-1], frame, rng)
+        observation, reward, terminated, truncated, info = env.step(a)
+        frame += 1
+        if info.get("discarded"):
+            return None, frame, metrics
+        recent = [*recent[-agent.policy.history :], observation]
+        features.append(_features(agent, recent))
+        actions.append(a)
+        rewards.append(float(reward))
+        if frame > config.seed_frames and frame % config.update_every == 0 and len(state.buffer):
+            batch = state.buffer.sample(
+                agent.config.batch_size, agent.config.nstep, agent.config.discount, rng
+            )
+            metrics = agent.update(batch, frame, state.generator)
+        if terminated or truncated:
+            episode = StoredEpisode(
+                np.stack(features),
+                np.stack(actions),
+                np.asarray(rewards, dtype=np.float32),
+                bool(terminated),
+            )
+            return episode, frame, metrics
 
 
 def _agent(
