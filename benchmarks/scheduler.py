@@ -1,6 +1,6 @@
 """The multi-worker TAMP scheduler's throughput (issue 9): learner-side frames per second with
-1, 2 and 4 workers on Square, random actions (every section runs to its step limit, every
-episode is planned afresh), and the same with a deliberately slow planner against the paper's
+1, 2 and 4 workers on Square, random arm motions with the gripper closed (every section runs
+to its step limit unsolved, every episode is planned afresh), and the same with a deliberately slow planner against the paper's
 formula (speed-up k + 1, k = T / (t H)).
 
     python benchmarks/scheduler.py [--workers 1,2,4] [--sections 24] [--slow-delay 1.5]

@@ -100,6 +100,8 @@ class RLConfig:
             raise ValueError(f"mode {self.agent.mode!r} starts from a BC policy: give bc")
         if min(self.frames, self.update_every, self.checkpoint_every, self.window) < 1:
             raise ValueError("frames, update_every, checkpoint_every and window: at least 1")
+        if self.workers < 1 or self.step_limit < 0:
+            raise ValueError(f"workers {self.workers}: at least 1; step_limit: not negative")
         if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
             raise ValueError("seed_frames, eval_every, eval_episodes and history: not negative")
 
