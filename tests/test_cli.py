@@ -281,6 +281,22 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
             "--residual and --scratch exclude each other",
         ),
         (
+            (
+                "train",
+                "rl",
+                "square",
+                "--action",
+                "insert",
+                "--out",
+                "o",
+                "--bc",
+                "b",
+                "--workers",
+                "0",
+            ),
+            "workers 0: at least 1",
+        ),
+        (
             ("train", "rl", "square", "--action", "insert", "--out", "o", "--scratch", "--bc", "b"),
             "--scratch learns without BC: drop --bc",
         ),
