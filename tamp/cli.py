@@ -26,7 +26,7 @@ import argparse
 import json
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from pathlib import Path
 from typing import Any
 
@@ -431,9 +431,31 @@ def _train(args: argparse.Namespace) -> int:
     return _train_rl(args) if args.method == "rl" else _train_bc(args)
 
 
-def _train_rl(args: argparse.Namespace) -> int:
+def _with_progress(
+    total: int,
+    description: str,
+    unit: str,
+    fields: dict[str, tuple[str, str]],
+    run: Callable[[Callable[[int, dict[str, float]], None]], Any],
+) -> Any:
+    """`run(progress)` under a progress bar on stderr that shows each logged row's `fields`
+    (row key -> label and format spec) as they come."""
     from tqdm import tqdm
 
+    with tqdm(total=total, desc=description, unit=unit, file=sys.stderr, mininterval=1.0) as bar:
+        shown: dict[str, str] = {}
+
+        def progress(count: int, row: dict[str, float]) -> None:
+            for key, (label, spec) in fields.items():
+                if key in row:
+                    shown[label] = format(row[key], spec)
+            bar.set_postfix(shown, refresh=False)
+            bar.update(count - bar.n)
+
+        return run(progress)
+
+
+def _train_rl(args: argparse.Namespace) -> int:
     from learning.rl import AgentConfig, RLConfig, train_rl
     from learning.rl.train import result_summary
     from tamp.errors import SchedulerError, SkillError
@@ -471,30 +493,15 @@ def _train_rl(args: argparse.Namespace) -> int:
     except ValueError as error:
         print(f"tamp train: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    bar = tqdm(
-        total=config.frames,
-        desc=f"rl {args.action}",
-        unit="frame",
-        file=sys.stderr,
-        mininterval=1.0,
-    )
-    with bar:
-        shown: dict[str, str] = {}
-
-        def progress(frame: int, row: dict[str, float]) -> None:
-            shown["success"] = f"{row['success_rate']:.0%}"
-            if "deviation" in row:
-                shown["deviation"] = f"{row['deviation']:.3f}"
-            if "eval_success" in row:
-                shown["eval"] = f"{row['eval_success']:.0%}"
-            bar.set_postfix(shown, refresh=False)
-            bar.update(frame - bar.n)
-
-        try:
-            result = train_rl(config, progress)
-        except (SkillError, SchedulerError) as error:
-            print(f"tamp train: {error}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+    fields = {"success_rate": ("success", ".0%"), "deviation": ("deviation", ".3f")}
+    fields["eval_success"] = ("eval", ".0%")
+    try:
+        result = _with_progress(
+            config.frames, f"rl {args.action}", "frame", fields, lambda p: train_rl(config, p)
+        )
+    except (SkillError, SchedulerError) as error:
+        print(f"tamp train: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     summary = result_summary(result)
     if args.json:
         print(json.dumps(summary, indent=2))
@@ -508,8 +515,6 @@ def _train_rl(args: argparse.Namespace) -> int:
 
 
 def _train_bc(args: argparse.Namespace) -> int:
-    from tqdm import tqdm
-
     from learning.bc import BCConfig, NetworkConfig, train_bc
     from learning.bc.train import result_summary
     from tamp.errors import DatasetError, SkillError
@@ -533,24 +538,14 @@ def _train_bc(args: argparse.Namespace) -> int:
     except ValueError as error:
         print(f"tamp train: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    bar = tqdm(
-        total=config.steps, desc=f"bc {args.action}", unit="step", file=sys.stderr, mininterval=1.0
-    )
-    with bar:
-        shown: dict[str, str] = {}
-
-        def progress(step: int, row: dict[str, float]) -> None:
-            shown["loss"] = f"{row['loss']:.3f}"
-            if "eval_success" in row:
-                shown["success"] = f"{row['eval_success']:.0%}"
-            bar.set_postfix(shown, refresh=False)
-            bar.update(step - bar.n)
-
-        try:
-            result = train_bc(config, progress)
-        except (DatasetError, SkillError) as error:
-            print(f"tamp train: {error}", file=sys.stderr)
-            return EXIT_BAD_INPUT
+    fields = {"loss": ("loss", ".3f"), "eval_success": ("success", ".0%")}
+    try:
+        result = _with_progress(
+            config.steps, f"bc {args.action}", "step", fields, lambda p: train_bc(config, p)
+        )
+    except (DatasetError, SkillError) as error:
+        print(f"tamp train: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     summary = result_summary(result)
     if args.json:
         print(json.dumps(summary, indent=2))
