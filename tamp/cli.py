@@ -503,15 +503,11 @@ def _train_rl(args: argparse.Namespace) -> int:
         print(f"tamp train: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
     summary = result_summary(result)
-    if args.json:
-        print(json.dumps(summary, indent=2))
-    else:
-        print(
-            f"{args.action} ({mode}): {summary['frames']} frames, {summary['episodes']} sections, "
-            f"success {summary['success_rate']:.0%} over the last sections, "
-            f"{summary['seconds']} s; policy {args.out / (args.action + '.pt')}"
-        )
-    return EXIT_SOLVED
+    line = (
+        f"{args.action} ({mode}): {summary['frames']} frames, {summary['episodes']} sections, "
+        f"success {summary['success_rate']:.0%} over the last sections"
+    )
+    return _trained(args, summary, line)
 
 
 def _train_bc(args: argparse.Namespace) -> int:
@@ -547,14 +543,19 @@ def _train_bc(args: argparse.Namespace) -> int:
         print(f"tamp train: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
     summary = result_summary(result)
+    line = (
+        f"{args.action}: {summary['steps']} steps on {summary['demos']} sections "
+        f"({summary['samples']} samples), final loss {summary['final_loss']}"
+    )
+    return _trained(args, summary, line)
+
+
+def _trained(args: argparse.Namespace, summary: dict[str, Any], line: str) -> int:
+    """Print a finished training's summary: as JSON, or `line` with its time and policy file."""
     if args.json:
         print(json.dumps(summary, indent=2))
     else:
-        print(
-            f"{args.action}: {summary['steps']} steps on {summary['demos']} sections "
-            f"({summary['samples']} samples), final loss {summary['final_loss']}, "
-            f"{summary['seconds']} s; policy {args.out / (args.action + '.pt')}"
-        )
+        print(f"{line}, {summary['seconds']} s; policy {args.out / (args.action + '.pt')}")
     return EXIT_SOLVED
 
 
