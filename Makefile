@@ -3,6 +3,10 @@ PYTHON ?= python3.11
 VENV := .venv
 STAMP := $(VENV)/.installed
 
+# The 3-D view's test drives Debian's Chromium headless (a system package, so apt installs it).
+CHROMIUM := /usr/bin/chromium
+SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
+
 .PHONY: run test lint bench clean
 
 $(STAMP): pyproject.toml constraints.txt
@@ -14,7 +18,11 @@ $(STAMP): pyproject.toml constraints.txt
 run: $(STAMP)
 	$(VENV)/bin/tamp run square --gif square.gif
 
-test: $(STAMP)
+$(CHROMIUM):
+	$(SUDO) apt-get install -y -q chromium >/dev/null || \
+		($(SUDO) apt-get update -q >/dev/null && $(SUDO) apt-get install -y -q chromium >/dev/null)
+
+test: $(STAMP) $(CHROMIUM)
 	$(VENV)/bin/python -m pytest -q
 
 lint: $(STAMP)

@@ -15,12 +15,20 @@ from contextlib import contextmanager
 import numpy as np
 from numpy.typing import NDArray
 from pydrake.common.eigen_geometry import Quaternion
-from pydrake.geometry import CollisionFilterDeclaration, GeometrySet, QueryObject
+from pydrake.geometry import (
+    CollisionFilterDeclaration,
+    GeometrySet,
+    Meshcat,
+    MeshcatVisualizer,
+    MeshcatVisualizerParams,
+    QueryObject,
+    Role,
+)
 from pydrake.math import RigidTransform
 from pydrake.multibody.parsing import Parser
 from pydrake.multibody.plant import AddMultibodyPlantSceneGraph, MultibodyPlant
-from pydrake.multibody.tree import Body as DrakeBody
 from pydrake.multibody.tree import Frame, ModelInstanceIndex
+from pydrake.multibody.tree import RigidBody as DrakeBody
 from pydrake.systems.framework import Context, DiagramBuilder
 
 from worlds.pose import Pose
@@ -42,7 +50,8 @@ def from_drake(transform: RigidTransform) -> Pose:
 
 
 class DrakeWorld:
-    def __init__(self, spec: WorldSpec) -> None:
+    def __init__(self, spec: WorldSpec, *, meshcat: Meshcat | None = None) -> None:
+        """`meshcat`: draw the world there (its illustration geometry) on each `publish`."""
         self.spec = spec
         builder = DiagramBuilder()
         plant, scene_graph = AddMultibodyPlantSceneGraph(builder, 0.0)
@@ -67,6 +76,17 @@ class DrakeWorld:
                 base = plant.GetFrameByName(body.base.name, instance)
                 plant.WeldFrames(plant.world_frame(), base, to_drake(body.pose))
         plant.Finalize()
+        if meshcat is not None:
+            # The Panda as the planner sees it (its collision geometry: the URDF's visual meshes
+            # come out misplaced in Drake), everything else with its colours.
+            for role, prefix in (
+                (Role.kIllustration, "illustration"),
+                (Role.kProximity, "proximity"),
+            ):
+                MeshcatVisualizer.AddToBuilder(
+                    builder, scene_graph, meshcat, MeshcatVisualizerParams(role=role, prefix=prefix)
+                )
+        self.meshcat = meshcat
         self.diagram = builder.Build()
         self.context: Context = self.diagram.CreateDefaultContext()
         self.plant_context: Context = plant.GetMyMutableContextFromRoot(self.context)
@@ -90,6 +110,15 @@ class DrakeWorld:
             self.set_pose(body.name, body.pose)
         self.set_arm(spec.robot.home)
         self.set_gripper(0.08)
+
+    def publish(self) -> None:
+        """Send the current state to the Meshcat given at construction (if any)."""
+        if self.meshcat is None:
+            return
+        self.diagram.ForcedPublish(self.context)
+        self.meshcat.SetProperty("/drake/illustration/panda", "visible", False)
+        for name in ("table", *(b.name for b in self.spec.bodies)):
+            self.meshcat.SetProperty(f"/drake/proximity/{name}", "visible", False)
 
     # -- frames and bodies --
 

@@ -49,6 +49,20 @@ class Camera:
     width: int = 640
     height: int = 480
 
+    def matrices(self) -> tuple[list[float], list[float]]:
+        """PyBullet's view and projection matrices (column-major, 16 numbers each)."""
+        view = p.computeViewMatrix(self.eye, self.target, self.up)
+        projection = p.computeProjectionMatrixFOV(self.fov, self.width / self.height, 0.01, 5.0)
+        return list(view), list(projection)
+
+    def project(self, points: NDArray[np.float64]) -> NDArray[np.float64]:
+        """Pixel coordinates (N x 2: column, row) of world points (N x 3) in `render`'s image."""
+        view, projection = (np.array(m).reshape(4, 4).T for m in self.matrices())
+        clip = np.c_[points, np.ones(len(points))] @ (projection @ view).T
+        ndc = clip[:, :2] / clip[:, 3:]
+        pixels = np.c_[(ndc[:, 0] + 1) / 2 * self.width, (1 - ndc[:, 1]) / 2 * self.height]
+        return np.asarray(pixels, dtype=np.float64)
+
 
 class PyBulletWorld:
     def __init__(self, spec: WorldSpec, *, time_step: float = 1 / 240) -> None:
@@ -389,12 +403,7 @@ class PyBulletWorld:
     def render(self, camera: Camera | None = None) -> NDArray[np.uint8]:
         """An RGB image (height x width x 3) from PyBullet's TinyRenderer (works headless)."""
         camera = camera or Camera()
-        view = p.computeViewMatrix(
-            camera.eye, camera.target, camera.up, physicsClientId=self.client
-        )
-        projection = p.computeProjectionMatrixFOV(
-            camera.fov, camera.width / camera.height, 0.01, 5.0, physicsClientId=self.client
-        )
+        view, projection = camera.matrices()
         _, _, rgba, _, _ = p.getCameraImage(
             camera.width,
             camera.height,
