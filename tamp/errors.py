@@ -45,7 +45,16 @@ class TampError(Exception):
     """Base class of every error raised by this stack."""
 
 
-class PddlError(TampError):
+class _InputError(TampError):
+    """An error in what the user wrote: its message names the place, which is all a notebook
+    needs to show."""
+
+    def _render_traceback_(self) -> list[str]:
+        # IPython (Jupyter) shows these lines instead of the traceback.
+        return [f"{type(self).__name__}: {self}"]
+
+
+class PddlError(_InputError):
     """An error in PDDL input (domain, problem or stream files), with its location if known."""
 
     def __init__(self, message: str, location: SourceLocation | None = None) -> None:
@@ -90,7 +99,7 @@ class GroundingError(PddlError):
     """The parsed task cannot be compiled for search (e.g. derived predicates not stratifiable)."""
 
 
-class SpecError(TampError):
+class SpecError(_InputError):
     """A world spec (YAML) is malformed: names the file, line, column and key path."""
 
     def __init__(self, message: str, location: SourceLocation | None = None, key: str = "") -> None:

@@ -146,19 +146,24 @@ def _instance_id(key: tuple[str, tuple[str, ...]]) -> str:
 
 def draw_skeletons(trace: Trace, ax: Axes | None = None) -> Figure:
     """Each skeleton's stream plan (grey) and the steps its bindings reached (coloured by its
-    outcome), with the binding attempts made."""
+    outcome), with the binding attempts made; skeletons the search found again are counted in
+    the title, not drawn."""
     figure, ax = axes_on(ax, (6, 3))
-    skeletons = trace.skeletons
+    skeletons = [s for s in trace.skeletons if s.outcome != "duplicate"]
     for row, skeleton in enumerate(skeletons):
         ax.barh(row, len(skeleton.stream_plan), color="#e3e6ea")
         colour = _OUTCOME_COLOURS.get(skeleton.outcome, _EMPTY)
         ax.barh(row, skeleton.bound, color=colour, height=0.5)
         ax.text(len(skeleton.stream_plan) + 0.1, row,
                 f"{skeleton.outcome}, {skeleton.attempts} attempts", va="center", fontsize=7)  # fmt: skip
-    ax.set_yticks(range(len(skeletons)), [f"#{s.index} (it. {s.iteration})" for s in skeletons])
+    labels = [f"#{s.index} (it. {s.iteration})" for s in skeletons]
+    ax.set_yticks(range(len(skeletons)), labels, fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel("stream plan steps bound")
-    ax.set_title(f"skeletons: {len(skeletons)}", fontsize=9)
+    again = len(trace.skeletons) - len(skeletons)
+    ax.set_title(
+        f"skeletons: {len(skeletons)}" + (f" ({again} found again)" if again else ""), fontsize=9
+    )
     if not skeletons:
         ax.text(0.5, 0.5, "no optimistic plan was found", ha="center", transform=ax.transAxes)
     return figure

@@ -320,3 +320,13 @@ def test_unreadable_files(tmp_path) -> None:  # type: ignore[no-untyped-def]
     with pytest.raises(ParseError) as caught:
         load_domain(binary)
     assert caught.value.location is not None and caught.value.location.line == 2
+
+
+def test_input_errors_show_as_one_line_in_a_notebook() -> None:
+    from tamp.errors import SourceLocation, SpecError, UndeclaredNameError
+
+    error = UndeclaredNameError("predicate 'x' is not declared", SourceLocation("d.pddl", 3, 7))
+    assert error._render_traceback_() == [
+        "UndeclaredNameError: d.pddl:3:7: predicate 'x' is not declared"
+    ]
+    assert SpecError("bad", key="peg")._render_traceback_() == ["SpecError: peg: bad"]

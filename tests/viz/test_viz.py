@@ -73,7 +73,8 @@ def test_draw_trace_draws_every_panel(kitchen: tuple[StreamProblem, SolveResult]
     titles = [ax.get_title() for ax in figure.axes]
     assert len(figure.axes) == 5
     assert f"calls: {len(result.trace.calls)}" in titles[0]
-    assert titles[1] == f"skeletons: {len(result.trace.skeletons)}"
+    distinct = [s for s in result.trace.skeletons if s.outcome != "duplicate"]
+    assert titles[1].startswith(f"skeletons: {len(distinct)}")
     figure.canvas.draw()  # renders without error
 
 
@@ -99,7 +100,7 @@ def test_plan_states_follow_the_effects(
     assert any(f.startswith("(atgrasp nut") for f in added)
     assert "(handempty)" in deleted
     figure = draw_states(states, predicates=["AtConf", "HandEmpty"])
-    assert [t.get_text() for t in figure.axes[0].get_yticklabels()][0].startswith("(atconf")
+    assert figure.axes[0].get_yticklabels()[0].get_text().startswith("(atconf")
 
 
 def test_keyframes_carry_the_held_object_and_leave_the_world_as_found(
@@ -127,8 +128,8 @@ def test_camera_projects_where_the_renderer_draws(square: TaskInstance) -> None:
             world.set_pose(name, pose)
         image = world.render(camera)
         handle = (world.pose("nut") @ Pose((0.054, 0.0, 0.0))).xyz  # world.yaml's handle part
-    (u, v), = camera.project(np.array([handle]))
-    r, g, b = image[int(round(v)), int(round(u))].astype(int)
+    ((u, v),) = camera.project(np.array([handle]))
+    r, g, b = image[round(v), round(u)].astype(int)
     assert r > 150 and r > b + 60, (u, v, r, g, b)  # the nut's orange handle
 
 
@@ -143,8 +144,8 @@ def test_draw_scene_paints_the_paths_over_the_render(
     assert len(lines) == 2 * 3  # move, pick, move_holding: a path and an end marker each
     width, height = Camera().width, Camera().height
     for line in lines:
-        assert np.all((0 <= line.get_xdata()) & (line.get_xdata() <= width))
-        assert np.all((0 <= line.get_ydata()) & (line.get_ydata() <= height))
+        assert np.all((line.get_xdata() >= 0) & (line.get_xdata() <= width))
+        assert np.all((line.get_ydata() >= 0) & (line.get_ydata() <= height))
 
 
 def _chromium() -> str:

@@ -4,6 +4,7 @@ test answers from the physics state."""
 from __future__ import annotations
 
 import math
+from pathlib import Path
 
 import pytest
 
@@ -132,3 +133,16 @@ def test_a_held_object_is_read_as_a_grasp() -> None:
     assert state.held[1].X_GO.distance_to(grasp.X_GO) < 2e-3
     replanned = solve(instance.stream_problem(instance.scene(), state), SolveConfig(max_time=30))
     assert replanned.solved and replanned.plan[0].name == "move_holding"
+
+
+def test_a_copied_task_reads_its_edited_files(tmp_path: Path) -> None:
+    square = TASKS["square"]
+    copy = square.copy(tmp_path / "moved", name="moved", goal="(HandEmpty)")
+    assert copy.folder == tmp_path / "moved" and copy.name == "moved"
+    assert copy.learned == square.learned and (square.folder / "world.yaml").exists()
+    world = copy.folder / "world.yaml"
+    world.write_text(world.read_text().replace("xyz: [0.23, 0.1, 0.1]", "xyz: [0.2, -0.1, 0.1]"))
+    assert copy.world().body("peg").pose.xyz == (0.2, -0.1, 0.1)
+    assert square.world().body("peg").pose.xyz == (0.23, 0.1, 0.1)
+    again = square.copy(tmp_path / "moved")  # an edited file is kept
+    assert again.world().body("peg").pose.xyz == (0.2, -0.1, 0.1)

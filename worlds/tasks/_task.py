@@ -7,6 +7,8 @@ a `tamp.streams.StreamProblem` whose bindings run on the instance's Drake world.
 
 from __future__ import annotations
 
+import dataclasses
+import shutil
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field
@@ -64,6 +66,22 @@ class TaskDefinition:
 
     def world(self, variant: str = "default") -> WorldSpec:
         return load_world(self.folder / "world.yaml").variant(variant)
+
+    def copy(self, folder: Path | str, **changes: Any) -> TaskDefinition:
+        """This task's files (``world.yaml``, ``domain.pddl``, ``stream.pddl``) copied into
+        `folder` to be edited, and a definition that reads them there, with `changes` to its
+        fields (a new name, goal, static facts, ...). An existing file in `folder` is kept."""
+        folder = Path(folder)
+        folder.mkdir(parents=True, exist_ok=True)
+        for name in TASK_FILES:
+            target = folder / name
+            if not target.exists():
+                shutil.copyfile(self.folder / name, target)
+        return dataclasses.replace(self, folder=folder, **changes)
+
+
+TASK_FILES = ("world.yaml", "domain.pddl", "stream.pddl")
+"""The files a task folder holds besides its Python (``task.py``)."""
 
 
 @dataclass(frozen=True)
