@@ -146,3 +146,17 @@ def test_a_copied_task_reads_its_edited_files(tmp_path: Path) -> None:
     assert square.world().body("peg").pose.xyz == (0.23, 0.1, 0.1)
     again = square.copy(tmp_path / "moved")  # an edited file is kept
     assert again.world().body("peg").pose.xyz == (0.2, -0.1, 0.1)
+
+
+def test_observe_keeps_the_arm_within_its_limits() -> None:
+    """Bullet lets a joint pushed against its stop pass it by a hair; the planner must still
+    start from a configuration it accepts."""
+    instance = sample_task(TASKS["square"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        lower, upper = world.arm_limits()
+        q = list(instance.spec.robot.home)
+        q[6] = float(upper[6]) + 1.5e-5
+        world.set_arm(q)
+        state = instance.observe(world)
+    assert state.conf[6] == float(upper[6])
+    assert all(lo <= v <= hi for lo, v, hi in zip(lower, state.conf, upper, strict=True))

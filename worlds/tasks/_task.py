@@ -136,7 +136,12 @@ class TaskInstance:
             for body in self.spec.fixtures
             for link in body.links[1:]
         }
-        return SymbolicState(world.arm_positions(), poses, held, achieved, joints)
+        # Bullet lets a joint pushed against its stop pass it by a hair (2.96711 against a
+        # limit of 2.9671, seen after a failed insertion); the planner, which starts every
+        # motion from this configuration, would find none.
+        lower, upper = world.arm_limits()
+        conf = tuple(float(q) for q in np.clip(world.arm_positions(), lower, upper))
+        return SymbolicState(conf, poses, held, achieved, joints)
 
     def problem_text(self, state: SymbolicState | None = None) -> str:
         state = state or self.initial_state()
