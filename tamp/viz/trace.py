@@ -198,10 +198,14 @@ def draw_phases(trace: Trace, ax: Axes | None = None) -> Figure:
     return figure
 
 
-def draw_iterations(trace: Trace, ax: Axes | None = None, *, width: int = 70) -> Figure:
+def draw_iterations(
+    trace: Trace, ax: Axes | None = None, *, width: int = 70, rows: int = 24
+) -> Figure:
     """Each iteration's complexity limit, optimistic problem size, search effort and the
-    optimistic plan it found (shortened to `width` characters)."""
-    figure, ax = axes_on(ax, (12, 0.4 + 0.3 * len(trace.iterations)))
+    optimistic plan it found (shortened to `width` characters); the last `rows` iterations
+    when there are more."""
+    shown = trace.iterations[-rows:]
+    figure, ax = axes_on(ax, (12, 0.4 + 0.3 * len(shown)))
     header = [
         "it.",
         "limit",
@@ -223,7 +227,7 @@ def draw_iterations(trace: Trace, ax: Axes | None = None, *, width: int = 70) ->
             "" if i.skeleton is None else f"#{i.skeleton}",
             _shorten(" ".join(i.optimistic_plan), width) if i.optimistic_plan else "none",
         ]
-        for i in trace.iterations
+        for i in shown
     ]
     ax.set_axis_off()
     if cells:
@@ -231,7 +235,11 @@ def draw_iterations(trace: Trace, ax: Axes | None = None, *, width: int = 70) ->
         table.auto_set_font_size(False)
         table.set_fontsize(7)
         table.auto_set_column_width(list(range(len(header))))
-    ax.set_title(f"iterations: {len(trace.iterations)}", fontsize=9)
+    hidden = len(trace.iterations) - len(shown)
+    ax.set_title(
+        f"iterations: {len(trace.iterations)}" + (f" (the last {len(shown)})" if hidden else ""),
+        fontsize=9,
+    )
     return figure
 
 

@@ -78,6 +78,19 @@ def test_draw_trace_draws_every_panel(kitchen: tuple[StreamProblem, SolveResult]
     figure.canvas.draw()  # renders without error
 
 
+def test_a_long_trace_shows_its_last_iterations(kitchen: tuple[StreamProblem, SolveResult]) -> None:
+    from dataclasses import replace
+
+    from tamp.viz import draw_iterations
+
+    _, result = kitchen
+    trace = replace(result.trace, iterations=result.trace.iterations * 30)
+    figure = draw_iterations(trace, rows=24)
+    (ax,) = figure.axes
+    assert ax.get_title() == f"iterations: {len(trace.iterations)} (the last 24)"
+    assert len(ax.tables[0].get_celld()) == 25 * 8  # the header and 24 rows of 8 columns
+
+
 def test_draw_trace_of_a_failed_solve_says_so(kitchen: tuple[StreamProblem, SolveResult]) -> None:
     problem, _ = kitchen
     result = solve(problem, SolveConfig(seed=0, max_time=1e-4))
