@@ -80,7 +80,14 @@ def main() -> None:
     start = time.perf_counter()
     spawn = multiprocessing.get_context("spawn")
     with ProcessPoolExecutor(args.workers, mp_context=spawn) as pool:
-        rows = list(pool.map(episode, *zip(*jobs, strict=True)))
+        rows = []
+        for row in pool.map(episode, *zip(*jobs, strict=True)):  # in order, as they finish
+            rows.append(row)
+            print(
+                f"{row['task']} seed {row['seed']}: {row['outcome']}"
+                f" ({row['total_planning_seconds']:.1f} s planning)",
+                flush=True,
+            )
     result = {
         "benchmark": "run",
         "skills": "scripted",
