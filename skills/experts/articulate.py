@@ -61,7 +61,6 @@ class ArticulateExpert:
         self.last: Pose | None = None
         self.waypoints: list[NDArray[np.float64]] = []
         self.held_rotation = np.eye(3)
-        self.pulls = False
 
     def reset(self, section: Section, rng: np.random.Generator) -> None:
         self.section, self.rng = section, rng
@@ -84,18 +83,6 @@ class ArticulateExpert:
         X_WT = world.link_pose(self.link, self.fixture) @ self.spec.X_HT
         return Pose(X_WT.xyz, self._rotation(world, X_WT).wxyz)
 
-    def _pulls(self, world: PyBulletWorld, start: Pose) -> bool:
-        """Whether the contact's first motion is against the gripper's axis (a pull, with the
-        fingers closed on the link) rather than along it (a push, the fingers a fist)."""
-        if self.spec.base_rotation is not None:
-            return False  # the fingers push sideways
-        X_WL = world.link_pose(self.link, self.fixture)
-        contact = X_WL.inverse() @ start
-        delta = 0.05 if self.goal > world.joint(self.fixture, self.joint_name) else -0.05
-        ahead = X_WL @ joint_motion(self.joint, delta) @ contact
-        motion = np.array(ahead.xyz) - np.array(start.xyz)
-        return float(motion @ start.rotation()[:, 2]) < 0.0
-
     def _rotation(self, world: PyBulletWorld, turned: Pose) -> Pose:
         """G's orientation at a point of the link's path: turned with the link, or held in the
         fixture's base frame (`PreActionSpec.base_rotation`)."""
@@ -115,7 +102,6 @@ class ArticulateExpert:
             backed = np.array(start.xyz) - start.rotation()[:, 2] * 0.05
             if self.counter == 1:
                 self.held_rotation = X_WG.rotation()
-                self.pulls = self._pulls(world, start)
                 far = np.linalg.norm(here - backed) > 0.03
                 self.waypoints = []
                 if far:
@@ -134,7 +120,7 @@ class ArticulateExpert:
             # and closing them there carried it off. Open too on the way to what they will pull
             # by (a lid's edge, a knob): closed early, they meet it as a fist and cannot pinch.
             lifting = len(self.waypoints) == 3
-            grip = -1.0 if lifting or self.pulls else 1.0
+            grip = -1.0 if lifting or self.spec.pinch else 1.0
             action = servo_action(world, goal, R, grip, config.control)
             if self.waypoints and (np.linalg.norm(here - goal) < 0.01 or self.counter > 60):
                 self.waypoints.pop(0)

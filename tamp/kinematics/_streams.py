@@ -64,6 +64,9 @@ class PreActionSpec:
     outcome: Pose | None = None
     """X_HO: where the object ends up, nominally (None if the action moves no object)."""
     holding: bool = True
+    pinch: bool = False
+    """With the hand empty: the fingers close on the link (a knob, a lid's edge) and carry it;
+    otherwise they push it, closed into a fist."""
     base_rotation: Pose | None = None
     """G's orientation in the holder's base frame, kept while the link moves, instead of
     X_HT's (which turns with the link): the fingers hang straight down to push a lid shut from

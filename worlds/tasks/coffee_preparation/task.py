@@ -14,8 +14,11 @@ from worlds.tasks.coffee.task import FINGERS_DOWN, HOLDER, LID_PUSH, pod_in_mach
 MUG_SPOT = Pose((0.11, 0.0, 0.0201))
 """The mug on the machine's base, in front of the holder, in the machine frame."""
 
-LID_LIFT = Pose.from_rpy((0.085, 0.0, 0.02), (math.pi, 0.0, 0.0))
-"""Where the hand starts lifting a closed lid: above its front edge, in the lid's frame."""
+LID_LIFT = Pose.from_rpy((0.085, 0.04, 0.005), (math.pi / 2, 0.0, 0.0))
+"""Where the hand pinches a closed lid to lift it, in the lid's frame: at its side edge near the
+front, pointing across the lid (lid -y), the fingers above and below the plate. The lid turns
+about its y axis, so the hand rolls about its own axis as it lifts (the front edge faces away
+from the robot, and from above the fingers found nothing to hold)."""
 
 KNOB = Pose.from_rpy((-0.097, 0.0, 0.045), (0.0, math.pi / 2, 0.0))
 """The drawer's knob, approached from the front: the grasp frame in the drawer link's frame,
@@ -70,9 +73,11 @@ DEFINITION = TaskDefinition(
         "place-on": PreActionSpec(
             MUG_SPOT, height=(0.02, 0.04), radius=0.005, yaw_noise=math.pi, outcome=MUG_SPOT
         ),
-        "open-lid": PreActionSpec(LID_LIFT, height=(0.0, 0.02), link="lid", holding=False),
+        "open-lid": PreActionSpec(
+            LID_LIFT, height=(0.0, 0.002), radius=0.002, link="lid", holding=False, pinch=True
+        ),
         "open-drawer": PreActionSpec(
-            KNOB, height=(0.0, 0.005), radius=0.002, link="drawer", holding=False
+            KNOB, height=(0.0, 0.005), radius=0.002, link="drawer", holding=False, pinch=True
         ),
         "insert": PreActionSpec(
             HOLDER, height=(0.07, 0.09), radius=0.003, yaw_noise=math.pi, outcome=HOLDER
