@@ -6,6 +6,7 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from tamp.kinematics._grasps import Grasp
@@ -160,3 +161,28 @@ def test_observe_keeps_the_arm_within_its_limits() -> None:
         state = instance.observe(world)
     assert state.conf[6] == float(upper[6])
     assert all(lo <= v <= hi for lo, v, hi in zip(lower, state.conf, upper, strict=True))
+
+
+def test_a_joint_fact_observed_keeps_the_joint_where_it_was_seen() -> None:
+    """A lid a skill left open at 67 degrees is modelled there, not at the nominal 97 (which
+    swung it into the hand); a lid the plan opens is modelled at the nominal value."""
+    from tamp.streams import from_fn
+    from worlds.tasks._task import _with_fluents
+
+    definition = TASKS["coffee_preparation"]
+    instance = sample_task(definition, 0)
+    scene = instance.scene()
+    scene.world.set_joint("machine", "lid_joint", 1.17)
+    lid = scene.world.plant.GetJointByName("lid_joint", scene.world.instances["machine"])
+    seen: list[float] = []
+
+    def record() -> tuple[float]:
+        seen.append(lid.get_angle(scene.world.plant_context))
+        return (0.0,)
+
+    fact = ("lidopen", "machine", "open-policy")
+    for observed in (("(LidOpen machine open-policy)",), ()):
+        binding = _with_fluents(from_fn(record), scene, definition.fluent_joints, observed)
+        binding.function(fluents=[fact], rng=np.random.default_rng(0))
+    assert lid.get_angle(scene.world.plant_context) == 1.17  # restored afterwards
+    assert seen == [1.17, 1.7]

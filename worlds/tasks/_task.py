@@ -221,7 +221,7 @@ class TaskInstance:
         for stream in streams.streams:  # fluent streams see the fixtures as the plan left them
             if stream.fluents and stream.name in bindings:
                 bindings[stream.name] = _with_fluents(
-                    bindings[stream.name], scene, self.definition.fluent_joints
+                    bindings[stream.name], scene, self.definition.fluent_joints, state.achieved
                 )
         declared = {s.name for s in streams.streams}
         values: dict[str, object] = {f"p0-{b.name}": b.pose for b in self.spec.fixtures}
@@ -236,21 +236,27 @@ class TaskInstance:
 
 
 def _with_fluents(
-    binding: Binding, scene: Scene, joints: Mapping[str, tuple[str, float]]
+    binding: Binding,
+    scene: Scene,
+    joints: Mapping[str, tuple[str, float]],
+    observed: tuple[str, ...] = (),
 ) -> Binding:
     """`binding`, each call of it run with the objects where the fluent ``AtPose`` facts put
     them and the fixture joints the others call for (a lid the plan opened is open), the
-    kinematic model restored afterwards."""
+    kinematic model restored afterwards. A joint fact among the `observed` ones keeps the
+    joint where it was observed: a lid a skill left open at 67 degrees, modelled at its
+    nominal 97, swung into the hand that had just let go of it, and no motion could start."""
     function = binding.function
     wants_rng = binding.wants_rng
 
     movable = {body.name for body in scene.spec.objects}
+    held = {fact.lower() for fact in observed}
 
     @contextmanager
     def state(fluents: list[tuple[Any, ...]]) -> Iterator[None]:
         with scene.world.preserved():
             for fact in fluents:
-                if fact[0] in joints:
+                if fact[0] in joints and f"({' '.join(map(str, fact))})".lower() not in held:
                     joint, value = joints[fact[0]]
                     scene.world.set_joint(fact[1], joint, value)
                 elif fact[0] == "atpose" and fact[1] in movable:

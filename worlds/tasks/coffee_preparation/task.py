@@ -32,11 +32,15 @@ def mug_placed(world: PyBulletWorld) -> bool:
 
 
 def lid_open(world: PyBulletWorld) -> bool:
-    return world.joint("machine", "lid_joint") > math.radians(60)
+    # Open enough for the pod to pass: at 60 degrees, where the skill used to stop, the lid
+    # still leaned over the holder and no pre-insertion configuration was free.
+    return world.joint("machine", "lid_joint") > math.radians(80)
 
 
 def drawer_open(world: PyBulletWorld) -> bool:
-    return world.joint("cabinet", "drawer_joint") > 0.1
+    # Out far enough to pick the pod from above (the drawer's full 16 cm, world.yaml): at 10
+    # cm, where the skill used to stop, and at 14.8, every grasp met the cabinet's top.
+    return world.joint("cabinet", "drawer_joint") > 0.155
 
 
 def lid_closed_on_pod(world: PyBulletWorld) -> bool:
