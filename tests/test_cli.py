@@ -208,6 +208,10 @@ def test_bench_scheduler_reports_fps_per_worker_count(
     assert real["runs"][1]["predicted_speedup"] == pytest.approx(min(2, real["k"] + 1), abs=0.01)
 
 
+RL = ("train", "rl", "square", "--action", "insert", "--out", "o")
+"""`tamp train rl` up to its options."""
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
@@ -262,61 +266,25 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
             "/no/x.hdf5: no such demo file",
         ),
         (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
+        (RL, "mode 'init' starts from a BC policy: give bc"),
         (
-            ("train", "rl", "square", "--action", "insert", "--out", "o"),
-            "mode 'init' starts from a BC policy: give bc",
-        ),
-        (
-            (
-                "train",
-                "rl",
-                "square",
-                "--action",
-                "insert",
-                "--out",
-                "o",
-                "--scratch",
-                "--residual",
-            ),
+            (*RL, "--scratch", "--residual"),
             "--residual and --scratch exclude each other",
         ),
         (
-            (
-                "train",
-                "rl",
-                "square",
-                "--action",
-                "insert",
-                "--out",
-                "o",
-                "--bc",
-                "b",
-                "--workers",
-                "0",
-            ),
+            (*RL, "--bc", "b", "--workers", "0"),
             "workers 0: at least 1",
         ),
         (
-            ("train", "rl", "square", "--action", "insert", "--out", "o", "--scratch", "--bc", "b"),
+            (*RL, "--scratch", "--bc", "b"),
             "--scratch learns without BC: drop --bc",
         ),
         (
-            ("train", "rl", "square", "--action", "insert", "--out", "o", "--bc", "/no/bc"),
+            (*RL, "--bc", "/no/bc"),
             "/no/bc: no BC policy for 'insert' (expected insert.pt)",
         ),
         (
-            (
-                "train",
-                "rl",
-                "square",
-                "--action",
-                "insert",
-                "--out",
-                "o",
-                "--scratch",
-                "--kl-alpha",
-                "1",
-            ),
+            (*RL, "--scratch", "--kl-alpha", "1"),
             "RL from scratch has no BC policy to stay near",
         ),
         (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),

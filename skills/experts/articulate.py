@@ -117,8 +117,8 @@ class ArticulateExpert:
             turn = len(self.waypoints) <= 1
             R = start.rotation() if turn else self.held_rotation
             # Fingers open while lifting clear: after an insertion they still straddle the pod,
-            # and closing them there carried it off. Open too on the way to what they will pull
-            # by (a lid's edge, a knob): closed early, they meet it as a fist and cannot pinch.
+            # and closing them there carried it off. Open too on the way to what they will pinch
+            # (a lid's edge, a knob): closed early, they meet it as a fist.
             lifting = len(self.waypoints) == 3
             grip = -1.0 if lifting or self.spec.pinch else 1.0
             action = servo_action(world, goal, R, grip, config.control)

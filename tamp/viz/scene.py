@@ -69,48 +69,36 @@ def plan_keyframes(
     left as it was found."""
     poses = dict(state.poses)
     held: tuple[str, Grasp] | None = state.held
-    q = tuple(state.conf)
     frames: list[Keyframe] = []
     with world.preserved():
         for name, pose in poses.items():
             world.set_pose(name, pose)
 
-        def keep(index: int, conf: Sequence[float]) -> None:
-            world.set_arm(conf)
-            X_WG = world.link_pose(HAND_LINK) @ X_HandGrasp
-            if held is not None:
-                poses[held[0]] = X_WG @ held[1].X_GO
-            frames.append(Keyframe(index, tuple(conf), X_WG, dict(poses)))
+        def keep(index: int, path: Sequence[Sequence[float]]) -> None:
+            for conf in path:
+                world.set_arm(conf)
+                X_WG = world.link_pose(HAND_LINK) @ X_HandGrasp
+                if held is not None:
+                    poses[held[0]] = X_WG @ held[1].X_GO
+                frames.append(Keyframe(index, tuple(conf), X_WG, dict(poses)))
 
-        keep(-1, q)
+        keep(-1, [state.conf])
         for index, action in enumerate(result.plan):
             if action.name in ("move", "move_holding"):
-                path = _dense(action.values[1], step)
+                keep(index, _dense(action.values[1], step))
             elif action.name in ("pick", "place"):
+                obj, X_WO, grasp = action.values[:3]
                 approach = _dense(action.values[4], step)
-                path = approach + approach[::-1]
-            else:
-                path = ()
-            if action.name == "pick":
-                half = len(path) // 2
-                for conf in path[:half]:
-                    keep(index, conf)
-                held = (action.values[0], action.values[2])
-                path = path[half:]
-            elif action.name == "place":
-                half = len(path) // 2
-                for conf in path[:half]:
-                    keep(index, conf)
-                obj = action.values[0]
-                held, poses[obj] = None, action.values[1]
-                path = path[half:]
-            elif not path:  # a learned action: its nominal outcome
+                keep(index, approach)  # in, the fingers close or open, and back out
+                if action.name == "pick":
+                    held = (obj, grasp)
+                else:
+                    held, poses[obj] = None, X_WO
+                keep(index, approach[::-1])
+            else:  # a learned action: its nominal outcome, the arm where it was
                 held = None
                 poses.update(_placed(domain, action))
-                path = (q,)
-            for conf in path:
-                keep(index, conf)
-            q = frames[-1].q
+                keep(index, [frames[-1].q])
     return tuple(frames)
 
 
