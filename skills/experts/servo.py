@@ -20,7 +20,7 @@ from skills.control import ControlConfig, rotation_vector, servo_action
 from skills.observation import Observation
 from skills.section import Section
 from tamp.kinematics._streams import PreActionSpec
-from worlds.pose import Pose
+from worlds.pose import IDENTITY, Pose
 from worlds.pybullet_world import PyBulletWorld
 
 
@@ -72,6 +72,7 @@ class ServoExpert:
         self.best = math.inf
         self.stalled = 0
         self.back_off_from: Pose | None = None
+        self.turn = IDENTITY
 
     def reset(self, section: Section, rng: np.random.Generator) -> None:
         self.section = section
@@ -82,6 +83,7 @@ class ServoExpert:
         self.back_off_from = None
         self.height = 0.0
         self.stalled = 0
+        self.turn = IDENTITY
 
     def _targets(self, world: PyBulletWorld) -> tuple[Pose, Pose, Pose]:
         """X_WO now, at the line-up pose and at the outcome."""
@@ -89,7 +91,7 @@ class ServoExpert:
         X_WH = holder_frame(world, self.spec, bound["h"])
         assert self.spec.outcome is not None
         X_WO = world.pose(bound["o"])
-        outcome = X_WH @ self.spec.outcome
+        outcome = X_WH @ self.spec.outcome @ self.turn
         x, y, z = (X_WH @ self.spec.X_HT).xyz
         # Lined up means oriented as it will end: the spec's start frame only places it.
         return X_WO, Pose((x, y, z + self.height), outcome.wxyz), outcome
@@ -107,12 +109,26 @@ class ServoExpert:
         low, high = self.spec.height
         return float(np.clip(X_WO.xyz[2] - start, low, high))
 
+    def _nearest_symmetry(self, X_WO: Pose, outcome: Pose) -> Pose:
+        """The turn about the object's vertical, among its symmetries (`PreActionSpec.yaws`),
+        that brings the outcome closest to how the object is held: the plan may have lined a
+        square piece up a quarter turn from the nominal outcome, and turning it back would run
+        the wrist into its joint limit."""
+        turns = [Pose.from_rpy(rpy=(0, 0, yaw - self.spec.yaws[0])) for yaw in self.spec.yaws]
+
+        def angle(turn: Pose) -> float:
+            R = (outcome @ turn).rotation() @ X_WO.rotation().T
+            return float(np.linalg.norm(rotation_vector(R)))
+
+        return min(turns, key=angle)
+
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         config = self.config
         X_WG = world.grasp_pose()
         X_WO, line_up, outcome = self._targets(world)
         if self.phase == "line up" and self.counter == 0:
             self.height = self._start_height(X_WO, line_up, outcome)
+            self.turn = self._nearest_symmetry(X_WO, outcome)
             X_WO, line_up, outcome = self._targets(world)
         X_OG = X_WO.inverse() @ X_WG
         free_yaw = self.spec.yaw_noise >= math.pi / 2

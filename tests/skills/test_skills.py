@@ -175,6 +175,32 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
     assert all(h.success and 0 < h.steps <= instance.section_steps for h in report.handoffs)
 
 
+def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
+    from skills.experts.servo import ServoExpert
+
+    expert = ServoExpert(TASKS["three_piece"].pre_actions["place-on"])
+    # Held a little past a half turn from the nominal outcome: turn a little, not back 190°.
+    X_WO = Pose.from_rpy(rpy=(0.0, 0.0, np.pi + 0.2))
+    turn = expert._nearest_symmetry(X_WO, Pose())
+    assert np.allclose(turn.rotation(), Pose.from_rpy(rpy=(0.0, 0.0, np.pi)).rotation())
+
+
+def test_the_three_piece_experts_line_a_piece_up_with_its_nearest_symmetry() -> None:
+    from skills.episode import EpisodeConfig, run_task
+
+    # Seed 4's plan lines piece 2 up a half turn from the nominal outcome (the wrist stalled
+    # at its limit, turning it back, before the expert took the nearest symmetry).
+    _, report = run_task(
+        EpisodeConfig(task="three_piece", seed=4, run=RunConfig(retry_learned=False))
+    )
+    assert report.outcome is Outcome.SUCCESS, report.reason
+    assert [(h.action, h.success) for h in report.handoffs] == [
+        ("insert", True),
+        ("place-on", True),
+    ]
+    assert all(h.steps < 50 for h in report.handoffs)
+
+
 def test_the_coffee_experts_insert_the_pod_and_close_the_lid_in_one_section() -> None:
     from skills.episode import EpisodeConfig, run_task
 

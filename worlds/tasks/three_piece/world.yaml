@@ -15,8 +15,8 @@ objects:
       # four slabs around the centre cube's hole (0.038 square)
       - {box: [0.095, 0.038, 0.019], at: {xyz: [0, 0.057, 0.019]}, color: [0.3, 0.3, 0.35, 1]}
       - {box: [0.095, 0.038, 0.019], at: {xyz: [0, -0.057, 0.019]}, color: [0.3, 0.3, 0.35, 1]}
-      - {box: [0.0285, 0.019, 0.019], at: {xyz: [0.0665, 0, 0.019]}, color: [0.3, 0.3, 0.35, 1]}
-      - {box: [0.0285, 0.019, 0.019], at: {xyz: [-0.0665, 0, 0.019]}, color: [0.3, 0.3, 0.35, 1]}
+      - {box: [0.038, 0.019, 0.019], at: {xyz: [0.057, 0, 0.019]}, color: [0.3, 0.3, 0.35, 1]}
+      - {box: [0.038, 0.019, 0.019], at: {xyz: [-0.057, 0, 0.019]}, color: [0.3, 0.3, 0.35, 1]}
   piece_1:
     mass: 0.05
     # A column of two cubes: the bottom one goes into the base's hole.
