@@ -4,8 +4,12 @@ places follow their approach paths and work the gripper, and each is checked aft
 from __future__ import annotations
 
 import enum
+import math
 from dataclasses import dataclass, field, replace
 from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
 
 from tamp.execution._controller import ControllerConfig, Tracking, follow, hold
 from tamp.kinematics._grasps import Grasp
@@ -31,6 +35,11 @@ class ExecutionConfig:
     friction grip on a long object (Tool Hang's frame) slips under fast turns."""
     max_final_error: float = 0.02
     """Radians: a trajectory whose end is missed by more than this on any joint failed."""
+    max_grasp_turn: float = 0.5
+    """Radians a held object may turn in the hand over a holding motion before the motion
+    counts as failed: the learned action after it was planned for the grasp it started with
+    (a Tool Hang frame that swung 75 degrees sent the insert expert into the joint limits).
+    Turns of up to 15 degrees are common and the skills absorb them."""
 
 
 @dataclass(frozen=True)
@@ -103,11 +112,21 @@ def _move(
 def _move_holding(
     world: PyBulletWorld, values: tuple[Any, ...], config: ExecutionConfig, tracking: list[Tracking]
 ) -> str:
-    _, trajectory, _, obj, _ = values
+    _, trajectory, _, obj, grasp = values
     reason = _run(world, trajectory, config, tracking, _closed(config), speed=config.holding_speed)
     if not reason and not pinched(world, obj):
         return f"dropped {obj}"
+    if not reason:
+        X_GO = world.grasp_pose().inverse() @ world.pose(obj)
+        turn = _angle(X_GO.rotation().T @ grasp.X_GO.rotation())
+        if turn > config.max_grasp_turn:
+            return f"{obj} turned {math.degrees(turn):.0f} degrees in the hand"
     return reason
+
+
+def _angle(R: NDArray[np.float64]) -> float:
+    """The angle of rotation matrix `R`, in radians."""
+    return float(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)))
 
 
 def _pick(

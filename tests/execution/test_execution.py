@@ -4,6 +4,8 @@ the Algorithm-1 loop ends in the task's physical success."""
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -105,3 +107,23 @@ def test_a_grasp_that_closes_on_nothing_fails_with_its_reason(
     step = execute_classical(world, plan[1], config)
     assert step.status is StepStatus.FAILED
     assert "without nut" in step.reason
+
+
+def test_an_object_that_turned_in_the_hand_fails_its_holding_motion(
+    world: PyBulletWorld, plan: tuple[PlanAction, ...]
+) -> None:
+    from dataclasses import replace
+
+    config = ExecutionConfig()
+    for action in plan[:2]:  # move, pick
+        assert execute_classical(world, action, config).done
+    move_holding = plan[2]
+    assert move_holding.name == "move_holding"
+    # As if the plan had the nut 40 degrees round from how the hand holds it.
+    grasp = move_holding.values[4]
+    turned = replace(grasp, X_GO=grasp.X_GO @ Pose.from_rpy(rpy=(0.0, 0.0, np.radians(40))))
+    values = (*move_holding.values[:4], turned)
+    step = execute_classical(world, replace(move_holding, values=values), config)
+    assert step.status is StepStatus.FAILED
+    assert re.fullmatch(r"nut turned (39|40|41) degrees in the hand", step.reason), step.reason
+    assert pinched(world, "nut")  # still held: the replan starts from the observed grasp
