@@ -366,22 +366,24 @@ def _run(args: argparse.Namespace) -> int:
             f"{args.task} ({args.variant}, seed {args.seed}): {result['outcome']}"
             + (f" ({result['reason']})" if result["reason"] else "")
         )
-        handoffs = iter(result["handoffs"])
+        handoffs = list(result["handoffs"])
+        position = 0
         for index, (names, seconds) in enumerate(
             zip(result["plans"], result["planning_seconds"], strict=False)
         ):
             print(f"plan {index + 1} ({seconds:.2f} s): {' '.join(names)}")
-            for name in names:
-                if name not in ("move", "move_holding", "pick", "place"):
-                    handoff = next(handoffs, None)
-                    if handoff is None or handoff["action"] != name:
-                        break
-                    outcome = "done" if handoff["success"] else f"failed: {handoff['reason']}"
-                    print(
-                        f"    {name} {' '.join(handoff['args'])}: {outcome} in {handoff['steps']} steps"
-                    )
-                    if not handoff["success"]:
-                        break
+            # A plan runs up to the end of its first learned section, then the loop replans.
+            for name in _first_section(names):
+                if position == len(handoffs) or handoffs[position]["action"] != name:
+                    break
+                handoff = handoffs[position]
+                position += 1
+                outcome = "done" if handoff["success"] else f"failed: {handoff['reason']}"
+                print(
+                    f"    {name} {' '.join(handoff['args'])}: {outcome} in {handoff['steps']} steps"
+                )
+                if not handoff["success"]:
+                    break
         print(
             f"{len(result['plans'])} plans ({result['replans']} replans), "
             f"{result['total_planning_seconds']:.2f} s planning, {result['seconds']:.1f} s in all"
@@ -389,6 +391,17 @@ def _run(args: argparse.Namespace) -> int:
         if args.gif is not None:
             print(f"animation: {args.gif}")
     return EXIT_SOLVED if result["success"] else EXIT_NO_PLAN
+
+
+def _first_section(names: Sequence[str]) -> list[str]:
+    """The learned actions in a row from a plan's first one (what the plan hands off)."""
+    from tamp.execution import CLASSICAL
+
+    learned = [i for i, name in enumerate(names) if name not in CLASSICAL]
+    if not learned:
+        return []
+    end = next((i for i in range(learned[0], len(names)) if names[i] in CLASSICAL), len(names))
+    return list(names[learned[0] : end])
 
 
 def _collect(args: argparse.Namespace) -> int:

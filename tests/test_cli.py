@@ -250,6 +250,16 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
     assert len(frames) > 10 and frames[0].shape[:2] == (240, 320)
 
 
+def test_run_lists_each_plans_handoffs_under_it() -> None:
+    from tamp.cli import _first_section
+
+    # Coffee Preparation's first plan hands off place-on only: the loop replans after it.
+    plan = ("move", "pick", "move_holding", "place-on", "move", "open-drawer", "open-lid")
+    assert _first_section(plan) == ["place-on"]
+    assert _first_section(("move_holding", "insert", "close")) == ["insert", "close"]
+    assert _first_section(("move", "pick")) == []
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
