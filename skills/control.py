@@ -124,3 +124,22 @@ def retreat(
         if float(np.linalg.norm(goal - np.array(world.grasp_pose().xyz))) < 0.005:
             break
         apply_action(world, servo_action(world, goal, X_WG.rotation(), grip, config), config)
+
+
+def let_go(world: PyBulletWorld, distance: float, config: ControlConfig, steps: int = 20) -> None:
+    """Open the fingers, then back the grasp frame `distance` metres out along its approach axis
+    (orientation kept), for at most `steps` control steps in all."""
+    X_WG = world.grasp_pose()
+    goal = np.array(X_WG.xyz) - X_WG.rotation()[:, 2] * distance
+    opening = 6
+    for step in range(steps):
+        if (
+            step >= opening
+            and float(np.linalg.norm(goal - np.array(world.grasp_pose().xyz))) < 0.005
+        ):
+            break
+        action = np.zeros(ACTION_DIM)
+        action[6] = -1.0
+        if step >= opening:
+            action = servo_action(world, goal, X_WG.rotation(), -1.0, config)
+        apply_action(world, action, config)

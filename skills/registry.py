@@ -14,7 +14,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from skills.control import ControlConfig, retreat
+from skills.control import ControlConfig, let_go, retreat
 from skills.observation import ObservationSpec
 from skills.section import Section
 from skills.skill import ClassicalSkill, LearnedSkill, Policy, Recorder
@@ -28,7 +28,8 @@ from worlds.tasks._success import pinched
 
 class SkillRegistry:
     def __init__(self, execution: ExecutionConfig | None = None, retreat: float = 0.05) -> None:
-        """`retreat`: metres the hand rises after a learned section that failed (0: not)."""
+        """`retreat`: metres the hand rises after a learned section that failed, or backs off
+        from a fixture it still holds after one that succeeded (0: neither)."""
         config = execution or ExecutionConfig()
         self.retreat = retreat
         self._classical = {name: ClassicalSkill(name, config) for name in CLASSICAL}
@@ -80,7 +81,12 @@ class SkillRegistry:
             skill = self.learned(action.name)
             section = Section.of(instance, action, instance.section_steps)
             result = skill.run(world, section, rng, recorder)
-            if not result.success and self.retreat > 0:
+            if result.success and self.retreat > 0:
+                # A handle or lid edge still in the fingers: the effects hold, but no motion
+                # can start from a hand closed on a fixture (the drawer's knob).
+                if any(pinched(world, body.name) for body in world.spec.fixtures):
+                    let_go(world, self.retreat, skill.control)
+            elif not result.success and self.retreat > 0:
                 # A section cut short leaves the hand against something; the replan cannot
                 # start a motion in collision. What the hand holds, it keeps.
                 holding = any(pinched(world, body.name) for body in world.spec.objects)

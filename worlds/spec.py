@@ -91,6 +91,10 @@ class Link:
     """0 for a link of a fixture that never moves."""
     parent: str | None = None
     joint: Joint | None = None
+    friction: float | None = None
+    """The surfaces' Coulomb friction coefficient in PyBullet (Bullet multiplies the two
+    surfaces' coefficients); None for Bullet's 0.5. A drawer's knob, pulled by friction
+    alone, slipped through the fingers at 0.5."""
 
 
 @dataclass(frozen=True)
@@ -376,7 +380,7 @@ class _Reader:
         )
 
     def link(self, name: str, node: _Node, folder: Path) -> Link:
-        keys = self.mapping(node, ("parts",), ("mass", "parent", "joint"))
+        keys = self.mapping(node, ("parts",), ("mass", "parent", "joint", "friction"))
         parent = self.text(keys["parent"]) if "parent" in keys else None
         if (parent is None) != ("joint" not in keys):
             raise self.fail(node, "a link other than the base needs both 'parent' and 'joint'")
@@ -386,6 +390,7 @@ class _Reader:
             self.positive(keys["mass"]) if "mass" in keys else 0.0,
             parent,
             self.joint(keys["joint"]) if "joint" in keys else None,
+            self.positive(keys["friction"]) if "friction" in keys else None,
         )
 
     def region(self, node: _Node) -> Region:

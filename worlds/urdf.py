@@ -42,6 +42,8 @@ def _link(link: Link, body: Body, uri: Callable[[str], str]) -> str:
     if mass <= 0 and (body.movable or link.joint is not None):
         mass = _MOVING_FIXTURE_MASS
     lines = [f"  <link name={quoteattr(link.name)}>"]
+    if link.friction is not None:  # read by PyBullet; Drake's checker has no use for it
+        lines.append(f'    <contact><lateral_friction value="{link.friction:.9g}"/></contact>')
     if mass <= 0:  # a fixed link: an explicit zero keeps PyBullet from inventing one
         lines.append(
             '    <inertial><mass value="0"/><inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/></inertial>'

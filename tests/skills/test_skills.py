@@ -30,6 +30,21 @@ def test_an_action_moves_the_grasp_frame_by_its_scaled_delta(world: PyBulletWorl
     assert world.gripper_width() < 0.005  # grip > 0 closes
 
 
+def test_letting_go_opens_the_fingers_and_backs_off_along_the_approach(
+    world: PyBulletWorld,
+) -> None:
+    from skills.control import let_go
+
+    config = ControlConfig()
+    for _ in range(3):
+        apply_action(world, np.array([0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 1.0]), config)
+    X_WG = world.grasp_pose()
+    let_go(world, 0.05, config)
+    moved = np.array(world.grasp_pose().xyz) - np.array(X_WG.xyz)
+    assert moved @ X_WG.rotation()[:, 2] == pytest.approx(-0.05, abs=0.006)
+    assert world.gripper_width() > 0.07
+
+
 def test_rotation_vectors_round_trip() -> None:
     for rpy in [(0.3, -0.2, 0.5), (0.0, 0.0, 3.1), (3.0, 0.1, 0.0), (0.0, 0.0, 0.0)]:
         R = Pose.from_rpy(rpy=rpy).rotation()

@@ -75,6 +75,33 @@ def test_malformed_specs_name_the_file_line_and_key(
     assert str(caught).startswith(f"world.yaml:{line}:")
 
 
+def test_a_link_s_friction_reaches_pybullet() -> None:
+    import pybullet as p
+
+    from worlds.pybullet_world import PyBulletWorld
+
+    spec = TASKS["coffee_preparation"].world()
+    (drawer,) = [link for link in spec.body("cabinet").links if link.name == "drawer"]
+    assert drawer.friction == 2.0
+    with PyBulletWorld(spec) as world:
+        body = world.bodies["cabinet"]
+        frictions = [
+            p.getDynamicsInfo(body, link, physicsClientId=world.client)[1]
+            for link in range(-1, p.getNumJoints(body, physicsClientId=world.client))
+        ]
+    assert frictions == [0.5, 2.0]  # the shell keeps Bullet's default
+
+
+def test_a_link_s_friction_must_be_positive() -> None:
+    text = GOOD.replace(
+        "    parts: [{box: [0.016, 0.016, 0.1]}]",
+        "    links:\n      post:\n        friction: -1\n        parts: [{box: [0.016, 0.016, 0.1]}]",
+    )
+    caught = error(text)
+    assert caught.key == "fixtures.peg.links.post.friction"
+    assert "expected a positive number" in caught.message
+
+
 def test_yaml_syntax_errors_and_missing_files(tmp_path: Path) -> None:
     caught = error("name: [spec\n")
     assert caught.location is not None and "not valid YAML" in caught.message

@@ -163,6 +163,18 @@ def test_observe_keeps_the_arm_within_its_limits() -> None:
     assert all(lo <= v <= hi for lo, v, hi in zip(lower, state.conf, upper, strict=True))
 
 
+def test_observe_keeps_fixture_joints_within_their_limits() -> None:
+    """A drawer pulled to its end was seen at 0.16011 m against a limit of 0.16; with the
+    joint out of its bounds every IK problem of the replan was infeasible."""
+    instance = sample_task(TASKS["coffee_preparation"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        world.set_joint("cabinet", "drawer_joint", 0.16011)
+        world.set_joint("machine", "lid_joint", -0.001)
+        state = instance.observe(world)
+    assert state.joints[("cabinet", "drawer_joint")] == 0.16
+    assert state.joints[("machine", "lid_joint")] == 0.0
+
+
 def test_a_joint_fact_observed_keeps_the_joint_where_it_was_seen() -> None:
     """A lid a skill left open at 67 degrees is modelled there, not at the nominal 97 (which
     swung it into the hand); a lid the plan opens is modelled at the nominal value."""

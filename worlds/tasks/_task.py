@@ -28,7 +28,7 @@ from tamp.streams._bindings import Kind
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.robot import HAND_LINK, X_HandGrasp
-from worlds.spec import WorldSpec, load_world
+from worlds.spec import Joint, WorldSpec, load_world
 from worlds.tasks._success import pinched
 
 Success = Callable[[PyBulletWorld], bool]
@@ -131,14 +131,18 @@ class TaskInstance:
             else:
                 poses[body.name] = X_WO.rounded()
         achieved = tuple(fact for fact, test in self.definition.achievements.items() if test(world))
+        # Bullet lets a joint pushed against its stop pass it by a hair (the arm's joint 7 at
+        # 2.96711 against a limit of 2.9671 after a failed insertion, a drawer pulled to its
+        # end): the planner, which starts every motion and IK problem from this state, would
+        # find none. Both are clamped into their limits.
         joints = {
-            (body.name, f"{link.name}_joint"): world.joint(body.name, f"{link.name}_joint")
+            (body.name, f"{link.name}_joint"): _clamp(
+                world.joint(body.name, f"{link.name}_joint"), link.joint
+            )
             for body in self.spec.fixtures
             for link in body.links[1:]
+            if link.joint is not None
         }
-        # Bullet lets a joint pushed against its stop pass it by a hair (2.96711 against a
-        # limit of 2.9671, seen after a failed insertion); the planner, which starts every
-        # motion from this configuration, would find none.
         lower, upper = world.arm_limits()
         conf = tuple(float(q) for q in np.clip(world.arm_positions(), lower, upper))
         return SymbolicState(conf, poses, held, achieved, joints)
@@ -324,3 +328,7 @@ def sample_task(
                         key=body.name,
                     )
     return TaskInstance(definition, spec, seed, poses, variant)
+
+
+def _clamp(position: float, joint: Joint) -> float:
+    return min(max(position, joint.lower), joint.upper)

@@ -37,14 +37,18 @@ fixtures:
       drawer:
         parent: shell
         joint: {type: prismatic, axis: [-1, 0, 0], origin: {xyz: [0, 0, 0.012]}, range: [0.0, 0.16], initial: 0.0}
+        # a rubbery knob: the fingers pull it by friction alone, and at Bullet's 0.5 it slipped
+        # through them after a few centimetres
+        friction: 2.0
         parts:
           - {name: floor, box: [0.075, 0.065, 0.002], at: {xyz: [0, 0, 0.0]}, color: [0.7, 0.55, 0.35, 1]}
-          - {box: [0.075, 0.003, 0.03], at: {xyz: [0, 0.062, 0.03]}, color: [0.7, 0.55, 0.35, 1]}
-          - {box: [0.075, 0.003, 0.03], at: {xyz: [0, -0.062, 0.03]}, color: [0.7, 0.55, 0.35, 1]}
-          - {box: [0.003, 0.065, 0.03], at: {xyz: [0.072, 0, 0.03]}, color: [0.7, 0.55, 0.35, 1]}
+          # low walls, a tray: the fingers closing on the pod pass over them
+          - {box: [0.075, 0.003, 0.009], at: {xyz: [0, 0.062, 0.009]}, color: [0.7, 0.55, 0.35, 1]}
+          - {box: [0.075, 0.003, 0.009], at: {xyz: [0, -0.062, 0.009]}, color: [0.7, 0.55, 0.35, 1]}
+          - {box: [0.003, 0.065, 0.009], at: {xyz: [0.072, 0, 0.009]}, color: [0.7, 0.55, 0.35, 1]}
           # the pod's compartment: without it the pod slid 5 cm back as the drawer was pulled,
           # to under the cabinet's top, where no grasp of it was free
-          - {name: divider, box: [0.003, 0.065, 0.03], at: {xyz: [0.033, 0, 0.03]}, color: [0.7, 0.55, 0.35, 1]}
+          - {name: divider, box: [0.003, 0.065, 0.009], at: {xyz: [0.033, 0, 0.009]}, color: [0.7, 0.55, 0.35, 1]}
           - {name: front, box: [0.003, 0.07, 0.035], at: {xyz: [-0.084, 0, 0.035]}, color: [0.7, 0.55, 0.35, 1]}
           - {name: knob, box: [0.01, 0.02, 0.006], at: {xyz: [-0.097, 0, 0.045]}, color: [0.3, 0.3, 0.3, 1]}
 objects:
