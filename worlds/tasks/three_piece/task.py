@@ -53,7 +53,7 @@ DEFINITION = TaskDefinition(
     static_facts=("(Inserts piece_1 base)", "(Stacks piece_2 piece_1)"),
     pre_actions={
         "insert": PreActionSpec(
-            INSERTED, height=(0.02, 0.04), yaws=yaw_symmetries(4), outcome=INSERTED
+            INSERTED, height=(0.045, 0.06), yaws=yaw_symmetries(4), outcome=INSERTED
         ),
         "place-on": PreActionSpec(
             STACKED, height=(0.02, 0.04), yaws=yaw_symmetries(4), outcome=STACKED

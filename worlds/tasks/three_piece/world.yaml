@@ -26,11 +26,11 @@ objects:
       - {name: peg, box: [0.017, 0.017, 0.017], at: {xyz: [0, 0, 0.017]}, color: [0.2, 0.5, 0.8, 1]}
   piece_2:
     mass: 0.05
-    # Two cubes side by side, to lie across the top of piece 1.
+    # Two cubes side by side, to lie across the top of piece 1: one box, so that grasps are
+    # sampled along the whole bar (per cube, half of them put a finger into the other cube).
     region: {x: [-0.15, -0.05], y: [-0.25, -0.15], yaw: [-3.1416, 3.1416]}
     parts:
-      - {box: [0.02, 0.02, 0.02], at: {xyz: [0.02, 0, 0.02]}, color: [0.85, 0.3, 0.25, 1]}
-      - {box: [0.02, 0.02, 0.02], at: {xyz: [-0.02, 0, 0.02]}, color: [0.85, 0.3, 0.25, 1]}
+      - {box: [0.04, 0.02, 0.02], at: {xyz: [0, 0, 0.02]}, color: [0.85, 0.3, 0.25, 1]}
 variants:
   broad:
     base: {x: [-0.05, 0.1], y: [-0.1, 0.05], yaw: [-0.8, 0.8]}
