@@ -198,3 +198,19 @@ def test_a_joint_fact_observed_keeps_the_joint_where_it_was_seen() -> None:
         binding.function(fluents=[fact], rng=np.random.default_rng(0))
     assert lid.get_angle(scene.world.plant_context) == 1.17  # restored afterwards
     assert seen == [1.17, 1.7]
+
+
+def test_a_held_object_can_go_back_where_the_episode_started_it() -> None:
+    """After a grasp went wrong (a frame turned in the hand), the plan may put the object down
+    and pick it again: its start pose is a placement, and p0 means that pose."""
+    from worlds.tasks._task import SymbolicState
+
+    instance = sample_task(TASKS["tool_hang"], 0)
+    grasp = Grasp(Pose((0.0, 0.0, 0.05)), 0.0075, "observed")
+    poses = {name: pose for name, pose in instance.poses.items() if name != "frame"}
+    state = SymbolicState(tuple(instance.spec.robot.home), poses, ("frame", grasp))
+    text = instance.problem_text(state)
+    assert "(Placement frame p0-frame)" in text and "(AtPose frame p0-frame)" not in text
+    assert "(Placement tool p0-tool)" in text
+    problem = instance.stream_problem(instance.scene(), state)
+    assert problem.values["p0-frame"] == instance.poses["frame"]

@@ -173,11 +173,14 @@ class TaskInstance:
             init += [f"(Grasp {state.held[0]} g0)", f"(AtGrasp {state.held[0]} g0)"]
             objects.append("g0 - grasp")
         init += [f"(Movable {b.name})" for b in spec.objects]
-        # An object on the table can go back where it was (not one that started in a drawer).
+        # An object on the table can go back where it is (not one that started in a drawer);
+        # a held one where the episode started it (`p0` is that pose then), so that a grasp
+        # gone wrong (a frame turned in the hand) can be put down and taken again.
+        held = state.held[0] if state.held is not None else None
         init += [
             f"(Placement {b.name} p0-{b.name})"
             for b in spec.objects
-            if b.name in state.poses and (b.region is None or b.region.z == 0)
+            if (b.name in state.poses or b.name == held) and (b.region is None or b.region.z == 0)
         ]
         return (
             f"(define (problem {spec.name}-{self.seed}) (:domain {self.definition.name})\n"
