@@ -14,10 +14,11 @@ from __future__ import annotations
 
 import math
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import cast
 
 import numpy as np
+from numpy.typing import NDArray
 
 from worlds.mass import highest_point, lowest_point
 from worlds.pose import Pose
@@ -189,11 +190,59 @@ def _antipodal_grasps(part: Part, rng: np.random.Generator) -> Iterator[Grasp]:
         yield Grasp((part.pose @ X_PG).inverse(), width, "antipodal")
 
 
+def resting_frame(R_WO: NDArray[np.float64]) -> Pose:
+    """X_OR: the object frame turned by quarter turns so that its z axis is the object's axis
+    nearest the world's vertical (the identity for an object standing as modelled)."""
+    up = np.asarray(R_WO).T @ np.array([0.0, 0.0, 1.0])
+    return Pose.from_matrix(_turn_onto_z(up))
+
+
+def _turn_onto_z(direction: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The quarter-turn rotation M (a 4x4 matrix) whose z axis is the coordinate axis nearest
+    `direction`, signed, with its x and y axes the other two in cyclic order."""
+    k = int(np.argmax(np.abs(direction)))
+    sign = 1.0 if direction[k] > 0 else -1.0
+    eye = np.eye(3)
+    M = np.eye(4)
+    M[:3, 0], M[:3, 1], M[:3, 2] = sign * eye[(k + 1) % 3], eye[(k + 2) % 3], sign * eye[k]
+    return M
+
+
+def _upright(part: Part) -> Part:
+    """The same box described with its axis nearest the vertical as its z: the box sampler
+    grasps "from the top" along the part's own z."""
+    if not isinstance(part.shape, Box):
+        return part  # a cylinder on its side is not grasped from its end: left as it is
+    X_RP = part.pose.matrix()
+    M = _turn_onto_z(X_RP[2, :3])  # the part's axes' vertical components
+    half = np.abs(M[:3, :3]).T @ np.array(part.shape.half_extents)
+    return replace(
+        part,
+        shape=Box(cast(tuple[float, float, float], tuple(float(v) for v in half))),
+        pose=Pose.from_matrix(X_RP @ M),
+    )
+
+
 def sample_grasps(
-    body: Body, rng: np.random.Generator, *, kind: str = "any", part: str | None = None
+    body: Body,
+    rng: np.random.Generator,
+    *,
+    kind: str = "any",
+    part: str | None = None,
+    R_WO: NDArray[np.float64] | None = None,
 ) -> Iterator[Grasp]:
     """Grasps of `body` (of its part named `part`, if given), forever or until none exist.
-    `kind` "top" keeps to top grasps (and handles)."""
+    `kind` "top" keeps to top grasps (and handles). Given the object's orientation `R_WO`,
+    "top" is the side that is up in the world: a box that fell on its side is grasped from
+    above, not along the table."""
+    if R_WO is not None:
+        X_RO = resting_frame(R_WO).inverse()
+        if not np.allclose(X_RO.rotation(), np.eye(3)):
+            turned = tuple(_upright(replace(p, pose=X_RO @ p.pose)) for p in body.base.parts)
+            resting = replace(body, links=(replace(body.base, parts=turned), *body.links[1:]))
+            for in_resting in sample_grasps(resting, rng, kind=kind, part=part):
+                yield replace(in_resting, X_GO=in_resting.X_GO @ X_RO)  # X_GR @ X_RO
+            return
     parts = [p for p in body.base.parts if part is None or p.name == part]
     if not parts:
         raise ValueError(f"{body.name} has no part named {part!r}")

@@ -117,7 +117,10 @@ class RobotStreams:
 
     def sample_grasp(self, obj: str, rng: np.random.Generator) -> Iterator[tuple[Grasp]]:
         body = self.scene.spec.body(obj)
-        for grasp in sample_grasps(body, rng, kind="top", part=self.scene.grasp_parts.get(obj)):
+        # From above where the object lies now (placements keep its orientation).
+        R_WO = self.scene.world.pose(obj).rotation()
+        part = self.scene.grasp_parts.get(obj)
+        for grasp in sample_grasps(body, rng, kind="top", part=part, R_WO=R_WO):
             yield (grasp,)
 
     def inverse_kinematics(

@@ -114,6 +114,29 @@ def test_grasps_fit_the_gripper_and_point_into_the_object() -> None:
     assert next(sample_grasps(wide.body("slab"), rng, kind="top"), None) is None
 
 
+@pytest.mark.parametrize(
+    "rpy", [(math.pi / 2, 0.0, 0.3), (0.0, -math.pi / 2, 0.0), (math.pi, 0.0, 0.0), (0.0, 0.0, 0.0)]
+)
+def test_top_grasps_come_from_above_whichever_face_is_up(rpy: tuple[float, float, float]) -> None:
+    """Three Piece's bar fell on its side: the grasps from its own frame's top pointed along
+    the table and none could be reached."""
+    bar = parse_world(
+        "name: w\nobjects:\n  bar:\n    mass: 0.05\n    region: {x: [0, 0], y: [0, 0]}\n"
+        "    parts: [{box: [0.04, 0.02, 0.02], at: {xyz: [0, 0, 0.02]}}]\n"
+    ).body("bar")
+    X_WO = Pose((0.1, 0.0, 0.02), Pose.from_rpy(rpy=rpy).wxyz)
+    centre = X_WO @ Pose((0.0, 0.0, 0.02))
+    rng = np.random.default_rng(0)
+    grasps = sample_grasps(bar, rng, kind="top", R_WO=X_WO.rotation())
+    for grasp, _ in zip(grasps, range(20), strict=False):
+        X_WG = X_WO @ grasp.X_GO.inverse()
+        assert X_WG.rotation()[2, 2] == pytest.approx(-1.0)  # G's z straight down
+        assert grasp.width == pytest.approx(0.04)  # across a 4 cm side, never the 8 cm one
+        # G between the fingertips, just under the top face: within the bar
+        assert np.linalg.norm(np.array(X_WG.xyz) - np.array(centre.xyz)) < 0.04
+        assert X_WG.xyz[2] > centre.xyz[2]
+
+
 def test_placements_rest_on_their_surface() -> None:
     body = SPEC.body("can")
     region = body.region
