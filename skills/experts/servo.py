@@ -115,12 +115,7 @@ class ServoExpert:
         square piece up a quarter turn from the nominal outcome, and turning it back would run
         the wrist into its joint limit."""
         turns = [Pose.from_rpy(rpy=(0, 0, yaw - self.spec.yaws[0])) for yaw in self.spec.yaws]
-
-        def angle(turn: Pose) -> float:
-            R = (outcome @ turn).rotation() @ X_WO.rotation().T
-            return float(np.linalg.norm(rotation_vector(R)))
-
-        return min(turns, key=angle)
+        return min(turns, key=lambda turn: (outcome @ turn).angle_to(X_WO))
 
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         config = self.config

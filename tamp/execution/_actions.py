@@ -8,9 +8,6 @@ import math
 from dataclasses import dataclass, field, replace
 from typing import Any
 
-import numpy as np
-from numpy.typing import NDArray
-
 from tamp.execution._controller import ControllerConfig, Tracking, follow, hold
 from tamp.kinematics._grasps import Grasp
 from tamp.kinematics._streams import Trajectory
@@ -118,15 +115,10 @@ def _move_holding(
         return f"dropped {obj}"
     if not reason:
         X_GO = world.grasp_pose().inverse() @ world.pose(obj)
-        turn = _angle(X_GO.rotation().T @ grasp.X_GO.rotation())
+        turn = X_GO.angle_to(grasp.X_GO)
         if turn > config.max_grasp_turn:
             return f"{obj} turned {math.degrees(turn):.0f} degrees in the hand"
     return reason
-
-
-def _angle(R: NDArray[np.float64]) -> float:
-    """The angle of rotation matrix `R`, in radians."""
-    return float(np.arccos(np.clip((np.trace(R) - 1.0) / 2.0, -1.0, 1.0)))
 
 
 def _pick(
