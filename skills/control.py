@@ -120,26 +120,32 @@ def retreat(
     commanded `grip` throughout (for at most `steps` control steps)."""
     X_WG = world.grasp_pose()
     goal = np.array(X_WG.xyz) + np.array([0.0, 0.0, distance])
-    for _ in range(steps):
-        if float(np.linalg.norm(goal - np.array(world.grasp_pose().xyz))) < 0.005:
-            break
-        apply_action(world, servo_action(world, goal, X_WG.rotation(), grip, config), config)
+    _servo_to(world, goal, X_WG.rotation(), grip, config, steps)
 
 
 def let_go(world: PyBulletWorld, distance: float, config: ControlConfig, steps: int = 20) -> None:
     """Open the fingers, then back the grasp frame `distance` metres out along its approach axis
     (orientation kept), for at most `steps` control steps in all."""
     X_WG = world.grasp_pose()
-    goal = np.array(X_WG.xyz) - X_WG.rotation()[:, 2] * distance
     opening = 6
-    for step in range(steps):
-        if (
-            step >= opening
-            and float(np.linalg.norm(goal - np.array(world.grasp_pose().xyz))) < 0.005
-        ):
+    release = np.zeros(ACTION_DIM)
+    release[6] = -1.0
+    for _ in range(opening):
+        apply_action(world, release, config)
+    goal = np.array(X_WG.xyz) - X_WG.rotation()[:, 2] * distance
+    _servo_to(world, goal, X_WG.rotation(), -1.0, config, steps - opening)
+
+
+def _servo_to(
+    world: PyBulletWorld,
+    goal: NDArray[np.float64],
+    R_WG: NDArray[np.float64],
+    grip: float,
+    config: ControlConfig,
+    steps: int,
+) -> None:
+    """Servo the grasp frame to within 5 mm of `goal`, for at most `steps` control steps."""
+    for _ in range(steps):
+        if float(np.linalg.norm(goal - np.array(world.grasp_pose().xyz))) < 0.005:
             break
-        action = np.zeros(ACTION_DIM)
-        action[6] = -1.0
-        if step >= opening:
-            action = servo_action(world, goal, X_WG.rotation(), -1.0, config)
-        apply_action(world, action, config)
+        apply_action(world, servo_action(world, goal, R_WG, grip, config), config)

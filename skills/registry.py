@@ -81,12 +81,12 @@ class SkillRegistry:
             skill = self.learned(action.name)
             section = Section.of(instance, action, instance.section_steps)
             result = skill.run(world, section, rng, recorder)
-            if result.success and self.retreat > 0:
+            if self.retreat > 0 and result.success:
                 # A handle or lid edge still in the fingers: the effects hold, but no motion
                 # can start from a hand closed on a fixture (the drawer's knob).
                 if any(pinched(world, body.name) for body in world.spec.fixtures):
                     let_go(world, self.retreat, skill.control)
-            elif not result.success and self.retreat > 0:
+            elif self.retreat > 0:
                 # A section cut short leaves the hand against something; the replan cannot
                 # start a motion in collision. What the hand holds, it keeps.
                 holding = any(pinched(world, body.name) for body in world.spec.objects)
