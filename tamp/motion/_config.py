@@ -47,7 +47,18 @@ class MotionConfig:
     after a 0.1 s plan. Counted in checks, not seconds, so a query gives the same path
     however loaded the machine is."""
 
+    start_escape: float = 0.04
+    """A start in collision may be left by one straight, unchecked segment to a free
+    configuration at most this far in sweep (metres; 0 to refuse such a start), as MoveIt's
+    FixStartStateCollision does. An arm that a blocked motion left touching what blocked it
+    starts in collision; refusing it made every motion from there fail, and the planner
+    sampled goals until its time ran out."""
+    escape_attempts: int = 30
+    """Random escape directions tried at each of a quarter, a half and all of `start_escape`."""
+
     def __post_init__(self) -> None:
+        if self.start_escape < 0 or self.escape_attempts < 0:
+            raise ValueError("start_escape and escape_attempts must be non-negative")
         if self.planner not in PLANNERS:
             raise ValueError(
                 f"unknown motion planner {self.planner!r}; known: {', '.join(PLANNERS)}"

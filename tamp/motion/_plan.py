@@ -1,6 +1,7 @@
 """`plan_motion`: a verified, shortcut joint path between two configurations.
 
-The pipeline: check the query (bounds, start and goal free), try the straight segment, else run
+The pipeline: check the query (bounds, start and goal free; a start in collision is first left
+for a free configuration nearby, if there is one), try the straight segment, else run
 the configured planner; shortcut the raw path; re-validate the whole path at the fine
 resolution. A path that fails re-validation is never returned: the planner is run again at the
 fine resolution with the time that is left.
@@ -45,6 +46,9 @@ class MotionResult:
     """The returned path's length, metres of sweep."""
     direct: bool = False
     """Whether the straight segment did, without the planner."""
+    escaped: bool = False
+    """Whether the start was in collision and the path's first segment, unchecked, leaves it
+    (`MotionConfig.start_escape`)."""
 
     @property
     def solved(self) -> bool:
@@ -75,6 +79,8 @@ def plan_motion(
         raw: float = 0.0,
         direct: bool = False,
     ) -> MotionResult:
+        if escape is not None and path:
+            path = [np.asarray(start, dtype=float), *path]
         conf_path = tuple(tuple(float(v) for v in q) for q in path)
         return MotionResult(
             status,
@@ -86,8 +92,10 @@ def plan_motion(
             raw,
             path_sweep(problem.space, conf_path) if conf_path else 0.0,
             direct,
+            escape is not None,
         )
 
+    escape: Array | None = None
     for name, q in (("start", q_start), ("goal", q_goal)):
         if q.shape != (problem.space.dimension,):
             raise ValueError(
@@ -96,7 +104,12 @@ def plan_motion(
         if not problem.space.within(q):
             return result(MotionStatus.NO_MOTION, reason=f"{name} outside the joint limits")
         if not problem.valid(q):
-            return result(MotionStatus.NO_MOTION, reason=f"{name} in collision")
+            if name == "start":
+                escape = _escape(problem, q_start, rng, config)
+            if escape is None:
+                return result(MotionStatus.NO_MOTION, reason=f"{name} in collision")
+    if escape is not None:
+        q_start = escape  # planned from the free configuration; `result` puts the start back
     if config.try_direct and problem.segment_valid(q_start, q_goal, config.verify_resolution):
         path = [q_start, q_goal]
         return result(MotionStatus.SOLVED, path, raw=path_sweep(problem.space, path), direct=True)
@@ -136,3 +149,20 @@ def plan_motion(
         MotionStatus.NO_MOTION,
         reason=f"no verified path within {config.time_limit:g} s ({config.planner})",
     )
+
+
+def _escape(
+    problem: MotionProblem, q: Array, rng: np.random.Generator, config: MotionConfig
+) -> Array | None:
+    """A free configuration near `q` (in collision), the nearest of three rings of random
+    directions first (see `MotionConfig.start_escape`); None if there is none."""
+    space = problem.space
+    weights = np.asarray(space.weights)
+    for fraction in (0.25, 0.5, 1.0):
+        for _ in range(config.escape_attempts):
+            direction = rng.standard_normal(space.dimension)
+            step = direction * (fraction * config.start_escape / np.abs(direction * weights).sum())
+            candidate: Array = q + step
+            if space.within(candidate) and problem.valid(candidate):
+                return candidate
+    return None

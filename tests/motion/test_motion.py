@@ -80,6 +80,25 @@ def test_a_goal_in_collision_is_no_motion_at_once(planner: str) -> None:
 
 
 @pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
+def test_a_start_touching_an_obstacle_is_left_by_one_short_segment(planner: str) -> None:
+    problem = wall(0.02)
+    start = (0.505, 0.5)  # inside the wall by 5 mm: a blocked arm left touching it
+    config = MotionConfig(planner=planner)
+    result = plan_motion(problem, start, (0.1, 0.5), np.random.default_rng(0), config)
+    assert result.solved and result.escaped
+    assert result.path[0] == start and result.path[-1] == (0.1, 0.5)
+    assert SPACE.sweep(result.path[0], result.path[1]) <= config.start_escape + 1e-9
+    assert problem.valid(np.array(result.path[1]))
+    assert problem.first_invalid_segment(result.path[1:], config.verify_resolution) is None
+    refused = plan_motion(
+        problem, start, (0.1, 0.5), np.random.default_rng(0), MotionConfig(start_escape=0.0)
+    )
+    assert refused.status is MotionStatus.NO_MOTION and refused.reason == "start in collision"
+    deep = plan_motion(wall(0.2), (0.5, 0.5), (0.1, 0.5), np.random.default_rng(0), config)
+    assert deep.reason == "start in collision"  # 10 cm deep: no escape within 4 cm
+
+
+@pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
 def test_an_enclosed_goal_is_no_motion_within_the_time_limit(planner: str) -> None:
     def free(q: np.ndarray) -> bool:  # a closed box around the goal
         return not (0.05 >= max(abs(q[0] - 0.8), abs(q[1] - 0.8)) >= 0.03)
