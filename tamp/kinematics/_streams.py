@@ -9,7 +9,7 @@ states come from `PreActionSpec`s: where the held object should be relative to a
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -144,26 +144,45 @@ class RobotStreams:
         # The fingers open wider than the grasp and stop above the table: nothing is ignored
         # but what the task says the pick may brush.
         ignore = scene.pick_ignores.get(obj, ())
-        at_grasp = scene.kinematics.solve(X_WG, rng, ignore=ignore, config=scene.ik)
+        kinematics = scene.kinematics
+        X_WA = X_WG @ Pose((0.0, 0.0, -scene.approach))
+        at_grasp = kinematics.solve(X_WG, rng, ignore=ignore, config=scene.ik)
         if not at_grasp.solved:
             return None
-        X_WA = X_WG @ Pose((0.0, 0.0, -scene.approach))
         # Seeded at the grasp so the joint path stays close to the straight Cartesian one.
-        at_approach = scene.kinematics.solve(
-            X_WA,
-            rng,
-            seed=at_grasp.q,
-            ignore=scene.pick_ignores.get(obj, ()),
-            config=replace(scene.ik, restarts=0),
+        at_approach = kinematics.solve(
+            X_WA, rng, seed=at_grasp.q, ignore=ignore, config=replace(scene.ik, restarts=0)
         )
-        if not at_approach.solved:
-            return None
-        with arm_motion_problem(scene.kinematics, ignore=ignore) as problem:
-            if not self._straight(at_approach.q, at_grasp.q, X_WA, X_WG):
-                return None  # the arm swung round: not a straight approach
-            if not problem.segment_valid(at_approach.q, at_grasp.q, scene.motion.verify_resolution):
+        if not (
+            at_approach.solved
+            and self._approach_free(at_approach.q, at_grasp.q, X_WA, X_WG, ignore)
+        ):
+            # The configuration found at the grasp can sit by a joint limit from which the arm
+            # cannot back off in a straight line (a pod in an opened drawer: 5 grasps of 8).
+            # From above, where the arm is freer, the other way round often works.
+            at_approach = kinematics.solve(X_WA, rng, ignore=ignore, config=scene.ik)
+            if not at_approach.solved:
+                return None
+            at_grasp = kinematics.solve(
+                X_WG, rng, seed=at_approach.q, ignore=ignore, config=replace(scene.ik, restarts=0)
+            )
+            if not (
+                at_grasp.solved
+                and self._approach_free(at_approach.q, at_grasp.q, X_WA, X_WG, ignore)
+            ):
                 return None
         return at_approach.q, Trajectory((at_approach.q, at_grasp.q))
+
+    def _approach_free(
+        self, q_approach: Conf, q_grasp: Conf, X_WA: Pose, X_WG: Pose, ignore: Sequence[str]
+    ) -> bool:
+        """Whether the joint path between the two keeps the gripper on the straight line (it
+        did not swing round) and is free of collisions, `ignore`d bodies apart."""
+        scene = self.scene
+        with arm_motion_problem(scene.kinematics, ignore=ignore) as problem:
+            return self._straight(q_approach, q_grasp, X_WA, X_WG) and problem.segment_valid(
+                q_approach, q_grasp, scene.motion.verify_resolution
+            )
 
     def _straight(self, q1: Conf, q2: Conf, X_W1: Pose, X_W2: Pose) -> bool:
         """Whether the joint path from `q1` to `q2` keeps the grasp frame within

@@ -1,11 +1,19 @@
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
 
-from tamp.kinematics import Attachment, CollisionChecker, IkConfig, Kinematics
+from tamp.kinematics import (
+    Attachment,
+    CollisionChecker,
+    IkConfig,
+    IkResult,
+    IkStatus,
+    Kinematics,
+)
 from tamp.kinematics._grasps import sample_grasps
 from tamp.kinematics._placements import resting_pose, sample_placements
 from worlds.drake_world import DrakeWorld
@@ -166,3 +174,37 @@ def test_top_grasps_keep_the_fingertips_off_the_table() -> None:
         "    parts: [{box: [0.08, 0.009, 0.0005], at: {xyz: [0, 0, 0.0005]}}]\n"
     ).body("foil")
     assert next(sample_grasps(too_thin, rng, kind="top"), None) is None
+
+
+def test_a_pick_whose_arm_cannot_back_off_from_the_grasp_solves_from_above_first() -> None:
+    from tamp.kinematics._streams import RobotStreams, Scene
+
+    scene = Scene.build(SPEC)
+    scene.set_poses({"can": resting_pose(SPEC.body("can"), 0.05, 0.05, 0.0)})
+    streams = RobotStreams(scene)
+    rng = np.random.default_rng(0)
+    (grasp,) = next(streams.sample_grasp("can", rng))
+    solve = scene.kinematics.solve
+    seeded: list[bool] = []
+    refuse: set[int] = set()
+
+    def refusing(X_WG: Pose, rng: np.random.Generator, **options: object) -> IkResult:
+        result = solve(X_WG, rng, **options)  # type: ignore[arg-type]
+        seeded.append(options.get("seed") is not None)
+        return replace(result, status=IkStatus.NO_SOLUTION) if len(seeded) in refuse else result
+
+    scene.kinematics.solve = refusing  # type: ignore[method-assign]
+    X_WO = scene.world.pose("can")
+    refuse.add(2)  # the approach from the grasp's configuration
+    picked = streams.inverse_kinematics("can", X_WO, grasp, rng)
+    assert picked is not None
+    # grasp, approach from it (refused), approach from where the arm is, grasp from it
+    assert seeded == [False, True, False, True]
+    approach, path = picked
+    assert path.path[0] == approach
+    assert (
+        scene.kinematics.forward(path.path[-1]).distance_to(X_WO @ grasp.X_GO.inverse()) < 2e-3
+    )
+    seeded.clear()
+    refuse.add(4)  # and the grasp from the approach's
+    assert streams.inverse_kinematics("can", X_WO, grasp, rng) is None
