@@ -85,6 +85,11 @@ def bc_at_rl_std(task: str, bc: Path, rl: Path, out: Path) -> Path:
     return out
 
 
+def write(out: Path, results: dict[str, Any]) -> None:
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(json.dumps(results, indent=2) + "\n")
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--tasks", default="square")
@@ -103,6 +108,8 @@ def main() -> int:
             print(f"no BC policies in {bc}: run benchmarks/bc.py first", file=sys.stderr)
             return 2
         rows: dict[str, Any] = {"bc": evaluate(task, bc, args.episodes, args.workers)}
+        results["tasks"][task] = rows
+        rows["paper"] = {"bc": PAPER[task][0], "spire": PAPER[task][1]} if task in PAPER else None
         runs = [(mode, None) for mode in args.modes.split(",") if mode]
         runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
         for mode, alpha in runs:
@@ -114,10 +121,8 @@ def main() -> int:
             if mode != "scratch" and alpha is None:
                 control = bc_at_rl_std(task, bc, out, DATA / task / f"{args.bc}-at-{name}-std")
                 rows[f"bc-at-{name}-std"] = evaluate(task, control, args.episodes, args.workers)
-        rows["paper"] = {"bc": PAPER[task][0], "spire": PAPER[task][1]} if task in PAPER else None
-        results["tasks"][task] = rows
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(json.dumps(results, indent=2) + "\n")
+            write(args.out, results)  # after every run: a long benchmark stopped keeps the rest
+        write(args.out, results)
     lines = ["| task | method | success | mean steps |", "|---|---|---|---|"]
     for task, rows in results["tasks"].items():
         for name, row in rows.items():
