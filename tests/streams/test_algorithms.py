@@ -242,6 +242,40 @@ def test_fluent_streams_see_the_state_they_are_used_in() -> None:
         assert [("on", "a"), ("on", "b")] in seen
 
 
+def test_a_fluent_stream_that_keeps_failing_makes_way_for_a_longer_plan() -> None:
+    # The gate is never passable in a state where a lamp is lit (every state here): the short
+    # plan fails each time it is bound, and the optimistic planner must learn that, as it does
+    # for streams without fluents, rather than propose it again and again.
+    domain = parse_domain("""(define (domain gate) (:requirements :strips :typing)
+      (:types gate lamp route)
+      (:predicates (Gate ?g - gate) (Lit ?l - lamp) (Passable ?g - gate) (Route ?r - route)
+                   (Walked) (Done))
+      (:action pass :parameters (?g - gate) :precondition (and (Gate ?g) (Passable ?g)) :effect (Done))
+      (:action walk :parameters () :precondition (and) :effect (Walked))
+      (:action light :parameters (?l - lamp) :precondition (and) :effect (Lit ?l))
+      (:action arrive :parameters (?r - route) :precondition (and (Walked) (Route ?r)) :effect (Done)))""")
+    problem = parse_problem(
+        """(define (problem p) (:domain gate) (:objects g - gate l - lamp)
+      (:init (Gate g) (Lit l)) (:goal (Done)))""",
+        domain,
+    )
+    streams = """(define (stream gate)
+      (:stream passable :inputs (?g - gate) :domain (Gate ?g) :fluents (Lit)
+       :certified (Passable ?g))
+      (:stream route :inputs (?l - lamp) :domain (Lit ?l) :outputs (?r - route)
+       :certified (Route ?r)))"""
+    bindings = {
+        "passable": from_test(lambda gate, fluents: False),
+        "route": from_sampler(lambda lamp: ("r1",)),
+    }
+    stream_problem = StreamProblem.create(Task(domain, problem), streams, bindings)
+    for algorithm in ("adaptive", "focused"):
+        result = solve(stream_problem, SolveConfig(algorithm=algorithm, max_time=5))
+        assert result.solved, (algorithm, result.reason)
+        assert [a.name for a in result.plan] == ["walk", "arrive"]
+        assert len(result.trace.iterations) < 10  # not one short plan after another
+
+
 def test_anytime_improvement_keeps_the_best_plan() -> None:
     problem = load_task_directory(EXAMPLES / "continuous_2d")
     first = solve(problem, SolveConfig(max_time=20))
