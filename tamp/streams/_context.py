@@ -234,12 +234,6 @@ class SolveContext:
             batch = []
         seconds = time.perf_counter() - start
         instance.calls += 1
-        if instance.fluent_facts:
-            # The optimistic problem knows a fluent stream by its inputs alone: unless its calls
-            # in real states count there, an instance that always fails (a motion to `qhat`)
-            # keeps its level and comes back in every optimistic plan (Coffee: 5900 plans in
-            # 60 s, all the same).
-            self.instance(stream, instance.inputs).calls += 1
         if stream.is_test and not error:
             instance.exhausted = True
         results = []

@@ -196,6 +196,13 @@ def advance(
         binding.consumed = instance.results.index(produced[0])
     if binding.consumed >= len(instance.results):
         if instance.exhausted:
+            if fluent_facts:
+                # Planned again where it is known to have nothing more. The optimistic problem
+                # knows a fluent stream by its inputs alone, so unless this counts there, an
+                # instance that always fails (a motion to `qhat`) keeps its level and returns in
+                # every optimistic plan (Coffee: 5900 plans in 60 s, all the same). Counted only
+                # on such a repeat: a first failure in one state says little about the others.
+                context.instance(stream, inputs).calls += 1
             return None, False
         context.call(instance)
         if binding.consumed >= len(instance.results):
