@@ -2,7 +2,7 @@
 ; frame's hook. Both are learned actions (two handoff sections): move, pick(frame), move,
 ; insert(frame), move, pick(tool), move, hang(tool).
 (define (domain tool_hang)
-  (:requirements :strips :typing :negative-preconditions)
+  (:requirements :strips :typing :negative-preconditions :existential-preconditions)
   (:types obj pose grasp conf traj policy)
   (:constants qhat - conf insert-policy hang-policy - policy)
   (:predicates
@@ -48,7 +48,10 @@
   ; learned: from PreHang states to Hung states; the object ends at its nominal pose
   (:action hang
     :parameters (?o - obj ?g - grasp ?q1 - conf ?h - obj ?ph - pose ?p - pose ?pi - policy)
+    ; only on a frame standing in the stand: on one lying on the table, the planner tried
+    ; hanging first and spent 1.5 s on each pre-hang sample, all below the table
     :precondition (and (PreHang ?o ?g ?q1 ?h ?ph ?pi) (Hanging ?o ?h ?ph ?p) (Hangs ?o ?h)
+                       (exists (?s - obj) (Inserted ?h ?s insert-policy))
                        (AtPose ?h ?ph) (AtGrasp ?o ?g) (AtConf ?q1))
     :effect (and (Hung ?o ?h ?pi) (AtPose ?o ?p) (HandEmpty) (AtConf qhat) (CanMove)
                  (not (AtGrasp ?o ?g)) (not (AtConf ?q1)))))
