@@ -44,6 +44,8 @@ def test_every_task_plans_with_real_grasps_configurations_and_poses(
     names = [a.name for a in result.plan]
     for learned in TASKS[name].learned:
         assert learned in names
+    if name == "tool_hang":  # the tool hangs on a standing frame only
+        assert names.index("insert") < names.index("hang")
     for action in result.plan:
         for value in action.values:
             assert not (isinstance(value, str) and value.startswith("#"))
