@@ -28,7 +28,9 @@ objects:
     mass: 0.05
     # Two cubes side by side, to lie across the top of piece 1: one box, so that grasps are
     # sampled along the whole bar (per cube, half of them put a finger into the other cube).
-    region: {x: [-0.15, -0.05], y: [-0.25, -0.15], yaw: [-3.1416, 3.1416]}
+    # At least 5 cm from the base's edge: inserting piece 1 can shove the base 4 cm, and a
+    # piece 2 left 1.5 cm from it had no top grasp whose fingers cleared it.
+    region: {x: [-0.15, -0.05], y: [-0.28, -0.19], yaw: [-3.1416, 3.1416]}
     parts:
       - {box: [0.04, 0.02, 0.02], at: {xyz: [0, 0, 0.02]}, color: [0.85, 0.3, 0.25, 1]}
 variants:
