@@ -5,13 +5,14 @@ from __future__ import annotations
 
 import enum
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
 from tamp.language import load_domain
 from tamp.streams import PlanAction, SolveConfig, solve
+from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks._task import TaskInstance
 
@@ -25,6 +26,9 @@ class Outcome(enum.Enum):
     `retry_learned`)."""
     REPLAN_LIMIT = "replan limit"
     TIME_LIMIT = "time limit"
+    OBJECT_LOST = "object lost"
+    """An object fell off the table: no plan can reach it, so none is looked for (the episode
+    would otherwise count as the planner's failure)."""
 
 
 @dataclass(frozen=True)
@@ -123,6 +127,10 @@ def run_episode(
             report.outcome, report.reason = Outcome.TIME_LIMIT, f"{config.max_seconds:g} s spent"
             break
         state = instance.observe(world)
+        lost = _lost(instance, state.poses)
+        if lost:
+            report.outcome, report.reason = Outcome.OBJECT_LOST, lost
+            break
         planning = time.perf_counter()
         solve_config = config.solve
         if solve_config.max_time > remaining:
@@ -148,6 +156,19 @@ def run_episode(
                 break
     report.seconds = time.perf_counter() - start
     return report
+
+
+def _lost(instance: TaskInstance, poses: Mapping[str, Pose]) -> str:
+    """Which object is off the table, and where ("" if none): below the table's underside, or
+    outside its footprint and below its top."""
+    table = instance.spec.table
+    half = (table.size[0] / 2, table.size[1] / 2)
+    for name, pose in poses.items():
+        x, y, z = pose.xyz
+        outside = abs(x - table.center[0]) > half[0] or abs(y - table.center[1]) > half[1]
+        if z < -table.thickness or (outside and z < 0.0):
+            return f"{name} fell off the table (at {x:.2f}, {y:.2f}, {z:.2f} m)"
+    return ""
 
 
 def _execute(

@@ -127,3 +127,13 @@ def test_an_object_that_turned_in_the_hand_fails_its_holding_motion(
     assert step.status is StepStatus.FAILED
     assert re.fullmatch(r"nut turned (39|40|41) degrees in the hand", step.reason), step.reason
     assert pinched(world, "nut")  # still held: the replan starts from the observed grasp
+
+
+def test_an_object_off_the_table_ends_the_episode_without_planning(
+    world: PyBulletWorld, square: TaskInstance
+) -> None:
+    world.set_pose("nut", Pose((0.3, 0.7, -0.4)))  # fallen past the table's far edge
+    report = run_episode(world, square, nominal_outcomes(square))
+    assert report.outcome is Outcome.OBJECT_LOST
+    assert report.reason == "nut fell off the table (at 0.30, 0.70, -0.40 m)"
+    assert report.plans == [] and report.planning_seconds == []
