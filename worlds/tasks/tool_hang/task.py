@@ -42,13 +42,22 @@ ARM_START, ARM_END = np.array([0.18, 0.0, 0.00375]), np.array([0.18, 0.095, 0.00
 RING_INNER, FRAME_THICKNESS = 0.0105, 0.0075
 
 
+SEATED = 0.01
+"""Metres the frame's end may stand above the socket's floor once inserted: 3 of the socket's 4
+cm hold it. `success` allows tasks.md's 5 cm, which a frame resting on the socket's rim, 3.8 cm
+up, also met; the insert section ended there and the frame fell at the next touch."""
+
+
 def frame_inserted(world: PyBulletWorld) -> bool:
-    """The stand upright and the frame's end in its socket (the first half of `success`)."""
+    """The stand upright and the frame's end down in its socket (the first half of `success`,
+    held to `SEATED`)."""
     stand, frame = world.pose("stand"), world.pose("frame")
     if stand.rotation()[2, 2] < math.cos(math.radians(10)):
         return False
     end = stand.inverse() @ frame
-    return abs(end.xyz[2] - SOCKET.xyz[2]) < 0.05 and max(abs(end.xyz[0]), abs(end.xyz[1])) <= 0.006
+    return (
+        abs(end.xyz[2] - SOCKET.xyz[2]) < SEATED and max(abs(end.xyz[0]), abs(end.xyz[1])) <= 0.006
+    )
 
 
 def success(world: PyBulletWorld) -> bool:
