@@ -159,14 +159,12 @@ def run_episode(
 
 
 def _lost(instance: TaskInstance, poses: Mapping[str, Pose]) -> str:
-    """Which object is off the table, and where ("" if none): below the table's underside, or
-    outside its footprint and below its top."""
-    table = instance.spec.table
-    half = (table.size[0] / 2, table.size[1] / 2)
+    """Which object fell off the table, and where ("" if none): below the table's underside.
+    (Not "outside the table's footprint": an object's origin can overhang the edge while the
+    object lies on the table, as Tool Hang's frame, 18 cm long, does.)"""
     for name, pose in poses.items():
-        x, y, z = pose.xyz
-        outside = abs(x - table.center[0]) > half[0] or abs(y - table.center[1]) > half[1]
-        if z < -table.thickness or (outside and z < 0.0):
+        if pose.xyz[2] < -instance.spec.table.thickness:
+            x, y, z = pose.xyz
             return f"{name} fell off the table (at {x:.2f}, {y:.2f}, {z:.2f} m)"
     return ""
 

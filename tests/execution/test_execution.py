@@ -19,6 +19,7 @@ from tamp.execution import (
     nominal_outcomes,
     run_episode,
 )
+from tamp.execution._loop import _lost
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
@@ -137,3 +138,6 @@ def test_an_object_off_the_table_ends_the_episode_without_planning(
     assert report.outcome is Outcome.OBJECT_LOST
     assert report.reason == "nut fell off the table (at 0.30, 0.70, -0.40 m)"
     assert report.plans == [] and report.planning_seconds == []
+    # An origin past the edge at the table's height is an object overhanging it, not lost.
+    overhanging = Pose((0.0, square.spec.table.size[1] / 2 + 0.02, -1e-5))
+    assert _lost(square, {"nut": overhanging}) == ""
