@@ -146,32 +146,24 @@ class RobotStreams:
         ignore = scene.pick_ignores.get(obj, ())
         kinematics = scene.kinematics
         X_WA = X_WG @ Pose((0.0, 0.0, -scene.approach))
-        at_grasp = kinematics.solve(X_WG, rng, ignore=ignore, config=scene.ik)
-        if not at_grasp.solved:
-            return None
-        # Seeded at the grasp so the joint path stays close to the straight Cartesian one.
-        at_approach = kinematics.solve(
-            X_WA, rng, seed=at_grasp.q, ignore=ignore, config=replace(scene.ik, restarts=0)
-        )
-        if not (
-            at_approach.solved
-            and self._approach_free(at_approach.q, at_grasp.q, X_WA, X_WG, ignore)
-        ):
-            # The configuration found at the grasp can sit by a joint limit from which the arm
-            # cannot back off in a straight line (a pod in an opened drawer: 5 grasps of 8).
-            # From above, where the arm is freer, the other way round often works.
-            at_approach = kinematics.solve(X_WA, rng, ignore=ignore, config=scene.ik)
-            if not at_approach.solved:
+        # Grasp first, the approach seeded from it so the joint path stays close to the straight
+        # Cartesian one. The configuration found at the grasp can sit by a joint limit from
+        # which the arm cannot back off in a straight line (a pod in an opened drawer: 5 grasps
+        # of 8); from above, where the arm is freer, the other way round often works.
+        for grasp_first in (True, False):
+            first, second = (X_WG, X_WA) if grasp_first else (X_WA, X_WG)
+            solved = kinematics.solve(first, rng, ignore=ignore, config=scene.ik)
+            if not solved.solved:
                 return None
-            at_grasp = kinematics.solve(
-                X_WG, rng, seed=at_approach.q, ignore=ignore, config=replace(scene.ik, restarts=0)
+            seeded = kinematics.solve(
+                second, rng, seed=solved.q, ignore=ignore, config=replace(scene.ik, restarts=0)
             )
-            if not (
-                at_grasp.solved
-                and self._approach_free(at_approach.q, at_grasp.q, X_WA, X_WG, ignore)
-            ):
-                return None
-        return at_approach.q, Trajectory((at_approach.q, at_grasp.q))
+            if not seeded.solved:
+                continue
+            q_grasp, q_approach = (solved.q, seeded.q) if grasp_first else (seeded.q, solved.q)
+            if self._approach_free(q_approach, q_grasp, X_WA, X_WG, ignore):
+                return q_approach, Trajectory((q_approach, q_grasp))
+        return None
 
     def _approach_free(
         self, q_approach: Conf, q_grasp: Conf, X_WA: Pose, X_WG: Pose, ignore: Sequence[str]
