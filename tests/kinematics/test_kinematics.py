@@ -202,9 +202,7 @@ def test_a_pick_whose_arm_cannot_back_off_from_the_grasp_solves_from_above_first
     assert seeded == [False, True, False, True]
     approach, path = picked
     assert path.path[0] == approach
-    assert (
-        scene.kinematics.forward(path.path[-1]).distance_to(X_WO @ grasp.X_GO.inverse()) < 2e-3
-    )
+    assert scene.kinematics.forward(path.path[-1]).distance_to(X_WO @ grasp.X_GO.inverse()) < 2e-3
     seeded.clear()
     refuse.add(4)  # and the grasp from the approach's
     assert streams.inverse_kinematics("can", X_WO, grasp, rng) is None
