@@ -216,3 +216,17 @@ def test_a_held_object_can_go_back_where_the_episode_started_it() -> None:
     assert "(Placement tool p0-tool)" in text
     problem = instance.stream_problem(instance.scene(), state)
     assert problem.values["p0-frame"] == instance.poses["frame"]
+
+
+def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
+    from worlds.tasks.tool_hang.task import SOCKET, frame_inserted
+
+    instance = sample_task(TASKS["tool_hang"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for body, pose in instance.poses.items():
+            world.set_pose(body, pose)
+        X_WS = world.pose("stand")
+        world.set_pose("frame", X_WS @ SOCKET)
+        assert frame_inserted(world)
+        world.set_pose("frame", Pose((0.0, 0.0, 0.038)) @ X_WS @ SOCKET)  # on the rim (seed 12)
+        assert not frame_inserted(world)  # within tasks.md's 5 cm, yet not in the socket
