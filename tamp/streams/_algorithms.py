@@ -106,6 +106,14 @@ class _Search:
         trace.add_time("retrace", time.perf_counter() - start)
         return skeleton
 
+    def record(self, outcome: tuple[list[PlanStep], float]) -> None:
+        """Keep a plan found if it is the cheapest yet; later searches must beat its cost."""
+        best = self.context.best
+        if best is None or outcome[1] < best[1]:
+            self.context.best = outcome
+            self.cost_bound = outcome[1]
+            self.context.trace.solutions.append((self.context.elapsed(), outcome[1]))
+
 
 def _finish(context: SolveContext, binding: PartialBinding) -> tuple[list[PlanStep], float] | str:
     start = time.perf_counter()
@@ -133,7 +141,6 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
     counter = itertools.count()
     skeletons: dict[tuple[str, ...], Skeleton] = {}
     order: list[Skeleton] = []
-    best: tuple[list[PlanStep], float] | None = None
     stale_version: tuple[int, int] | None = None
 
     def push(binding: PartialBinding) -> None:
@@ -167,13 +174,15 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
                 continue
             elif not queue:
                 return _no_plan(
-                    best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config)
+                    context.best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config)
                 )
             else:
                 stale_version = version
         elif not queue:
             return _no_plan(
-                best, SolveStatus.INFEASIBLE, "every skeleton failed and nothing new can be sampled"
+                context.best,
+                SolveStatus.INFEASIBLE,
+                "every skeleton failed and nothing new can be sampled",
             )
         sample_until = time.perf_counter() + max(
             config.search_sample_ratio * search_seconds, _MIN_SAMPLE_SECONDS
@@ -227,16 +236,13 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             outcome = _finish(context, child)
             if isinstance(outcome, str):
                 continue
-            if best is None or outcome[1] < best[1]:
-                best = outcome
-                search.cost_bound = outcome[1]
-                context.trace.solutions.append((context.elapsed(), outcome[1]))
+            search.record(outcome)
             if outcome[1] <= config.success_cost:
                 context.trace.add_time("sample", time.perf_counter() - sample_start)
                 return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
         context.trace.add_time("sample", time.perf_counter() - sample_start)
     return _no_plan(
-        best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
+        context.best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
     )
 
 
@@ -249,7 +255,6 @@ def _infeasible(optimistic: Optimistic, limit: int, config: SolveConfig) -> str:
 def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
     search = _Search(context, config)
     limit = config.initial_complexity
-    best: tuple[list[PlanStep], float] | None = None
     while not context.deadline.expired():
         optimistic, result, _ = search.plan(limit)
         if not result.solved:
@@ -258,7 +263,9 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
             if optimistic.cut and limit < config.max_complexity:
                 limit += 1
                 continue
-            return _no_plan(best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config))
+            return _no_plan(
+                context.best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config)
+            )
         skeleton = search.skeleton(optimistic, result)
         start = time.perf_counter()
         binding: PartialBinding | None = PartialBinding(skeleton)
@@ -272,14 +279,11 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
         outcome = _finish(context, binding)
         if isinstance(outcome, str):
             continue
-        if best is None or outcome[1] < best[1]:
-            best = outcome
-            search.cost_bound = outcome[1]
-            context.trace.solutions.append((context.elapsed(), outcome[1]))
+        search.record(outcome)
         if outcome[1] <= config.success_cost:
             return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
     return _no_plan(
-        best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
+        context.best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
     )
 
 
@@ -370,8 +374,10 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
     try:
         outcome = _ALGORITHMS[config.algorithm](context, config)
     except DeadlineExceeded:
-        outcome = _Outcome(
-            SolveStatus.TIMEOUT, [], None, f"the time limit of {config.max_time:g} s was reached"
+        outcome = _no_plan(
+            context.best,
+            SolveStatus.TIMEOUT,
+            f"the time limit of {config.max_time:g} s was reached",
         )
     context.trace.seconds["total"] = time.perf_counter() - start
     steps = tuple(PlanAction(s.name, s.args, context.describe_values(s.args)) for s in outcome.plan)

@@ -16,6 +16,7 @@ import numpy as np
 from tamp.deadline import Deadline
 from tamp.language import OBJECT, Parameter, StreamDeclaration
 from tamp.language._semantics import GroundAtom
+from tamp.search import PlanStep
 from tamp.streams._bindings import Binding
 from tamp.streams._problem import StreamProblem
 from tamp.streams._trace import StreamCall, Trace
@@ -98,6 +99,9 @@ class SolveContext:
         self.deadline = deadline
         self.started = time.perf_counter()
         self.trace = Trace()
+        self.best: tuple[list[PlanStep], float] | None = None
+        """The cheapest plan found so far and its cost: a deadline that interrupts a later
+        search still returns it."""
         task = problem.task
         self.types: dict[str, str] = {o.name: o.type for o in task.objects}
         self.values: dict[str, Any] = {

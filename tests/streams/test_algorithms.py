@@ -311,3 +311,25 @@ def test_a_goal_that_holds_gives_an_empty_plan(algorithm: str) -> None:
     problem = spots_problem({}, goal="(Item box)")
     result = solve(problem, SolveConfig(algorithm=algorithm, max_time=5))
     assert result.solved and result.plan == () and result.cost == 0
+
+
+def test_a_deadline_inside_a_later_search_keeps_the_plan_found(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from tamp.errors import DeadlineExceeded
+    from tamp.streams import _algorithms
+
+    instantiate = _algorithms.instantiate
+
+    def interrupted(context: Any, *args: Any) -> Any:
+        if context.best is not None:  # the deadline strikes while a plan is being improved on
+            raise DeadlineExceeded("the time limit was reached")
+        return instantiate(context, *args)
+
+    monkeypatch.setattr(_algorithms, "instantiate", interrupted)
+    problem = load_task_directory(EXAMPLES / "continuous_2d")
+    for algorithm in ("adaptive", "focused"):
+        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=20, success_cost=0))
+        assert result.solved and result.plan, (algorithm, result.reason)
+        assert result.cost == result.trace.solutions[-1][1]
+        assert "best plan found" in result.reason
