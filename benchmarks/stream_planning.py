@@ -111,6 +111,7 @@ def main() -> None:
                         "length": len(result.plan),
                         "stream_calls": len(result.trace.calls),
                         "iterations": len(result.trace.iterations),
+                        "phases": {k: round(v, 4) for k, v in result.trace.seconds.items()},
                         "geometry_error": problem_found,
                     }
                 )

@@ -9,6 +9,7 @@ problem small and prefers short chains of streams and instances that have not fa
 
 from __future__ import annotations
 
+from collections import defaultdict
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
@@ -26,10 +27,19 @@ class _Typed:
         self._context = context
         self._types = types
         self._hierarchy = context.problem.task.domain.types
+        self._members: dict[str, bool] = {}
 
     def __contains__(self, name: object) -> bool:
-        kind = self._context.types.get(name) if isinstance(name, str) else None
-        return kind is not None and any(self._hierarchy.is_subtype(kind, t) for t in self._types)
+        if not isinstance(name, str):
+            return False
+        member = self._members.get(name)
+        if member is None:
+            kind = self._context.types.get(name)
+            if kind is None:
+                return False
+            member = any(self._hierarchy.is_subtype(kind, t) for t in self._types)
+            self._members[name] = member  # an object's type never changes once it exists
+        return member
 
     def __iter__(self) -> Iterator[str]:
         return (n for n in self._context.types if n in self)
@@ -60,66 +70,101 @@ class Optimistic:
 
 
 def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Optimistic:
-    """The optimistic results up to complexity `limit` (see the module docstring)."""
+    """The optimistic results up to complexity `limit` (see the module docstring).
+
+    Facts enter the join database in order of complexity, and each instance is first met when
+    its last domain fact enters, so every optimistic fact gets the least complexity of its
+    derivations; each round joins only over the facts that have just entered (semi-naive
+    evaluation), not over the whole database again.
+    """
     # Real facts above the limit stay out too: samples drawn late (the k-th call of a sampler has
     # complexity k or more) only join the optimistic problem as the limit rises, which keeps it
     # from growing with every sample ever drawn.
     optimistic = Optimistic(real={a: c for a, c in context.facts.items() if c <= limit})
     database = Database()
-    complexity = dict(optimistic.real)
-    for atom in complexity:
-        database.add(atom[0], atom[1:])
+    complexity: dict[GroundAtom, int] = {}
+    """Facts in the database: their complexity is final."""
+    pending: dict[int, dict[GroundAtom, StreamResult | None]] = defaultdict(dict)
+    """Facts waiting to enter, by complexity; each with its optimistic certifier (None: real)."""
+    offered: dict[GroundAtom, int] = {}
+
+    def offer(atom: GroundAtom, level: int, result: StreamResult | None) -> None:
+        if atom in complexity:
+            return
+        known = offered.get(atom)
+        if known is not None:
+            real_over_optimistic = result is None and pending[known][atom] is not None
+            if known < level or (known == level and not real_over_optimistic):
+                return
+            del pending[known][atom]
+        offered[atom] = level
+        pending[level][atom] = result
+
+    for atom, level in optimistic.real.items():
+        offer(atom, level, None)
     streams = context.problem.streams.streams
     eager = {s.name: context.bindings[s.name].eager for s in streams}
     made: set[int] = set()
-    changed = True
-    while changed:
-        changed = False
-        for stream in streams:
-            context.deadline.check()
+
+    def visit(stream: StreamDeclaration, binding: dict[str, str], floor: int) -> None:
+        inputs = tuple(binding[p.name] for p in stream.inputs)
+        instance = context.instance(stream, inputs)
+        if (
+            eager[stream.name]
+            and not instance.calls
+            and not any(context.is_placeholder(i) for i in inputs)
+            and all(a in context.facts for a in _domain_facts(stream, binding))
+        ):
+            for real in context.call(instance):
+                for atom in real.certified:
+                    if atom not in optimistic.real:
+                        optimistic.real[atom] = real.complexity
+                    # Facts below the current complexity still enter next, not in the past.
+                    offer(atom, max(real.complexity, floor), None)
+        if instance.exhausted or id(instance) in made:
+            return
+        domain = _domain_facts(stream, binding)
+        level = max((complexity[a] for a in domain), default=0) + 1 + instance.calls
+        if level > limit:
+            optimistic.cut = True
+            return
+        made.add(id(instance))
+        outputs = context.placeholders(instance)
+        mapping = {**binding, **dict(zip((p.name for p in stream.outputs), outputs, strict=True))}
+        certified = tuple(
+            (a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.certified
+        )
+        result = StreamResult(instance, outputs, certified, level, optimistic=True)
+        for placeholder in outputs:
+            optimistic.producers[placeholder] = result
+        for atom in certified:
+            offer(atom, level, result)
+
+    for stream in streams:  # instances that need no facts at all
+        if not joins[stream.name].positive:
             for binding in joins[stream.name].bindings(database):
-                inputs = tuple(binding[p.name] for p in stream.inputs)
-                instance = context.instance(stream, inputs)
-                if (
-                    eager[stream.name]
-                    and not instance.calls
-                    and not any(context.is_placeholder(i) for i in inputs)
-                    and all(a in context.facts for a in _domain_facts(stream, binding))
-                ):
-                    for result in context.call(instance):
-                        for atom in result.certified:
-                            if atom not in complexity:
-                                complexity[atom] = result.complexity
-                                optimistic.real[atom] = result.complexity
-                                database.add(atom[0], atom[1:])
-                                changed = True
-                if instance.exhausted or id(instance) in made:
-                    continue
-                domain = [
-                    (a.predicate, *(binding.get(t, t) for t in a.args)) for a in stream.domain
-                ]
-                level = max((complexity[a] for a in domain), default=0) + 1 + instance.calls
-                if level > limit:
-                    optimistic.cut = True
-                    continue
-                made.add(id(instance))
-                outputs = context.placeholders(instance)
-                mapping = {
-                    **binding,
-                    **dict(zip((p.name for p in stream.outputs), outputs, strict=True)),
-                }
-                certified = tuple(
-                    (a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.certified
-                )
-                result = StreamResult(instance, outputs, certified, level, optimistic=True)
-                for placeholder in outputs:
-                    optimistic.producers[placeholder] = result
-                for atom in certified:
-                    if atom not in complexity:
-                        complexity[atom] = level
-                        optimistic.facts[atom] = result
-                        database.add(atom[0], atom[1:])
-                        changed = True
+                visit(stream, binding, 0)
+    while pending:
+        level = min(pending)
+        entering = pending.pop(level)
+        if not entering:
+            continue
+        context.deadline.check()
+        delta: dict[str, list[tuple[str, ...]]] = defaultdict(list)
+        for atom, result in entering.items():
+            complexity[atom] = level
+            del offered[atom]
+            if result is not None:
+                optimistic.facts[atom] = result
+            database.add(atom[0], atom[1:])
+            delta[atom[0]].append(atom[1:])
+        for stream in streams:
+            join = joins[stream.name]
+            for index, literal in enumerate(join.positive):
+                atoms = delta.get(literal.predicate)
+                if atoms:
+                    for binding in join.bindings(database, first=(index, atoms)):
+                        visit(stream, binding, level)
     for function in context.problem.streams.functions:
         for binding in joins[function.name].bindings(database):
             inputs = tuple(binding[p.name] for p in function.inputs)
