@@ -82,10 +82,10 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
     # from growing with every sample ever drawn.
     optimistic = Optimistic(real={a: c for a, c in context.facts.items() if c <= limit})
     database = Database()
+    # Facts in the database, whose complexity is final; facts waiting to enter, by complexity,
+    # each with its optimistic certifier (None: real); and the complexity each waits at.
     complexity: dict[GroundAtom, int] = {}
-    """Facts in the database: their complexity is final."""
     pending: dict[int, dict[GroundAtom, StreamResult | None]] = defaultdict(dict)
-    """Facts waiting to enter, by complexity; each with its optimistic certifier (None: real)."""
     offered: dict[GroundAtom, int] = {}
 
     def offer(atom: GroundAtom, level: int, result: StreamResult | None) -> None:
@@ -117,7 +117,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
         ):
             for real in context.call(instance):
                 for atom in real.certified:
-                    if atom not in optimistic.real:
+                    if atom not in optimistic.real and atom not in complexity:
                         optimistic.real[atom] = real.complexity
                     # Facts below the current complexity still enter next, not in the past.
                     offer(atom, max(real.complexity, floor), None)
