@@ -1,6 +1,7 @@
 ; Coffee Preparation (mimicgen CoffeePreparation): put the mug on the machine and open the lid
-; (section 1), open the drawer (section 2), pick the pod out of it, insert it and close the lid
-; (section 3). The placing, opening, inserting and closing are learned.
+; (the paper's section 1; two here, TAMP moving the hand from the mug to the lid), open the
+; drawer (section 2), pick the pod out of it, insert it and close the lid (section 3). The
+; placing, opening, inserting and closing are learned.
 (define (domain coffee_preparation)
   (:requirements :strips :typing :negative-preconditions :disjunctive-preconditions
                  :existential-preconditions :universal-preconditions :equality)
@@ -52,14 +53,12 @@
                        (AtPose ?h ?ph) (AtGrasp ?o ?g) (AtConf ?q1))
     :effect (and (Stacked ?o ?h ?pi) (AtPose ?o ?p) (HandEmpty) (AtConf qhat) (CanMove)
                  (not (AtGrasp ?o ?g)) (not (AtConf ?q1))))
-  ; learned, hand empty: from PreOpenLid states to LidOpen states
+  ; learned, hand empty: from PreOpenLid states to LidOpen states. Only from a sampled start:
+  ; straight after placing the mug (the paper's one section) the expert opened 7 lids of 11.
   (:action open-lid
     :parameters (?h - obj ?ph - pose ?q1 - conf ?pi - policy)
-    ; from a sampled start, or straight after placing the mug (one section)
-    :precondition (and (or (PreOpenLid ?h ?ph ?q1 ?pi)
-                           (and (= ?q1 qhat) (exists (?o - obj) (Stacked ?o ?h place-policy))
-                                (not (Closed ?h close-policy))))
-                       (Lidded ?h) (AtPose ?h ?ph) (HandEmpty) (AtConf ?q1))
+    :precondition (and (PreOpenLid ?h ?ph ?q1 ?pi) (Lidded ?h) (AtPose ?h ?ph) (HandEmpty)
+                       (AtConf ?q1))
     :effect (and (LidOpen ?h ?pi) (AtConf qhat) (CanMove) (not (AtConf ?q1)) (not (Closed ?h close-policy))))
   ; learned, hand empty: from PreClose states to Closed states (an open lid)
   (:action close
