@@ -46,6 +46,9 @@ def test_every_task_plans_with_real_grasps_configurations_and_poses(
         assert learned in names
     if name == "tool_hang":  # the tool hangs on a standing frame only
         assert names.index("insert") < names.index("hang")
+    if name == "coffee_preparation":  # the lid opens from a planned start, not from qhat
+        lid = next(a for a in result.plan if a.name == "open-lid")
+        assert "qhat" not in lid.args and names[names.index("open-lid") - 1] == "move"
     for action in result.plan:
         for value in action.values:
             assert not (isinstance(value, str) and value.startswith("#"))
