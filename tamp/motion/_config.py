@@ -54,7 +54,8 @@ class MotionConfig:
     starts in collision; refusing it made every motion from there fail, and the planner
     sampled goals until its time ran out."""
     escape_attempts: int = 30
-    """Random escape directions tried at each of a quarter, a half and all of `start_escape`."""
+    """Random escape directions tried at each of a quarter, a half and all of `start_escape`,
+    after each joint alone, both ways."""
 
     def __post_init__(self) -> None:
         if self.start_escape < 0 or self.escape_attempts < 0:

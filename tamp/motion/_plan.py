@@ -154,13 +154,16 @@ def plan_motion(
 def _escape(
     problem: MotionProblem, q: Array, rng: np.random.Generator, config: MotionConfig
 ) -> Array | None:
-    """A free configuration near `q` (in collision), the nearest of three rings of random
-    directions first (see `MotionConfig.start_escape`); None if there is none."""
+    """A free configuration near `q` (in collision), the nearest of three rings first (see
+    `MotionConfig.start_escape`); None if there is none. Each ring tries every single joint
+    both ways before random directions: a wrist folded onto the forearm comes free by one
+    joint, which random directions spread over seven joints rarely move far enough."""
     space = problem.space
     weights = np.asarray(space.weights)
+    axes = np.concatenate([np.eye(space.dimension), -np.eye(space.dimension)])
     for fraction in (0.25, 0.5, 1.0):
-        for _ in range(config.escape_attempts):
-            direction = rng.standard_normal(space.dimension)
+        randoms = rng.standard_normal((config.escape_attempts, space.dimension))
+        for direction in np.concatenate([axes, randoms]):
             step = direction * (fraction * config.start_escape / np.abs(direction * weights).sum())
             candidate: Array = q + step
             if space.within(candidate) and problem.valid(candidate):
