@@ -98,6 +98,18 @@ def test_a_start_touching_an_obstacle_is_left_by_one_short_segment(planner: str)
     assert deep.reason == "start in collision"  # 10 cm deep: no escape within 4 cm
 
 
+def test_a_start_one_joint_away_from_free_escapes_along_that_joint() -> None:
+    """Seven joints, free only where joint 0 has moved 3.5 cm of the 4 cm budget: a random
+    direction rarely puts 7/8 of its sweep into one joint (a folded wrist)."""
+    space = JointSpace((-1.0,) * 7, (1.0,) * 7, (1.0,) * 7)
+    problem = MotionProblem(space, lambda q: bool(q[0] > 0.035 or q[0] < -0.5))
+    start, goal = (0.0,) * 7, (0.5,) + (0.0,) * 6
+    result = plan_motion(problem, start, goal, np.random.default_rng(0), MotionConfig())
+    assert result.solved and result.escaped
+    step = np.array(result.path[1]) - np.array(result.path[0])
+    assert step[0] > 0.035 and np.allclose(step[1:], 0.0)
+
+
 @pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
 def test_an_enclosed_goal_is_no_motion_within_the_time_limit(planner: str) -> None:
     def free(q: np.ndarray) -> bool:  # a closed box around the goal
