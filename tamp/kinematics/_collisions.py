@@ -127,6 +127,18 @@ class CollisionChecker:
             for declaration in reversed(ids):
                 manager.RemoveDeclaration(declaration)
 
+    @contextmanager
+    def without_self(self) -> Iterator[None]:
+        """While in the block, the arm's links do not collide with one another (what holds a
+        start the simulator let the arm fold into)."""
+        manager = self._manager()
+        robot = GeometrySet(self._robot)
+        declaration = manager.ApplyTransient(CollisionFilterDeclaration().ExcludeWithin(robot))
+        try:
+            yield
+        finally:
+            manager.RemoveDeclaration(declaration)
+
     def grasp_pose(self, q: Joints) -> Pose:
         """X_WG at arm configuration `q` (the world's arm is left at `q`)."""
         self.world.set_arm(q)

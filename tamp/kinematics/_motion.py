@@ -102,5 +102,9 @@ def arm_motion_problem(
     def validity(q: Array) -> bool:
         return not checker.colliding(q, attachment, margin(q))
 
+    def self_free(q: Array) -> bool:
+        with checker.without_self():
+            return validity(q)
+
     with checker.world.preserved(), checker.holding(attachment, ignore):
-        yield MotionProblem(space, validity)
+        yield MotionProblem(space, validity, self_free)

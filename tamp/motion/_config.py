@@ -56,10 +56,15 @@ class MotionConfig:
     escape_attempts: int = 30
     """Random escape directions tried at each of a quarter, a half and all of `start_escape`,
     after each joint alone, both ways."""
+    self_escape: float = 0.2
+    """Metres of sweep a start that collides with the arm itself only may travel to a free
+    configuration, along a segment checked against everything else (`MotionProblem.self_free`;
+    0 to refuse). Closed-loop skills fold the wrist onto the forearm, which the simulator does
+    not prevent; one joint frees it, often further than `start_escape` allows unchecked."""
 
     def __post_init__(self) -> None:
-        if self.start_escape < 0 or self.escape_attempts < 0:
-            raise ValueError("start_escape and escape_attempts must be non-negative")
+        if min(self.start_escape, self.escape_attempts, self.self_escape) < 0:
+            raise ValueError("start_escape, self_escape and escape_attempts must be non-negative")
         if self.planner not in PLANNERS:
             raise ValueError(
                 f"unknown motion planner {self.planner!r}; known: {', '.join(PLANNERS)}"

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 import enum
 import time
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -154,18 +154,51 @@ def plan_motion(
 def _escape(
     problem: MotionProblem, q: Array, rng: np.random.Generator, config: MotionConfig
 ) -> Array | None:
-    """A free configuration near `q` (in collision), the nearest of three rings first (see
-    `MotionConfig.start_escape`); None if there is none. Each ring tries every single joint
-    both ways before random directions: a wrist folded onto the forearm comes free by one
-    joint, which random directions spread over seven joints rarely move far enough."""
+    """A free configuration near `q` (in collision), on three rings out to
+    `MotionConfig.start_escape`, the nearest first; then, for a start that collides with the arm itself only,
+    one further out along a segment free of everything else (`MotionConfig.self_escape`);
+    None if there is none. Each ring tries every single joint both ways before random
+    directions: a wrist folded onto the forearm comes free by one joint, which random
+    directions spread over seven joints rarely move far enough."""
+    attempts = config.escape_attempts
+    found = _nearest_free(problem, q, rng, config.start_escape, (0.25, 0.5, 1.0), attempts)
+    self_free = problem.self_free
+    if found is not None or self_free is None or config.self_escape <= 0 or not self_free(q):
+        return found
+
+    def segment_free(candidate: Array) -> bool:
+        steps = problem.space.steps(q, candidate, config.verify_resolution)[1:-1]
+        return all(self_free(p) for p in steps)
+
+    # Finer rings: the way out of a fold can be a narrow window (a little further along, the
+    # fingers meet the table).
+    rings = tuple(k / 10 for k in range(1, 11))
+    return _nearest_free(problem, q, rng, config.self_escape, rings, attempts, segment_free)
+
+
+def _nearest_free(
+    problem: MotionProblem,
+    q: Array,
+    rng: np.random.Generator,
+    reach: float,
+    rings: Sequence[float],
+    attempts: int,
+    segment_free: Callable[[Array], bool] | None = None,
+) -> Array | None:
+    """The first free configuration on the rings at these fractions of `reach` (sweep), in
+    order: each single joint both ways, then `attempts` random directions."""
     space = problem.space
     weights = np.asarray(space.weights)
     axes = np.concatenate([np.eye(space.dimension), -np.eye(space.dimension)])
-    for fraction in (0.25, 0.5, 1.0):
-        randoms = rng.standard_normal((config.escape_attempts, space.dimension))
+    for fraction in rings:
+        randoms = rng.standard_normal((attempts, space.dimension))
         for direction in np.concatenate([axes, randoms]):
-            step = direction * (fraction * config.start_escape / np.abs(direction * weights).sum())
+            step = direction * (fraction * reach / np.abs(direction * weights).sum())
             candidate: Array = q + step
-            if space.within(candidate) and problem.valid(candidate):
+            if (
+                space.within(candidate)
+                and problem.valid(candidate)
+                and (segment_free is None or segment_free(candidate))
+            ):
                 return candidate
     return None

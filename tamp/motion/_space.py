@@ -77,6 +77,9 @@ class MotionProblem:
 
     space: JointSpace
     validity: Callable[[Array], bool]
+    self_free: Callable[[Array], bool] | None = None
+    """Validity not counting the arm's collisions with itself, for leaving a start stuck in
+    itself only (`MotionConfig.self_escape`); None: such a start is treated like any other."""
     checks: int = field(default=0, init=False)
 
     def valid(self, q: Array) -> bool:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import math
 
 import numpy as np
 import pytest
@@ -108,6 +109,26 @@ def test_a_start_one_joint_away_from_free_escapes_along_that_joint() -> None:
     assert result.solved and result.escaped
     step = np.array(result.path[1]) - np.array(result.path[0])
     assert step[0] > 0.035 and np.allclose(step[1:], 0.0)
+
+
+def test_a_start_stuck_in_itself_leaves_further_without_crossing_the_world() -> None:
+    """8 cm deep in a self-collision (a folded wrist), a wall of the world 4 cm to its right."""
+
+    def world_free(q: np.ndarray) -> bool:
+        return not 0.24 <= q[0] <= 0.25
+
+    def valid(q: np.ndarray) -> bool:
+        return world_free(q) and math.dist(q, (0.2, 0.5)) > 0.08
+
+    start, goal = (0.2, 0.5), (0.05, 0.9)
+    stuck = MotionProblem(SPACE, valid, world_free)
+    result = plan_motion(stuck, start, goal, np.random.default_rng(0))
+    assert result.solved and result.escaped
+    escape = np.array(result.path[1])
+    assert math.dist(escape, start) > 0.08 and escape[0] < 0.24  # not through the wall
+    assert SPACE.sweep(start, escape) <= MotionConfig().self_escape + 1e-9
+    refused = plan_motion(MotionProblem(SPACE, valid), start, goal, np.random.default_rng(0))
+    assert refused.reason == "start in collision"  # too deep for the unchecked 4 cm
 
 
 @pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
