@@ -155,11 +155,11 @@ def _escape(
     problem: MotionProblem, q: Array, rng: np.random.Generator, config: MotionConfig
 ) -> Array | None:
     """A free configuration near `q` (in collision), on three rings out to
-    `MotionConfig.start_escape`, the nearest first; then, for a start that collides with the arm itself only,
-    one further out along a segment free of everything else (`MotionConfig.self_escape`);
-    None if there is none. Each ring tries every single joint both ways before random
-    directions: a wrist folded onto the forearm comes free by one joint, which random
-    directions spread over seven joints rarely move far enough."""
+    `MotionConfig.start_escape`, the nearest first; then, for a start that collides with the
+    arm itself only, one further out along a segment free of everything else
+    (`MotionConfig.self_escape`); None if there is none. Each ring tries every single joint
+    both ways before random directions: a wrist folded onto the forearm comes free by one
+    joint, which random directions spread over seven joints rarely move far enough."""
     attempts = config.escape_attempts
     found = _nearest_free(problem, q, rng, config.start_escape, (0.25, 0.5, 1.0), attempts)
     self_free = problem.self_free
