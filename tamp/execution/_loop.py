@@ -6,7 +6,7 @@ from __future__ import annotations
 import enum
 import time
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
@@ -132,11 +132,13 @@ def run_episode(
             report.outcome, report.reason = Outcome.OBJECT_LOST, lost
             break
         planning = time.perf_counter()
-        solve_config = config.solve
-        if solve_config.max_time > remaining:
-            from dataclasses import replace
-
-            solve_config = replace(solve_config, max_time=remaining)
+        # Each plan draws its own samples: with one seed for all, a replan from nearly the same
+        # state drew the same goal configuration as the move that had just been blocked there.
+        solve_config = replace(
+            config.solve,
+            seed=config.solve.seed + len(report.planning_seconds),
+            max_time=min(config.solve.max_time, remaining),
+        )
         result = solve(instance.stream_problem(scene, state), solve_config)
         report.planning_seconds.append(time.perf_counter() - planning)
         if not result.solved:

@@ -141,3 +141,26 @@ def test_an_object_off_the_table_ends_the_episode_without_planning(
     # An origin past the edge at the table's height is an object overhanging it, not lost.
     overhanging = Pose((0.0, square.spec.table.size[1] / 2 + 0.02, -1e-5))
     assert _lost(square, {"nut": overhanging}) == ""
+
+
+def test_each_plan_of_an_episode_draws_its_own_samples(
+    world: PyBulletWorld, square: TaskInstance, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """A replan from nearly the state of the last one must not draw the same samples: with one
+    seed, the move that had just been blocked at its goal was planned to that goal again."""
+    from tamp.execution import Handoff, RunConfig, _loop
+
+    seeds: list[int] = []
+
+    def recording(problem: object, config: SolveConfig) -> object:
+        seeds.append(config.seed)
+        return solve(problem, config)  # type: ignore[arg-type]
+
+    def failing(world: PyBulletWorld, action: PlanAction) -> Handoff:
+        return Handoff(action.name, action.args, False, 0, "failed on purpose")
+
+    monkeypatch.setattr(_loop, "solve", recording)
+    config = RunConfig(solve=SolveConfig(max_time=60, seed=7), max_plans=3)
+    report = run_episode(world, square, failing, config)
+    assert report.outcome is Outcome.REPLAN_LIMIT, report.reason
+    assert seeds == [7, 8, 9]
