@@ -203,10 +203,10 @@ def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
 def test_the_three_piece_experts_line_a_piece_up_with_its_nearest_symmetry() -> None:
     from skills.episode import EpisodeConfig, run_task
 
-    # Seed 4's plan lines piece 2 up a half turn from the nominal outcome (the wrist stalled
-    # at its limit, turning it back, before the expert took the nearest symmetry).
+    # Seed 10's second plan lines piece 2 up 178 degrees from the nominal outcome (the wrist
+    # stalled at its limit, turning it back, before the expert took the nearest symmetry).
     _, report = run_task(
-        EpisodeConfig(task="three_piece", seed=4, run=RunConfig(retry_learned=False))
+        EpisodeConfig(task="three_piece", seed=10, run=RunConfig(retry_learned=False))
     )
     assert report.outcome is Outcome.SUCCESS, report.reason
     assert [(h.action, h.success) for h in report.handoffs] == [
