@@ -133,6 +133,12 @@ def _no_plan(
     return _Outcome(status, [], None, reason)
 
 
+def _timed_out(context: SolveContext, config: SolveConfig) -> _Outcome:
+    """The best plan found, if any, once the time limit is reached."""
+    reason = f"the time limit of {config.max_time:g} s was reached"
+    return _no_plan(context.best, SolveStatus.TIMEOUT, reason)
+
+
 def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
     search = _Search(context, config)
     deadline = context.deadline
@@ -241,9 +247,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
                 context.trace.add_time("sample", time.perf_counter() - sample_start)
                 return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
         context.trace.add_time("sample", time.perf_counter() - sample_start)
-    return _no_plan(
-        context.best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
-    )
+    return _timed_out(context, config)
 
 
 def _infeasible(optimistic: Optimistic, limit: int, config: SolveConfig) -> str:
@@ -282,9 +286,7 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
         search.record(outcome)
         if outcome[1] <= config.success_cost:
             return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
-    return _no_plan(
-        context.best, SolveStatus.TIMEOUT, f"the time limit of {config.max_time:g} s was reached"
-    )
+    return _timed_out(context, config)
 
 
 def _incremental(context: SolveContext, config: SolveConfig) -> _Outcome:
@@ -358,9 +360,7 @@ def _incremental(context: SolveContext, config: SolveConfig) -> _Outcome:
                 None,
                 "every stream instance is exhausted and no plan exists",
             )
-    return _Outcome(
-        SolveStatus.TIMEOUT, [], None, f"the time limit of {config.max_time:g} s was reached"
-    )
+    return _timed_out(context, config)
 
 
 _ALGORITHMS = {"adaptive": _adaptive, "focused": _focused, "incremental": _incremental}
@@ -374,11 +374,7 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
     try:
         outcome = _ALGORITHMS[config.algorithm](context, config)
     except DeadlineExceeded:
-        outcome = _no_plan(
-            context.best,
-            SolveStatus.TIMEOUT,
-            f"the time limit of {config.max_time:g} s was reached",
-        )
+        outcome = _timed_out(context, config)
     context.trace.seconds["total"] = time.perf_counter() - start
     steps = tuple(PlanAction(s.name, s.args, context.describe_values(s.args)) for s in outcome.plan)
     made = {a for s in outcome.plan for a in s.args if a in set(context.new_objects)}
