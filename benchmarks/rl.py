@@ -66,6 +66,7 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
             agent=agent,
             frames=args.frames,
             workers=args.workers,
+            repeats=args.repeats,
             fill="scripted" if mode == "scratch" else str(bc),
         )
         train_rl(config)
@@ -99,6 +100,7 @@ def main() -> int:
     parser.add_argument("--kl-alphas", default="", help="ablation: comma-separated weights")
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
     results: dict[str, Any] = {"frames": args.frames, "bc": args.bc, "tasks": {}}

@@ -143,6 +143,7 @@ def _parser() -> argparse.ArgumentParser:
     rl.add_argument("--frames", type=int, default=20000, help="environment steps in all")
     rl.add_argument("--seed-frames", type=int, default=4000, help="frames before updates")
     rl.add_argument("--workers", type=int, default=2, help="TAMP workers")
+    rl.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     rl.add_argument("--backend", choices=("local", "ray"), default="local")
     rl.add_argument("--strategy", choices=("permissive", "sequential"), default="permissive")
     rl.add_argument("--step-limit", type=int, default=0, help="steps per section (0: the task's)")
@@ -495,6 +496,7 @@ def _train_rl(args: argparse.Namespace) -> int:
             frames=args.frames,
             seed_frames=args.seed_frames,
             workers=args.workers,
+            repeats=args.repeats,
             backend=args.backend,
             strategy=args.strategy,
             step_limit=args.step_limit,

@@ -7,8 +7,9 @@ URDF link frames (PyBullet's own base frame is the centre of mass; the conversio
 
 from __future__ import annotations
 
+import contextlib
 import tempfile
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -348,6 +349,17 @@ class PyBulletWorld:
             for link in body.links[1:]:
                 self.set_joint(body.name, f"{link.name}_joint", values[at])
                 at += 1
+
+    @contextlib.contextmanager
+    def snapshot(self) -> Iterator[Callable[[], None]]:
+        """The simulation as it is now, velocities and contacts included (unlike `state`);
+        the function yielded puts the world back to it, as often as called. Motor commands
+        are not part of it: the next control step sets them."""
+        saved = p.saveState(physicsClientId=self.client)
+        try:
+            yield lambda: p.restoreState(stateId=saved, physicsClientId=self.client)
+        finally:
+            p.removeState(saved, physicsClientId=self.client)
 
     def top(self, name: str) -> float:
         """The highest z of body `name`'s collision shapes (every link)."""

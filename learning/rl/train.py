@@ -72,6 +72,9 @@ class RLConfig:
     """Frames per update (DrQ-v2's update_every_steps)."""
     workers: int = 2
     """TAMP workers feeding the learner (`learning.scheduler`)."""
+    repeats: int = 1
+    """Plays of each section start TAMP delivers (`SchedulerConfig.repeats`): with short
+    sections planning dominates, and each repeat is a section at the price of its steps."""
     backend: str = "local"
     strategy: str = "permissive"
     fill: str = ""
@@ -100,8 +103,11 @@ class RLConfig:
             raise ValueError(f"mode {self.agent.mode!r} starts from a BC policy: give bc")
         if min(self.frames, self.update_every, self.checkpoint_every, self.window) < 1:
             raise ValueError("frames, update_every, checkpoint_every and window: at least 1")
-        if self.workers < 1 or self.step_limit < 0:
-            raise ValueError(f"workers {self.workers}: at least 1; step_limit: not negative")
+        if min(self.workers, self.repeats) < 1 or self.step_limit < 0:
+            raise ValueError(
+                f"workers {self.workers}, repeats {self.repeats}: at least 1; "
+                "step_limit: not negative"
+            )
         if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
             raise ValueError("seed_frames, eval_every, eval_episodes and history: not negative")
 
@@ -223,6 +229,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         fill=fill,
         seed=config.seed + frame,
         step_limit=config.step_limit,
+        repeats=config.repeats,
     )
     with TampScheduler(scheduler) as env:
         state = TrainingState.fresh(_agent(config, reference, action, env), config)

@@ -32,6 +32,11 @@ class SchedulerConfig:
     """Worker w's episode k runs seed + 100000 w + k."""
     step_limit: int = 0
     """Control steps per section; 0: the task's (100, or 200 for Tool Hang broad)."""
+    repeats: int = 1
+    """Times each handoff section of the trained action is played from the same start: the
+    world is put back to the state TAMP delivered (velocities and contacts too) before each
+    play after the first, so one plan pays for `repeats` sections. The episode goes on from
+    the last play."""
     planning_delay: float = 0.0
     """Seconds each plan is held back: a deliberately slow planner, to measure how the workers
     hide planning time (it sleeps, so it costs no CPU)."""
@@ -46,8 +51,8 @@ class SchedulerConfig:
     """Replacement workers started before the scheduler gives up (`SchedulerError`)."""
 
     def __post_init__(self) -> None:
-        if self.workers < 1:
-            raise ValueError(f"workers {self.workers}: at least 1")
+        if self.workers < 1 or self.repeats < 1:
+            raise ValueError(f"workers {self.workers}, repeats {self.repeats}: at least 1")
         if not 0.0 <= self.threshold <= 1.0:
             raise ValueError(f"threshold {self.threshold}: a success rate in [0, 1]")
         if self.window < 1 or self.step_limit < 0 or self.planning_delay < 0:

@@ -34,6 +34,8 @@ class SectionReady:
     other actions' sections (the T of the paper's efficiency remark)."""
     sent: float
     """`time.time()` when it was sent: the status queue is first come, first served."""
+    play: int = 0
+    """Which play of this start it is (0: as TAMP delivered it; `SchedulerConfig.repeats`)."""
 
 
 @dataclass(frozen=True)

@@ -316,5 +316,6 @@ def _info(ready: SectionReady) -> dict[str, Any]:
         "section": ready.section,
         "episode": ready.episode,
         "seed": ready.seed,
+        "play": ready.play,
         "planning_seconds": ready.planning_seconds,
     }

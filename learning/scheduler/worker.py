@@ -1,6 +1,7 @@
 """A TAMP worker: owns a world, runs TAMP (the paper's Algorithm 1) until the plan hands the
 trained action a section, reports it to the scheduler and waits; then either starts over or
-runs the section with the learner's actions, one message per step. A solved section lets the
+runs the section with the learner's actions, one message per step (`repeats` times from the same
+start, the world restored in between). A solved section lets the
 episode go on to its next section; an unsolved one ends the episode.
 
 The section runs through the same `LearnedSkill` loop a deployed policy does, with the learner
@@ -11,9 +12,11 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import functools
 import itertools
 import time
 import traceback
+from collections.abc import Callable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -29,7 +32,7 @@ from learning.scheduler.messages import (
     WorkerError,
 )
 from skills.episode import EpisodeConfig, load_registry
-from skills.observation import Observation, observe
+from skills.observation import Observation, ObservationSpec, observe
 from skills.section import Section
 from skills.skill import SectionResult, Step
 from tamp.execution import Handoff, run_episode
@@ -119,13 +122,30 @@ class _Worker:
         steps = self.config.step_limit or instance.section_steps
         section = Section.of(instance, action, steps)
         spec = self.skill.observation_for(section)
+        with world.snapshot() as restore:
+            for play in range(self.config.repeats):
+                if play:
+                    restore()
+                ready = functools.partial(SectionReady, self.number, index, k, instance.seed)
+                result = self._play(world, section, spec, ready, play, rng)
+        return Handoff(action.name, action.args, result.success, result.steps, result.reason)
+
+    def _play(
+        self,
+        world: PyBulletWorld,
+        section: Section,
+        spec: ObservationSpec,
+        ready: Callable[..., SectionReady],
+        play: int,
+        rng: np.random.Generator,
+    ) -> SectionResult:
+        """Offer the section from the world's current state (`ready` makes the message of it
+        from the observation, the planning time, the time and `play`); if accepted, the learner
+        plays it."""
         observation = observe(world, spec, section.bound)
         _check_finite(observation)
         planning = time.perf_counter() - self.since
-        ready = SectionReady(
-            self.number, index, k, instance.seed, observation, planning, time.time()
-        )
-        self.link.send(ready)
+        self.link.send(ready(observation, planning, time.time(), play))
         command = self.link.recv()
         self.since = time.perf_counter()
         if not isinstance(command, Accept):
@@ -133,10 +153,9 @@ class _Worker:
         link = LearnerLink(self.number, self.link)
         skill = dataclasses.replace(self.skill, policy=lambda section: link)
         try:
-            result = skill.run(world, section, rng, link)
+            return skill.run(world, section, rng, link)
         finally:
             self.since = time.perf_counter()
-        return Handoff(action.name, action.args, result.success, result.steps, result.reason)
 
 
 def _check_finite(observation: Observation) -> None:

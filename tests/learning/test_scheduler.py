@@ -137,6 +137,35 @@ def test_sections_from_two_workers_through_the_gymnasium_interface() -> None:
     assert scheduler.crashed == scheduler.hung == 0
 
 
+def test_a_repeated_section_replays_its_start_exactly() -> None:
+    """With `repeats`, one plan serves several sections: each play after the first starts from
+    the world TAMP delivered, velocities included, so the same actions replay the same steps."""
+    store = _Store()
+    step = {"k": 0}
+    actions = np.random.default_rng(3).uniform(-1.0, 1.0, (STEPS, 7))
+
+    def scripted(observation: Any) -> Any:  # the same action sequence in every section
+        step["k"] += 1
+        return actions[step["k"] - 1]
+
+    def restart(episode: Episode) -> None:
+        step["k"] = 0
+
+    with TampScheduler(_config(workers=1, repeats=3)) as env:
+        run_frames(env, scripted, frames=4 * STEPS, store=store, on_episode=restart)
+    plays = [(e.info["seed"], e.info["play"]) for e in store.episodes[:4]]
+    seed = plays[0][0]
+    assert plays[:3] == [(seed, 0), (seed, 1), (seed, 2)] and plays[3][0] != seed
+    first, *again = store.episodes[:3]
+    for episode in again:
+        assert len(episode) == len(first)
+        for seen, replayed in zip(first.observations, episode.observations, strict=True):
+            for key in seen:
+                np.testing.assert_allclose(replayed[key], seen[key], atol=1e-9, err_msg=key)
+    with pytest.raises(ValueError, match="repeats 0"):
+        SchedulerConfig(repeats=0)
+
+
 def test_a_worker_killed_mid_section_is_replaced_and_no_partial_episode_is_stored() -> None:
     store = _Store()
     calls = {"steps": 0}
