@@ -2,13 +2,16 @@
 (issue 8):
 
     python benchmarks/rl.py [--tasks square] [--bc bc-10] [--frames 20000] [--modes init,scratch]
-                            [--kl-alphas ""] [--episodes 50] [--workers 2]
+                            [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
+                            [--repeats 4]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
 seeds 1000.. (each section one attempt), beside the BC policies' own evaluation and the BC
-policies drawing with the finetuned ones' exploration deviation (a control for the noise). `--kl-alphas`
-adds runs of the default mode with other KL weights (the paper's ablation: 0). Goal: finetuned
+policies drawing with the finetuned ones' exploration deviation (a control for the noise).
+`--kl-alphas` adds runs of the default mode with other KL weights (the paper's ablation: 0).
+`--actions` finetunes only those learned actions, the others keep their BC policies;
+`--repeats` plays each section start that many times (`SchedulerConfig.repeats`). Goal: finetuned
 success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
 Markdown table beside it.
 """
@@ -17,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shutil
 import sys
 import time
 from dataclasses import replace
@@ -56,8 +60,14 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
         agent = replace(agent, std_start=1.0, std_end=0.1)
     if alpha is not None:
         agent = replace(agent, kl_alpha=alpha)
+    if args.critic_warmup is not None and mode != "scratch":
+        agent = replace(agent, critic_warmup=args.critic_warmup)
     start = time.perf_counter()
     for action in TASKS[task].learned:
+        if args.actions and action not in args.actions.split(","):
+            out.mkdir(parents=True, exist_ok=True)  # evaluated on the whole task: it keeps BC
+            shutil.copy(bc / f"{action}.pt", out / f"{action}.pt")
+            continue
         config = RLConfig(
             task=task,
             action=action,
@@ -100,10 +110,21 @@ def main() -> int:
     parser.add_argument("--kl-alphas", default="", help="ablation: comma-separated weights")
     parser.add_argument("--episodes", type=int, default=50)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--actions", default="", help="learned actions to finetune (empty: all; others keep BC)"
+    )
+    parser.add_argument("--critic-warmup", type=int, default=None, help="warm started modes")
     parser.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
-    results: dict[str, Any] = {"frames": args.frames, "bc": args.bc, "tasks": {}}
+    results: dict[str, Any] = {
+        "frames": args.frames,
+        "bc": args.bc,
+        "repeats": args.repeats,
+        "critic_warmup": args.critic_warmup,
+        "actions": args.actions or "all",
+        "tasks": {},
+    }
     for task in (t for t in args.tasks.split(",") if t):
         bc = DATA / task / args.bc
         if not bc.is_dir():
@@ -112,7 +133,7 @@ def main() -> int:
         rows: dict[str, Any] = {"bc": evaluate(task, bc, args.episodes, args.workers)}
         results["tasks"][task] = rows
         rows["paper"] = {"bc": PAPER[task][0], "spire": PAPER[task][1]} if task in PAPER else None
-        runs = [(mode, None) for mode in args.modes.split(",") if mode]
+        runs: list[tuple[str, float | None]] = [(m, None) for m in args.modes.split(",") if m]
         runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
         for mode, alpha in runs:
             name = mode if alpha is None else f"{mode}-kl{alpha:g}"

@@ -142,6 +142,9 @@ def _parser() -> argparse.ArgumentParser:
     rl.add_argument("--kl-alpha", type=float, default=None, help="weight of KL(pi || pi_BC)")
     rl.add_argument("--frames", type=int, default=20000, help="environment steps in all")
     rl.add_argument("--seed-frames", type=int, default=4000, help="frames before updates")
+    rl.add_argument(
+        "--critic-warmup", type=int, default=None, help="critic-only updates before the actor's"
+    )
     rl.add_argument("--workers", type=int, default=2, help="TAMP workers")
     rl.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     rl.add_argument("--backend", choices=("local", "ray"), default="local")
@@ -486,6 +489,8 @@ def _train_rl(args: argparse.Namespace) -> int:
         options |= {"kl_alpha": 0.0, "std_start": 1.0, "std_end": 0.1}
     if args.kl_alpha is not None:
         options["kl_alpha"] = args.kl_alpha
+    if args.critic_warmup is not None:
+        options["critic_warmup"] = args.critic_warmup
     try:
         config = RLConfig(
             task=args.task,

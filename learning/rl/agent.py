@@ -57,6 +57,9 @@ class AgentConfig:
     GPU; 256 serves low-dimensional observations on a CPU)."""
     actor_hidden: int = 256
     """Hidden units of a ``scratch`` actor (a warm-started one has the BC network's shape)."""
+    critic_warmup: int = 0
+    """Updates that train the critics only, before the actor starts moving: a warm-started
+    actor would otherwise follow the gradient of a critic that has not yet seen a return."""
     tau: float = 0.01
     """Rate at which the target critics track the critics."""
     std_start: float = 0.05
@@ -79,6 +82,8 @@ class AgentConfig:
             raise ValueError("RL from scratch has no BC policy to stay near: kl_alpha must be 0")
         if self.kl_alpha < 0 or not 0 < self.discount <= 1 or self.nstep < 1:
             raise ValueError("kl_alpha >= 0, discount in (0, 1], nstep >= 1")
+        if self.critic_warmup < 0:
+            raise ValueError(f"critic_warmup {self.critic_warmup}: not negative")
         if min(self.batch_size, self.critic_hidden, self.actor_hidden, self.std_frames) < 1:
             raise ValueError("batch_size, hidden sizes and std_frames must be at least 1")
 
@@ -220,7 +225,8 @@ class Agent:
         return terms.sum(-1)
 
     def update(self, batch: Batch, frame: int, generator: torch.Generator) -> dict[str, float]:
-        """One critic and one actor step on `batch`; the losses and the deviation from BC."""
+        """One critic and (after `critic_warmup` updates) one actor step on `batch`; the losses
+        and the deviation from BC."""
         config = self.config
         x = torch.from_numpy(batch.features)
         a = torch.from_numpy(batch.actions)
@@ -243,8 +249,9 @@ class Agent:
         outside = (mean.abs() - 1.0).clamp(min=0.0).pow(2).sum(-1)  # keeps the mean in the box
         actor_loss = -q.mean() + config.kl_alpha * kl.mean() + outside.mean()
         self.actor_optimiser.zero_grad()
-        actor_loss.backward()
-        self.actor_optimiser.step()
+        if self.updates >= config.critic_warmup:
+            actor_loss.backward()
+            self.actor_optimiser.step()
 
         with torch.no_grad():
             for target_p, p in zip(

@@ -158,6 +158,21 @@ def test_a_large_kl_alpha_keeps_the_finetuned_policy_near_bc() -> None:
     assert anchored < free / 5
 
 
+def test_the_actor_waits_for_the_critic_warmup() -> None:
+    agent = _agent("init", kl_alpha=0.0, lr=1e-3, critic_warmup=5)
+    actor = [p.detach().clone() for p in agent.actor.parameters()]
+    critic = [p.detach().clone() for p in agent.critic.parameters()]
+
+    def moved(before: list[torch.Tensor], module: torch.nn.Module) -> bool:
+        return any(not torch.equal(b, p) for b, p in zip(before, module.parameters(), strict=True))
+
+    assert _deviation_after(agent, _buffer(), 5) == 0.0
+    assert moved(critic, agent.critic) and not moved(actor, agent.actor)
+    assert _deviation_after(agent, _buffer(), 2) > 0.0 and moved(actor, agent.actor)
+    with pytest.raises(ValueError, match="critic_warmup -1"):
+        AgentConfig(critic_warmup=-1)
+
+
 def test_the_kl_takes_bc_as_at_least_its_floor_deviation() -> None:
     agent = _agent("init")  # the untrained BC policy's deviation is about 0.3 (action units)
     x = torch.from_numpy(np.random.default_rng(5).normal(size=(8, FEATURES)).astype(np.float32))
