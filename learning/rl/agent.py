@@ -60,6 +60,11 @@ class AgentConfig:
     critic_warmup: int = 0
     """Updates that train the critics only, before the actor starts moving: a warm-started
     actor would otherwise follow the gradient of a critic that has not yet seen a return."""
+    bounded_values: bool = True
+    """Clip the bootstrapped values of the critics' targets to [0, 1], the range of every
+    return under the sparse reward (1 once, when the effects hold, and the section ends).
+    Unclipped (DrQ-v2), the twin minimum's underestimate compounds where rewards are rare:
+    on Three Piece place-on the mean Q fell to -0.2 within 8000 frames."""
     tau: float = 0.01
     """Rate at which the target critics track the critics."""
     std_start: float = 0.05
@@ -224,19 +229,25 @@ class Agent:
         terms = torch.log(scale / std) + (std**2 + (mean - reference) ** 2) / (2 * scale**2) - 0.5
         return terms.sum(-1)
 
+    def target(self, batch: Batch, std: float, generator: torch.Generator) -> torch.Tensor:
+        """The critics' n-step target: the batch's returns plus the discounted target value of
+        the actor's noisy action where the n steps end."""
+        x_next = torch.from_numpy(batch.next_features)
+        with torch.no_grad():
+            a_next = self._noisy(self.mean(x_next), std, generator)
+            following = torch.min(*self.critic_target(x_next, a_next))
+            if self.config.bounded_values:
+                following = following.clamp(0.0, 1.0)
+            return torch.from_numpy(batch.returns) + torch.from_numpy(batch.discounts) * following
+
     def update(self, batch: Batch, frame: int, generator: torch.Generator) -> dict[str, float]:
         """One critic and (after `critic_warmup` updates) one actor step on `batch`; the losses
         and the deviation from BC."""
         config = self.config
         x = torch.from_numpy(batch.features)
         a = torch.from_numpy(batch.actions)
-        returns = torch.from_numpy(batch.returns)
-        discounts = torch.from_numpy(batch.discounts)
-        x_next = torch.from_numpy(batch.next_features)
         std = config.std(frame)
-        with torch.no_grad():
-            a_next = self._noisy(self.mean(x_next), std, generator)
-            target = returns + discounts * torch.min(*self.critic_target(x_next, a_next))
+        target = self.target(batch, std, generator)
         q1, q2 = self.critic(x, a)
         critic_loss = (q1 - target).pow(2).mean() + (q2 - target).pow(2).mean()
         self.critic_optimiser.zero_grad()

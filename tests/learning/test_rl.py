@@ -173,6 +173,19 @@ def test_the_actor_waits_for_the_critic_warmup() -> None:
         AgentConfig(critic_warmup=-1)
 
 
+@pytest.mark.parametrize("bounded", [True, False])
+def test_targets_bootstrap_within_the_range_of_a_sparse_return(bounded: bool) -> None:
+    agent = _agent("init", bounded_values=bounded)
+    batch = _buffer().sample(64, 3, 0.99, np.random.default_rng(0))
+    with torch.no_grad():
+        for head in (agent.critic_target.q1, agent.critic_target.q2):
+            head[-1].bias.fill_(-5.0)
+            head[-1].weight.zero_()
+    target = agent.target(batch, 0.05, torch.Generator().manual_seed(0)).numpy()
+    following = np.clip(-5.0, 0.0, 1.0) if bounded else -5.0
+    np.testing.assert_allclose(target, batch.returns + batch.discounts * following, rtol=1e-6)
+
+
 def test_the_kl_takes_bc_as_at_least_its_floor_deviation() -> None:
     agent = _agent("init")  # the untrained BC policy's deviation is about 0.3 (action units)
     x = torch.from_numpy(np.random.default_rng(5).normal(size=(8, FEATURES)).astype(np.float32))
