@@ -235,10 +235,10 @@ class Agent:
         x_next = torch.from_numpy(batch.next_features)
         with torch.no_grad():
             a_next = self._noisy(self.mean(x_next), std, generator)
-            following = torch.min(*self.critic_target(x_next, a_next))
+            following: torch.Tensor = torch.min(*self.critic_target(x_next, a_next))
             if self.config.bounded_values:
                 following = following.clamp(0.0, 1.0)
-            return torch.from_numpy(batch.returns) + torch.from_numpy(batch.discounts) * following
+        return torch.from_numpy(batch.returns) + torch.from_numpy(batch.discounts) * following
 
     def update(self, batch: Batch, frame: int, generator: torch.Generator) -> dict[str, float]:
         """One critic and (after `critic_warmup` updates) one actor step on `batch`; the losses
