@@ -3,7 +3,7 @@
 
     python benchmarks/rl.py [--tasks square] [--bc bc-10] [--frames 20000] [--modes init,scratch]
                             [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
-                            [--repeats 4]
+                            [--repeats 4] [--with-demos]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
@@ -11,7 +11,9 @@ seeds 1000.. (each section one attempt), beside the BC policies' own evaluation 
 policies drawing with the finetuned ones' exploration deviation (a control for the noise).
 `--kl-alphas` adds runs of the default mode with other KL weights (the paper's ablation: 0).
 `--actions` finetunes only those learned actions, the others keep their BC policies;
-`--repeats` plays each section start that many times (`SchedulerConfig.repeats`). Goal: finetuned
+`--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
+`--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
+modes (`RLConfig.demos`; RL from scratch stays without). Goal: finetuned
 success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
 Markdown table beside it.
 """
@@ -77,10 +79,17 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
             frames=args.frames,
             workers=args.workers,
             repeats=args.repeats,
+            demos=demo_files(task) if args.with_demos and mode != "scratch" else (),
+            max_demos=None if bc.name == "bc-all" else int(bc.name.split("-")[1]),
             fill="scripted" if mode == "scratch" else str(bc),
         )
         train_rl(config)
     return time.perf_counter() - start
+
+
+def demo_files(task: str) -> tuple[Path, ...]:
+    """benchmarks/bc.py's demo files of `task`, in the order its BC training read them."""
+    return tuple(sorted(DATA.glob(f"{task}/demos-*.hdf5"), key=lambda p: int(p.stem[6:])))
 
 
 def bc_at_rl_std(task: str, bc: Path, rl: Path, out: Path) -> Path:
@@ -114,6 +123,9 @@ def main() -> int:
         "--actions", default="", help="learned actions to finetune (empty: all; others keep BC)"
     )
     parser.add_argument("--critic-warmup", type=int, default=None, help="warm started modes")
+    parser.add_argument(
+        "--with-demos", action="store_true", help="the BC policy's demos in every batch"
+    )
     parser.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
@@ -122,6 +134,7 @@ def main() -> int:
         "bc": args.bc,
         "repeats": args.repeats,
         "critic_warmup": args.critic_warmup,
+        "with_demos": args.with_demos,
         "actions": args.actions or "all",
         "tasks": {},
     }

@@ -147,6 +147,11 @@ def _parser() -> argparse.ArgumentParser:
     )
     rl.add_argument("--workers", type=int, default=2, help="TAMP workers")
     rl.add_argument("--repeats", type=int, default=1, help="plays of each section start")
+    rl.add_argument(
+        "--demos", type=Path, nargs="*", default=(), help="demo files mixed into every batch"
+    )
+    rl.add_argument("--max-demos", type=int, default=None, help="the first N sections of --demos")
+    rl.add_argument("--demo-fraction", type=float, default=0.5, help="of each batch, with --demos")
     rl.add_argument("--backend", choices=("local", "ray"), default="local")
     rl.add_argument("--strategy", choices=("permissive", "sequential"), default="permissive")
     rl.add_argument("--step-limit", type=int, default=0, help="steps per section (0: the task's)")
@@ -475,7 +480,7 @@ def _with_progress(
 def _train_rl(args: argparse.Namespace) -> int:
     from learning.rl import AgentConfig, RLConfig, train_rl
     from learning.rl.train import result_summary
-    from tamp.errors import SchedulerError, SkillError
+    from tamp.errors import DatasetError, SchedulerError, SkillError
 
     if args.residual and args.scratch:
         print("tamp train: --residual and --scratch exclude each other", file=sys.stderr)
@@ -502,6 +507,9 @@ def _train_rl(args: argparse.Namespace) -> int:
             seed_frames=args.seed_frames,
             workers=args.workers,
             repeats=args.repeats,
+            demos=tuple(args.demos),
+            max_demos=args.max_demos,
+            demo_fraction=args.demo_fraction,
             backend=args.backend,
             strategy=args.strategy,
             step_limit=args.step_limit,
@@ -519,7 +527,7 @@ def _train_rl(args: argparse.Namespace) -> int:
         result = _with_progress(
             config.frames, f"rl {args.action}", "frame", fields, lambda p: train_rl(config, p)
         )
-    except (SkillError, SchedulerError) as error:
+    except (SkillError, SchedulerError, DatasetError) as error:
         print(f"tamp train: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
     summary = result_summary(result)

@@ -119,7 +119,7 @@ def load_sections(
     observation followed by its last `history` changes (`stack_history`)."""
     demos: list[Demo] = []
     for path in paths:
-        demos += _read(Path(path), action, successful_only)
+        demos += read_sections(Path(path), action, successful_only)
         if max_demos is not None and len(demos) >= max_demos:
             demos = demos[:max_demos]
             break
@@ -156,7 +156,8 @@ def _flatten(spec: ObservationSpec, demo: Demo) -> NDArray[np.float32]:
     return np.stack([spec.flatten({k: v[t] for k, v in demo.observations.items()}) for t in steps])
 
 
-def _read(path: Path, action: str, successful_only: bool) -> list[Demo]:
+def read_sections(path: Path, action: str, successful_only: bool) -> list[Demo]:
+    """The non-empty sections of `action` in one demo file, in episode order."""
     if not path.is_file():
         raise DatasetError("no such demo file", str(path))
     try:

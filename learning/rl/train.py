@@ -30,7 +30,8 @@ from learning.bc.data import observation_spec
 from learning.bc.policy import TrainedPolicy
 from learning.curves import CsvLog, plot_curves
 from learning.rl.agent import Agent, AgentConfig
-from learning.rl.replay import ReplayBuffer, StoredEpisode
+from learning.rl.demos import demo_episodes, mixed_batch
+from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import SchedulerConfig, TampScheduler
 from skills.observation import Observation
 from tamp.errors import SkillError
@@ -72,6 +73,13 @@ class RLConfig:
     """Frames per update (DrQ-v2's update_every_steps)."""
     workers: int = 2
     """TAMP workers feeding the learner (`learning.scheduler`)."""
+    demos: tuple[Path, ...] = ()
+    """Demonstration files whose successful sections of the action make `demo_fraction` of
+    every batch (RLPD-style; the paper's SPIRE has none): the critics see successes from the
+    first update. Empty: the learner's play only."""
+    max_demos: int | None = None
+    """The first this many sections of `demos` (those the BC policy was trained on)."""
+    demo_fraction: float = 0.5
     repeats: int = 1
     """Plays of each section start TAMP delivers (`SchedulerConfig.repeats`): with short
     sections planning dominates, and each repeat is a section at the price of its steps."""
@@ -108,6 +116,8 @@ class RLConfig:
                 f"workers {self.workers}, repeats {self.repeats}: at least 1; "
                 "step_limit: not negative"
             )
+        if not 0.0 <= self.demo_fraction < 1.0:
+            raise ValueError(f"demo_fraction {self.demo_fraction}: in [0, 1)")
         if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
             raise ValueError("seed_frames, eval_every, eval_episodes and history: not negative")
 
@@ -140,6 +150,9 @@ class TrainingState:
     frame: int = 0
     episodes: int = 0
     successes: deque[bool] = field(default_factory=deque)
+    demos: ReplayBuffer | None = None
+    """The demonstrations' sections (`RLConfig.demos`): read again from their files on a
+    resume, not saved."""
 
     @classmethod
     def fresh(cls, agent: Agent, config: RLConfig) -> TrainingState:
@@ -233,6 +246,10 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     )
     with TampScheduler(scheduler) as env:
         state = TrainingState.fresh(_agent(config, reference, action, env), config)
+        if config.demos:
+            state.demos = ReplayBuffer()
+            for demo in demo_episodes(config.demos, action, state.agent.policy, config.max_demos):
+                state.demos.add(demo)
         if saved is not None:
             state.restore(saved)
         agent, buffer, successes = state.agent, state.buffer, state.successes
@@ -328,9 +345,7 @@ def _play_section(
         actions.append(a)
         rewards.append(float(reward))
         if frame > config.seed_frames and frame % config.update_every == 0 and len(state.buffer):
-            batch = state.buffer.sample(
-                agent.config.batch_size, agent.config.nstep, agent.config.discount, rng
-            )
+            batch = _batch(state, config, rng)
             metrics = agent.update(batch, frame, state.generator)
         if terminated or truncated:
             episode = StoredEpisode(
@@ -340,6 +355,21 @@ def _play_section(
                 bool(terminated),
             )
             return episode, frame, metrics
+
+
+def _batch(state: TrainingState, config: RLConfig, rng: np.random.Generator) -> Batch:
+    agent = state.agent.config
+    if state.demos is None:
+        return state.buffer.sample(agent.batch_size, agent.nstep, agent.discount, rng)
+    return mixed_batch(
+        state.buffer,
+        state.demos,
+        agent.batch_size,
+        config.demo_fraction,
+        agent.nstep,
+        agent.discount,
+        rng,
+    )
 
 
 def _agent(

@@ -12,7 +12,9 @@ import numpy as np
 import pytest
 import torch
 
+from learning.bc.data import Normalizer, load_sections
 from learning.bc.policy import TrainedPolicy
+from learning.datasets import DemoWriter
 from learning.rl import (
     Agent,
     AgentConfig,
@@ -22,14 +24,16 @@ from learning.rl import (
     TrainingState,
     train_rl,
 )
+from learning.rl.demos import demo_episodes, mixed_batch
 from learning.scheduler.messages import Act, Transition
 from learning.scheduler.worker import LearnerLink
 from skills.experts.scripted import scripted_skills
 from skills.observation import ObservationSpec
 from skills.section import Section
+from tamp.errors import DatasetError
 from tamp.execution import nominal_outcomes
 from tamp.streams import PlanAction
-from tests.helpers import SQUARE_INSERT_FEATURES, untrained_square_policy
+from tests.helpers import SQUARE_INSERT_FEATURES, synthetic_section, untrained_square_policy
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS, TaskInstance
 
@@ -59,6 +63,56 @@ def _buffer(episodes: int = 20, seed: int = 0) -> ReplayBuffer:
         features = rng.normal(size=(11, FEATURES)).astype(np.float32)
         buffer.add(StoredEpisode(features, actions, rewards, solved))
     return buffer
+
+
+# --- demonstrations as replay ------------------------------------------------------------------
+
+
+def _demo_file(path: Path) -> Path:
+    writer = DemoWriter(path, {"env_name": "square"})
+    rng = np.random.default_rng(4)
+    for steps in (6, 9, 4):
+        writer.add(synthetic_section(rng, steps))
+    writer.add(dataclasses.replace(synthetic_section(rng, 5), success=False))
+    return path
+
+
+def test_demo_sections_enter_the_replay_as_the_features_bc_trained_on(tmp_path: Path) -> None:
+    file = _demo_file(tmp_path / "demos.hdf5")
+    size = 2 * FEATURES  # the observation and its last change
+    policy = dataclasses.replace(
+        _bc(),
+        observations=Normalizer(np.full(size, 0.2, np.float32), np.full(size, 2.0, np.float32)),
+        history=1,
+    )
+    episodes = demo_episodes([file], "insert", policy, max_demos=2)
+    assert [len(e.actions) for e in episodes] == [6, 9]  # the first two; the failed one never
+    data = load_sections([file], "insert", max_demos=2, history=1)
+    features = np.concatenate([e.features[:-1] for e in episodes])
+    np.testing.assert_allclose(features, policy.observations.apply(data.low_dim), atol=1e-6)
+    np.testing.assert_allclose(np.concatenate([e.actions for e in episodes]), data.actions)
+    for episode in episodes:
+        assert episode.terminated and episode.rewards.tolist() == [0.0] * (
+            len(episode.actions) - 1
+        ) + [1.0]
+    with pytest.raises(DatasetError, match="no successful sections of learned action 'hang'"):
+        demo_episodes([file], "hang", policy)
+
+
+def test_a_mixed_batch_takes_its_fraction_from_the_demos() -> None:
+    play, demos = _buffer(seed=1), ReplayBuffer()
+    for _ in range(5):  # marked by their actions
+        features = np.zeros((11, FEATURES), np.float32)
+        demos.add(
+            StoredEpisode(
+                features, np.full((10, 7), 7.0, np.float32), np.ones(10, np.float32), True
+            )
+        )
+    batch = mixed_batch(play, demos, 64, 0.25, 3, 0.99, np.random.default_rng(0))
+    from_demos = (batch.actions == 7.0).all(axis=1)
+    assert len(batch.actions) == 64 and from_demos.sum() == 16 and from_demos[-16:].all()
+    with pytest.raises(ValueError, match=r"demo_fraction 1\.0"):
+        RLConfig(bc=Path("bc"), demo_fraction=1.0)
 
 
 # --- the replay buffer --------------------------------------------------------------------------
@@ -296,6 +350,8 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
         step_limit=8,
         checkpoint_every=8,
         fill="scripted",
+        demos=(_demo_file(tmp_path / "demos.hdf5"),),  # half of each batch
+        max_demos=2,
     )
     result = train_rl(config)
     assert result.frames >= 24 and result.resumed_from == 0 and result.episodes >= 3

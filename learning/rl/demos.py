@@ -1,0 +1,69 @@
+"""Demonstrations as replay: the BC policy's own sections, as the learner's input features, so
+that a batch can be half demonstrations and half the learner's play (RLPD's symmetric
+sampling, Ball et al. 2023).
+
+    episodes = demo_episodes(files, "place-on", agent.policy, max_demos=10)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from learning.bc.data import read_sections
+from learning.bc.policy import TrainedPolicy
+from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
+from tamp.errors import DatasetError
+
+
+def demo_episodes(
+    paths: Sequence[Path | str],
+    action: str,
+    policy: TrainedPolicy,
+    max_demos: int | None = None,
+) -> list[StoredEpisode]:
+    """The successful sections of `action` in the demo files `paths` (the first `max_demos`,
+    in the order BC reads them), each observation turned into `policy`'s input features."""
+    demos = []
+    for path in paths:  # the selection and order of `learning.bc.data.load_sections`
+        demos += read_sections(Path(path), action, successful_only=True)
+    demos = demos[:max_demos] if max_demos is not None else demos
+    if not demos:
+        where = ", ".join(str(p) for p in paths)
+        raise DatasetError(f"no successful sections of learned action '{action}'", where)
+    episodes = []
+    for demo in demos:
+        steps = len(demo.actions)
+        observations = [{k: v[t] for k, v in demo.observations.items()} for t in range(steps + 1)]
+        features = np.stack(
+            [policy.inputs(observations[: t + 1])[0][0].numpy() for t in range(steps + 1)]
+        )
+        rewards = np.zeros(steps, np.float32)
+        rewards[-1] = 1.0  # a successful section: solved on its last step
+        episodes.append(
+            StoredEpisode(features, demo.actions.astype(np.float32), rewards, terminated=True)
+        )
+    return episodes
+
+
+def mixed_batch(
+    play: ReplayBuffer,
+    demos: ReplayBuffer,
+    size: int,
+    fraction: float,
+    nstep: int,
+    discount: float,
+    rng: np.random.Generator,
+) -> Batch:
+    """`size` transitions, `fraction` of them (rounded) from `demos`, the rest from `play`."""
+    from_demos = round(size * fraction)
+    parts = [
+        buffer.sample(count, nstep, discount, rng)
+        for buffer, count in ((play, size - from_demos), (demos, from_demos))
+        if count > 0
+    ]
+    return Batch(
+        *(np.concatenate([getattr(p, name) for p in parts]) for name in Batch.__dataclass_fields__)
+    )
