@@ -150,11 +150,13 @@ def main() -> int:
         runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
         for mode, alpha in runs:
             name = mode if alpha is None else f"{mode}-kl{alpha:g}"
+            if args.with_demos and mode != "scratch":
+                name += "-demos"
             out = DATA / task / f"rl-{args.bc}-{name}"
             seconds = finetune(task, bc, out, mode, alpha, args)
             rows[name] = evaluate(task, out, args.episodes, args.workers)
             rows[name]["training_seconds"] = round(seconds, 1)
-            if mode != "scratch" and alpha is None:
+            if mode != "scratch" and alpha is None and not args.with_demos:
                 control = bc_at_rl_std(task, bc, out, DATA / task / f"{args.bc}-at-{name}-std")
                 rows[f"bc-at-{name}-std"] = evaluate(task, control, args.episodes, args.workers)
             write(args.out, results)  # after every run: a long benchmark stopped keeps the rest
