@@ -297,6 +297,14 @@ def test_run_lists_each_plans_handoffs_under_it() -> None:
             (*RL, "--scratch", "--kl-alpha", "1"),
             "RL from scratch has no BC policy to stay near",
         ),
+        (
+            (*RL, "--scratch", "--demos", "/no/d.hdf5"),
+            "/no/d.hdf5: no such demo file",
+        ),
+        (
+            (*RL, "--bc", "b", "--demo-fraction", "1"),
+            "demo_fraction 1.0: in [0, 1)",
+        ),
         (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
     ],
 )

@@ -2,7 +2,7 @@
 that a batch can be half demonstrations and half the learner's play (RLPD's symmetric
 sampling, Ball et al. 2023).
 
-    episodes = demo_episodes(files, "place-on", agent.policy, max_demos=10)
+    episodes = demo_episodes(read_demos(files, "place-on", max_demos=10), agent.policy)
 """
 
 from __future__ import annotations
@@ -14,18 +14,16 @@ import numpy as np
 
 from learning.bc.data import read_sections
 from learning.bc.policy import TrainedPolicy
+from learning.datasets.hdf5 import Demo
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from tamp.errors import DatasetError
 
 
-def demo_episodes(
-    paths: Sequence[Path | str],
-    action: str,
-    policy: TrainedPolicy,
-    max_demos: int | None = None,
-) -> list[StoredEpisode]:
+def read_demos(
+    paths: Sequence[Path | str], action: str, max_demos: int | None = None
+) -> list[Demo]:
     """The successful sections of `action` in the demo files `paths` (the first `max_demos`,
-    in the order BC reads them), each observation turned into `policy`'s input features."""
+    in the order BC reads them)."""
     demos = []
     for path in paths:  # the selection and order of `learning.bc.data.load_sections`
         demos += read_sections(Path(path), action, successful_only=True)
@@ -33,6 +31,11 @@ def demo_episodes(
     if not demos:
         where = ", ".join(str(p) for p in paths)
         raise DatasetError(f"no successful sections of learned action '{action}'", where)
+    return demos
+
+
+def demo_episodes(demos: Sequence[Demo], policy: TrainedPolicy) -> list[StoredEpisode]:
+    """`demos` as replay episodes, each observation turned into `policy`'s input features."""
     episodes = []
     for demo in demos:
         steps = len(demo.actions)

@@ -30,7 +30,7 @@ from learning.bc.data import observation_spec
 from learning.bc.policy import TrainedPolicy
 from learning.curves import CsvLog, plot_curves
 from learning.rl.agent import Agent, AgentConfig
-from learning.rl.demos import demo_episodes, mixed_batch
+from learning.rl.demos import demo_episodes, mixed_batch, read_demos
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import SchedulerConfig, TampScheduler
 from skills.observation import Observation
@@ -111,11 +111,10 @@ class RLConfig:
             raise ValueError(f"mode {self.agent.mode!r} starts from a BC policy: give bc")
         if min(self.frames, self.update_every, self.checkpoint_every, self.window) < 1:
             raise ValueError("frames, update_every, checkpoint_every and window: at least 1")
-        if min(self.workers, self.repeats) < 1 or self.step_limit < 0:
-            raise ValueError(
-                f"workers {self.workers}, repeats {self.repeats}: at least 1; "
-                "step_limit: not negative"
-            )
+        if self.workers < 1 or self.step_limit < 0:
+            raise ValueError(f"workers {self.workers}: at least 1; step_limit: not negative")
+        if self.repeats < 1:
+            raise ValueError(f"repeats {self.repeats}: at least 1")
         if not 0.0 <= self.demo_fraction < 1.0:
             raise ValueError(f"demo_fraction {self.demo_fraction}: in [0, 1)")
         if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
@@ -232,6 +231,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     checkpoint = folder / "checkpoint.pt"
     saved = torch.load(checkpoint, weights_only=False) if checkpoint.is_file() else None
     frame = int(saved["frame"]) if saved else 0
+    demos = read_demos(config.demos, action, config.max_demos) if config.demos else []
     fill = config.fill or (str(config.bc) if config.bc is not None else "scripted")
     scheduler = SchedulerConfig(
         task=config.task,
@@ -246,9 +246,9 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     )
     with TampScheduler(scheduler) as env:
         state = TrainingState.fresh(_agent(config, reference, action, env), config)
-        if config.demos:
+        if demos:
             state.demos = ReplayBuffer()
-            for demo in demo_episodes(config.demos, action, state.agent.policy, config.max_demos):
+            for demo in demo_episodes(demos, state.agent.policy):
                 state.demos.add(demo)
         if saved is not None:
             state.restore(saved)
