@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 
 import nbclient
@@ -73,4 +74,6 @@ def test_train_a_skill(tmp_path: Path) -> None:
     text = "".join(
         o.text for c in notebook.cells for o in c.get("outputs", []) if o.output_type == "stream"
     )
-    assert "300 frames" in text and "Handoff(action='insert'" in text
+    trained = re.search(r"(\d+) frames, (\d+) sections", text)
+    assert trained is not None and int(trained[1]) >= 300  # the last section is played out
+    assert "Handoff(action='insert'" in text
