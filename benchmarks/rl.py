@@ -62,6 +62,9 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
         agent = replace(agent, std_start=1.0, std_end=0.1)
     if alpha is not None:
         agent = replace(agent, kl_alpha=alpha)
+    if args.std is not None and mode != "scratch":  # exploration around BC: start,end
+        start, end = (float(v) for v in args.std.split(","))
+        agent = replace(agent, std_start=start, std_end=end)
     if args.critic_warmup is not None and mode != "scratch":
         agent = replace(agent, critic_warmup=args.critic_warmup)
     start = time.perf_counter()
@@ -122,6 +125,7 @@ def main() -> int:
     parser.add_argument(
         "--actions", default="", help="learned actions to finetune (empty: all; others keep BC)"
     )
+    parser.add_argument("--std", default=None, help="warm started: exploration START,END")
     parser.add_argument("--critic-warmup", type=int, default=None, help="warm started modes")
     parser.add_argument(
         "--with-demos", action="store_true", help="the BC policy's demos in every batch"
@@ -135,6 +139,7 @@ def main() -> int:
         "repeats": args.repeats,
         "critic_warmup": args.critic_warmup,
         "with_demos": args.with_demos,
+        "std": args.std,
         "actions": args.actions or "all",
         "tasks": {},
     }
@@ -152,6 +157,8 @@ def main() -> int:
             name = mode if alpha is None else f"{mode}-kl{alpha:g}"
             if args.with_demos and mode != "scratch":
                 name += "-demos"
+            if args.std is not None and mode != "scratch":
+                name += f"-std{args.std.replace(',', '-')}"
             out = DATA / task / f"rl-{args.bc}-{name}"
             seconds = finetune(task, bc, out, mode, alpha, args)
             rows[name] = evaluate(task, out, args.episodes, args.workers)
