@@ -106,6 +106,27 @@ def observation_spec(
     return ObservationSpec(objects, cameras[0] if cameras else None, image_size)
 
 
+def select_sections(
+    paths: Sequence[Path | str],
+    action: str,
+    *,
+    successful_only: bool = True,
+    max_demos: int | None = None,
+) -> list[Demo]:
+    """The sections `load_sections` trains on, as recorded: those of `action` in `paths`, in
+    file order, the first `max_demos` if given, only the successful ones unless told otherwise."""
+    demos: list[Demo] = []
+    for path in paths:
+        demos += read_sections(Path(path), action, successful_only)
+        if max_demos is not None and len(demos) >= max_demos:
+            demos = demos[:max_demos]
+            break
+    if not demos:
+        kind = "successful sections" if successful_only else "sections"
+        raise DatasetError(f"no {kind} of learned action '{action}'", ", ".join(map(str, paths)))
+    return demos
+
+
 def load_sections(
     paths: Sequence[Path | str],
     action: str,
@@ -117,16 +138,8 @@ def load_sections(
     """The sections of learned action `action` in the demo files `paths`, in file order (the
     first `max_demos` of them, if given); only the successful ones unless told otherwise; each
     observation followed by its last `history` changes (`stack_history`)."""
-    demos: list[Demo] = []
-    for path in paths:
-        demos += read_sections(Path(path), action, successful_only)
-        if max_demos is not None and len(demos) >= max_demos:
-            demos = demos[:max_demos]
-            break
+    demos = select_sections(paths, action, successful_only=successful_only, max_demos=max_demos)
     where = ", ".join(str(p) for p in paths)
-    if not demos:
-        kind = "successful sections" if successful_only else "sections"
-        raise DatasetError(f"no {kind} of learned action '{action}'", where)
     tasks = {d.task for d in demos}
     if len(tasks) > 1:
         raise DatasetError(f"the files mix tasks {sorted(tasks)}; train on one task", where)

@@ -2,36 +2,19 @@
 that a batch can be half demonstrations and half the learner's play (RLPD's symmetric
 sampling, Ball et al. 2023).
 
-    episodes = demo_episodes(read_demos(files, "place-on", max_demos=10), agent.policy)
+    demos = select_sections(files, "place-on", max_demos=10)  # learning.bc.data
+    episodes = demo_episodes(demos, agent.policy)
 """
 
 from __future__ import annotations
 
 from collections.abc import Sequence
-from pathlib import Path
 
 import numpy as np
 
-from learning.bc.data import read_sections
 from learning.bc.policy import TrainedPolicy
 from learning.datasets.hdf5 import Demo
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
-from tamp.errors import DatasetError
-
-
-def read_demos(
-    paths: Sequence[Path | str], action: str, max_demos: int | None = None
-) -> list[Demo]:
-    """The successful sections of `action` in the demo files `paths` (the first `max_demos`,
-    in the order BC reads them)."""
-    demos = []
-    for path in paths:  # the selection and order of `learning.bc.data.load_sections`
-        demos += read_sections(Path(path), action, successful_only=True)
-    demos = demos[:max_demos] if max_demos is not None else demos
-    if not demos:
-        where = ", ".join(str(p) for p in paths)
-        raise DatasetError(f"no successful sections of learned action '{action}'", where)
-    return demos
 
 
 def demo_episodes(demos: Sequence[Demo], policy: TrainedPolicy) -> list[StoredEpisode]:

@@ -26,11 +26,11 @@ import numpy as np
 import torch
 from gymnasium import spaces
 
-from learning.bc.data import observation_spec
+from learning.bc.data import observation_spec, select_sections
 from learning.bc.policy import TrainedPolicy
 from learning.curves import CsvLog, plot_curves
 from learning.rl.agent import Agent, AgentConfig
-from learning.rl.demos import demo_episodes, mixed_batch, read_demos
+from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import SchedulerConfig, TampScheduler
 from skills.observation import Observation
@@ -231,7 +231,9 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     checkpoint = folder / "checkpoint.pt"
     saved = torch.load(checkpoint, weights_only=False) if checkpoint.is_file() else None
     frame = int(saved["frame"]) if saved else 0
-    demos = read_demos(config.demos, action, config.max_demos) if config.demos else []
+    demos = (
+        select_sections(config.demos, action, max_demos=config.max_demos) if config.demos else []
+    )
     fill = config.fill or (str(config.bc) if config.bc is not None else "scripted")
     scheduler = SchedulerConfig(
         task=config.task,

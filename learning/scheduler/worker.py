@@ -1,8 +1,8 @@
 """A TAMP worker: owns a world, runs TAMP (the paper's Algorithm 1) until the plan hands the
 trained action a section, reports it to the scheduler and waits; then either starts over or
-runs the section with the learner's actions, one message per step (`repeats` times from the same
-start, the world restored in between). A solved section lets the
-episode go on to its next section; an unsolved one ends the episode.
+runs the section with the learner's actions, one message per step (`repeats` times from the
+same start, the world restored in between). A solved section lets the episode go on to its
+next section; an unsolved one ends the episode.
 
 The section runs through the same `LearnedSkill` loop a deployed policy does, with the learner
 behind the policy's `act`, so what the learner trains on is what it will be deployed in.

@@ -12,7 +12,7 @@ import numpy as np
 import pytest
 import torch
 
-from learning.bc.data import Normalizer, load_sections
+from learning.bc.data import Normalizer, load_sections, select_sections
 from learning.bc.policy import TrainedPolicy
 from learning.datasets import DemoWriter
 from learning.rl import (
@@ -24,7 +24,7 @@ from learning.rl import (
     TrainingState,
     train_rl,
 )
-from learning.rl.demos import demo_episodes, mixed_batch, read_demos
+from learning.rl.demos import demo_episodes, mixed_batch
 from learning.scheduler.messages import Act, Transition
 from learning.scheduler.worker import LearnerLink
 from skills.experts.scripted import scripted_skills
@@ -85,7 +85,7 @@ def test_demo_sections_enter_the_replay_as_the_features_bc_trained_on(tmp_path: 
         observations=Normalizer(np.full(size, 0.2, np.float32), np.full(size, 2.0, np.float32)),
         history=1,
     )
-    episodes = demo_episodes(read_demos([file], "insert", max_demos=2), policy)
+    episodes = demo_episodes(select_sections([file], "insert", max_demos=2), policy)
     assert [len(e.actions) for e in episodes] == [6, 9]  # the first two; the failed one never
     data = load_sections([file], "insert", max_demos=2, history=1)
     features = np.concatenate([e.features[:-1] for e in episodes])
@@ -96,7 +96,7 @@ def test_demo_sections_enter_the_replay_as_the_features_bc_trained_on(tmp_path: 
             len(episode.actions) - 1
         ) + [1.0]
     with pytest.raises(DatasetError, match="no successful sections of learned action 'hang'"):
-        read_demos([file], "hang")
+        select_sections([file], "hang")
 
 
 def test_a_mixed_batch_takes_its_fraction_from_the_demos() -> None:
