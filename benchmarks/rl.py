@@ -3,7 +3,7 @@
 
     python benchmarks/rl.py [--tasks square] [--bc bc-10] [--frames 20000] [--modes init,scratch]
                             [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
-                            [--repeats 4] [--with-demos]
+                            [--repeats 4] [--with-demos] [--std 0.2,0.05] [--critic-warmup U]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
@@ -13,7 +13,9 @@ policies drawing with the finetuned ones' exploration deviation (a control for t
 `--actions` finetunes only those learned actions, the others keep their BC policies;
 `--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
 `--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
-modes (`RLConfig.demos`; RL from scratch stays without). Goal: finetuned
+modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
+exploration deviation and critic warm-up. Each variant trains in its own folder,
+benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds). Goal: finetuned
 success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
 Markdown table beside it.
 """
