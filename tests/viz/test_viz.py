@@ -198,8 +198,9 @@ def test_meshcat_page_shows_the_scene_in_headless_chromium(
         browser = playwright.chromium.launch(executable_path=_chromium(), args=flags)
         page = browser.new_page(viewport={"width": 640, "height": 480})
         page.goto(meshcat_view.url)
-        page.wait_for_function(
-            "() => { let n = 0; viewer.scene.traverse(o => { if (o.isMesh) n++; }); return n > 15; }",
+        page.wait_for_function(  # the meshes, and the plan drawn after them (it comes last)
+            "() => { let n = 0, plan = false; viewer.scene.traverse(o => { if (o.isMesh) n++;"
+            " if (o.name === 'plan') plan = true; }); return n > 15 && plan; }",
             timeout=60_000,
         )
         names = page.evaluate(
