@@ -69,6 +69,7 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
         agent = replace(agent, std_start=start, std_end=end)
     if args.critic_warmup is not None and mode != "scratch":
         agent = replace(agent, critic_warmup=args.critic_warmup)
+    with_demos = args.with_demos and mode != "scratch"
     start = time.perf_counter()
     for action in TASKS[task].learned:
         if args.actions and action not in args.actions.split(","):
@@ -84,8 +85,8 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
             frames=args.frames,
             workers=args.workers,
             repeats=args.repeats,
-            demos=demo_files(task) if args.with_demos and mode != "scratch" else (),
-            max_demos=None if bc.name == "bc-all" else int(bc.name.split("-")[1]),
+            demos=demo_files(task) if with_demos else (),
+            max_demos=demos_of(bc) if with_demos else None,
             fill="scripted" if mode == "scratch" else str(bc),
         )
         train_rl(config)
@@ -95,6 +96,17 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
 def demo_files(task: str) -> tuple[Path, ...]:
     """benchmarks/bc.py's demo files of `task`, in the order its BC training read them."""
     return tuple(sorted(DATA.glob(f"{task}/demos-*.hdf5"), key=lambda p: int(p.stem[6:])))
+
+
+def demos_of(bc: Path) -> int | None:
+    """The sections per action benchmarks/bc.py trained the policies of `bc` on, from its
+    folder name (bc-10, bc-50; bc-all: every one)."""
+    count = bc.name.removeprefix("bc-")
+    if count == "all":
+        return None
+    if not count.isdigit():
+        raise SystemExit(f"--with-demos: {bc.name} is not a benchmarks/bc.py folder (bc-N, bc-all)")
+    return int(count)
 
 
 def bc_at_rl_std(task: str, bc: Path, rl: Path, out: Path) -> Path:

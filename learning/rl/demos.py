@@ -26,11 +26,8 @@ def demo_episodes(demos: Sequence[Demo], policy: TrainedPolicy) -> list[StoredEp
         features = np.stack(
             [policy.inputs(observations[: t + 1])[0][0].numpy() for t in range(steps + 1)]
         )
-        rewards = np.zeros(steps, np.float32)
-        rewards[-1] = 1.0  # a successful section: solved on its last step
-        episodes.append(
-            StoredEpisode(features, demo.actions.astype(np.float32), rewards, terminated=True)
-        )
+        actions, rewards = demo.actions.astype(np.float32), demo.rewards.astype(np.float32)
+        episodes.append(StoredEpisode(features, actions, rewards, terminated=demo.success))
     return episodes
 
 

@@ -122,11 +122,11 @@ class _Worker:
         steps = self.config.step_limit or instance.section_steps
         section = Section.of(instance, action, steps)
         spec = self.skill.observation_for(section)
+        ready = functools.partial(SectionReady, self.number, index, k, instance.seed)
         with world.snapshot() as restore:
             for play in range(self.config.repeats):
                 if play:
                     restore()
-                ready = functools.partial(SectionReady, self.number, index, k, instance.seed)
                 result = self._play(world, section, spec, ready, play, rng)
         return Handoff(action.name, action.args, result.success, result.steps, result.reason)
 
