@@ -22,6 +22,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+from provenance import code_version
+
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "benchmarks" / "data"
 PAPER_BC = {"square": 0.924, "coffee": 0.968, "three_piece": 0.636, "tool_hang": 0.092}
@@ -124,7 +126,11 @@ def main() -> None:
         }
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(
-            json.dumps({"benchmark": "bc", "steps": args.steps, "tasks": results}, indent=2) + "\n"
+            json.dumps(
+                {"benchmark": "bc", "code": code_version(), "steps": args.steps, "tasks": results},
+                indent=2,
+            )
+            + "\n"
         )
         print(
             f"{task}: BC {results[task]['success_rate']:.0%} over {args.episodes} rollouts "

@@ -31,6 +31,8 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from provenance import code_version
+
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "benchmarks" / "data"
 PAPER = {  # tasks.md: BC, SPIRE (success %)
@@ -148,6 +150,7 @@ def main() -> int:
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
     results: dict[str, Any] = {
+        "code": code_version(),
         "frames": args.frames,
         "bc": args.bc,
         "repeats": args.repeats,

@@ -23,6 +23,8 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
+from provenance import code_version
+
 ROOT = Path(__file__).resolve().parent.parent
 
 
@@ -90,6 +92,7 @@ def main() -> None:
             )
     result = {
         "benchmark": "run",
+        "code": code_version(),
         "skills": "scripted",
         "seeds": args.seeds,
         "workers": args.workers,
