@@ -57,6 +57,7 @@ class CollisionChecker:
             frame = plant.GetBodyFrameIdOrThrow(plant.GetBodyByName(link, world.robot).index())
             gripper.extend(inspector.GetGeometries(frame, Role.kProximity))
         self._gripper = GeometrySet(gripper)
+        self._gripper_ids = gripper
         self._robot = []
         for index in plant.GetBodyIndices(world.robot):
             frame = plant.GetBodyFrameIdOrThrow(BodyIndex(index))
@@ -159,3 +160,21 @@ class CollisionChecker:
         return any(
             d.distance < padding for d in query.ComputeSignedDistancePairwiseClosestPoints(padding)
         )
+
+    def gripper_penetration(self, q: Joints, attachment: Attachment | None = None) -> float:
+        """How deep (metres, 0 if not at all) the gripper or the held object at `q` reaches into
+        anything but the arm, under the caller's filters. Both poses follow from the grasp
+        frame alone, so no other configuration with the same grasp frame does better."""
+        world = self.world
+        world.set_arm(q)
+        moving = set(self._gripper_ids)
+        if attachment is not None:
+            world.set_pose(attachment.body, self.grasp_pose(q) @ attachment.X_GO)
+            moving |= set(self._geometries[attachment.body])
+        robot_or_moving = set(self._robot) | moving
+        deepest = 0.0
+        for pair in world.query().ComputeSignedDistancePairwiseClosestPoints(0.0):
+            ends = {pair.id_A, pair.id_B}
+            if ends & moving and not ends <= robot_or_moving:
+                deepest = max(deepest, -pair.distance)
+        return deepest

@@ -3,8 +3,11 @@
 A target is a grasp-frame pose X_WG. Each attempt solves position and orientation constraints
 (within tolerances), the joint limits, and optionally a minimum distance to everything the
 collision filters keep; the first attempt starts from the seed, later ones from random
-configurations. A solution is accepted only if the collision checker agrees (with the held
-object attached, which the optimisation does not move).
+configurations. Each attempt solves the plain problem first: if that fails the attempt is
+over, and if its solution puts the gripper or the held object into the environment, the
+target is blocked for every configuration and the call is over. A solution is accepted only
+if the collision checker agrees (with the held object attached, which the optimisation does
+not move).
 """
 
 from __future__ import annotations
@@ -29,6 +32,9 @@ class IkStatus(enum.Enum):
     SOLVED = "solved"
     NO_SOLUTION = "no solution"
     """No attempt (seed and restarts) gave a collision-free solution."""
+    BLOCKED = "blocked"
+    """The gripper, or the held object, at the target reaches into the environment: no arm
+    configuration can help, so no more attempts are made."""
 
 
 @dataclass(frozen=True)
@@ -43,6 +49,10 @@ class IkConfig:
     """Minimum distance from the arm to the environment inside the optimisation; None for none."""
     padding: float = 0.0
     """Clearance the final collision check demands."""
+    blocked_depth: float = 0.005
+    """Metres the gripper or held object may reach into the environment at a reached target
+    before the target counts as blocked. Above what the tolerances can shift them by (1 mm per
+    axis and 0.01 rad at up to 20 cm from the grasp frame)."""
 
 
 @dataclass(frozen=True)
@@ -103,14 +113,33 @@ class Kinematics:
                 guess[self._arm] = initial if attempt == 0 else self._restart(X_WG, attempt, rng)
                 # The optimiser cannot carry the held object: it ignores it, and the check after
                 # carries it along.
-                # The distance constraint sometimes stalls SNOPT from a colliding guess where the
-                # plain problem converges to a free solution; the checker judges that one.
-                for min_distance in dict.fromkeys((config.min_distance, None)):
+                with self.checker.without(held), self.checker.holding(None, ignore):
+                    plain = self._attempt(X_WG, current, guess, config, None)
+                plant.SetPositions(world.plant_context, current)
+                if plain is None:
+                    # The target without obstacles is out of reach from this guess, so the
+                    # distance-constrained problem is too (it failed in 85 ms, the plain one
+                    # in 5 ms, in Coffee Preparation's pre-place samples).
+                    continue
+                with self.checker.holding(attachment, ignore):
+                    if not self.checker.colliding(q=plain, attachment=attachment):
+                        depth = 0.0
+                    else:
+                        depth = self.checker.gripper_penetration(plain, attachment)
+                plant.SetPositions(world.plant_context, current)
+                if depth > config.blocked_depth:
+                    return IkResult(IkStatus.BLOCKED, (), attempt + 1, time.perf_counter() - start)
+                # The distance constraint keeps a clearance the plain solution may lack, and
+                # sometimes stalls SNOPT from a colliding guess where the plain problem converges
+                # to a free solution; the checker judges both.
+                candidates = [plain]
+                if config.min_distance is not None:
                     with self.checker.without(held), self.checker.holding(None, ignore):
-                        q = self._attempt(X_WG, current, guess, config, min_distance)
+                        q = self._attempt(X_WG, current, guess, config, config.min_distance)
                     plant.SetPositions(world.plant_context, current)
-                    if q is None:
-                        continue
+                    if q is not None:
+                        candidates.insert(0, q)
+                for q in candidates:
                     with self.checker.holding(attachment, ignore):
                         free = not self.checker.colliding(q, attachment, config.padding)
                     plant.SetPositions(world.plant_context, current)

@@ -71,10 +71,25 @@ def test_unreachable_targets_give_no_solution_after_the_restarts(kinematics: Kin
         Pose.from_rpy((1.5, 0.0, 0.3), DOWN), rng, config=IkConfig(restarts=4)
     )
     assert not result.solved and result.q == () and result.attempts == 5
-    inside_wall = kinematics.solve(
-        Pose.from_rpy((0.1, 0.25, 0.15), DOWN), rng, config=IkConfig(restarts=4)
-    )
-    assert not inside_wall.solved
+
+
+def test_a_target_whose_gripper_or_held_object_is_in_the_wall_is_blocked_at_once(
+    kinematics: Kinematics,
+) -> None:
+    rng = np.random.default_rng(1)
+    config = IkConfig(restarts=4)
+    inside_wall = kinematics.solve(Pose.from_rpy((0.1, 0.25, 0.15), DOWN), rng, config=config)
+    assert inside_wall.status is IkStatus.BLOCKED and inside_wall.attempts == 1
+    # The hand above the wall is free; the block it holds 15 cm below the fingers is not.
+    above_wall = Pose.from_rpy((0.1, 0.25, 0.42), DOWN)
+    assert kinematics.solve(above_wall, rng, config=config).solved
+    deep = Attachment("block", Pose((0.0, 0.0, 0.15)))
+    held_in_wall = kinematics.solve(above_wall, rng, attachment=deep, config=config)
+    assert held_in_wall.status is IkStatus.BLOCKED
+    # A touch shallower than `blocked_depth` is left to the restarts and the checker.
+    grazing = replace(config, blocked_depth=1.0)
+    graze = kinematics.solve(above_wall, rng, attachment=deep, config=grazing)
+    assert graze.status is IkStatus.NO_SOLUTION and graze.attempts == 5
 
 
 def test_solving_leaves_the_world_as_it_was(kinematics: Kinematics) -> None:
