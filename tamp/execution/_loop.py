@@ -8,6 +8,8 @@ import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 
+import numpy as np
+
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
 from tamp.language import load_domain
@@ -34,7 +36,8 @@ class Outcome(enum.Enum):
 @dataclass(frozen=True)
 class RunConfig:
     solve: SolveConfig = field(default_factory=lambda: SolveConfig(max_time=120.0))
-    """Each (re)plan's options."""
+    """Each (re)plan's options; each plan's sampler seed mixes `solve.seed` with the episode's
+    seed and the plan's index (`plan_seed`)."""
     execution: ExecutionConfig = field(default_factory=ExecutionConfig)
     max_plans: int = 10
     """Plans in one episode (the first and the replans)."""
@@ -132,11 +135,9 @@ def run_episode(
             report.outcome, report.reason = Outcome.OBJECT_LOST, lost
             break
         planning = time.perf_counter()
-        # Each plan draws its own samples: with one seed for all, a replan from nearly the same
-        # state drew the same goal configuration as the move that had just been blocked there.
         solve_config = replace(
             config.solve,
-            seed=config.solve.seed + len(report.planning_seconds),
+            seed=plan_seed(config.solve.seed, instance.seed, len(report.planning_seconds)),
             max_time=min(config.solve.max_time, remaining),
         )
         result = solve(instance.stream_problem(scene, state), solve_config)
@@ -158,6 +159,16 @@ def run_episode(
                 break
     report.seconds = time.perf_counter() - start
     return report
+
+
+def plan_seed(seed: int, episode: int, plan: int) -> int:
+    """The sampler seed of an episode's `plan`-th plan. Each plan draws its own samples: with
+    one seed for all, a replan from nearly the same state drew the same goal configuration as
+    the move that had just been blocked there. Each episode does too: with the seed of its
+    plan's index alone, every episode drew the same sequence, so Coffee's pod went into the
+    machine with the wrist at the same angle in 19 episodes of 20, and a change anywhere in
+    the samplers turned every handoff of a benchmark at once."""
+    return int(np.random.SeedSequence((seed, episode, plan)).generate_state(1)[0])
 
 
 def _lost(instance: TaskInstance, poses: Mapping[str, Pose]) -> str:

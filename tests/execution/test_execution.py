@@ -147,7 +147,8 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
     world: PyBulletWorld, square: TaskInstance, monkeypatch: pytest.MonkeyPatch
 ) -> None:
     """A replan from nearly the state of the last one must not draw the same samples: with one
-    seed, the move that had just been blocked at its goal was planned to that goal again."""
+    seed, the move that had just been blocked at its goal was planned to that goal again. Nor
+    may two episodes: every Coffee episode put the pod in with the wrist at one angle."""
     from tamp.execution import Handoff, RunConfig, _loop
 
     seeds: list[int] = []
@@ -163,4 +164,7 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
     config = RunConfig(solve=SolveConfig(max_time=60, seed=7), max_plans=3)
     report = run_episode(world, square, failing, config)
     assert report.outcome is Outcome.REPLAN_LIMIT, report.reason
-    assert seeds == [7, 8, 9]
+    assert seeds == [_loop.plan_seed(7, square.seed, k) for k in range(3)]
+    assert len(set(seeds)) == 3
+    other_episodes = {_loop.plan_seed(7, episode, 0) for episode in range(100)}
+    assert len(other_episodes) == 100 and _loop.plan_seed(7, 0, 0) == _loop.plan_seed(7, 0, 0)
