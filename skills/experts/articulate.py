@@ -61,6 +61,7 @@ class ArticulateExpert:
         self.last: Pose | None = None
         self.waypoints: list[NDArray[np.float64]] = []
         self.held_rotation = np.eye(3)
+        self.flip = Pose()
 
     def reset(self, section: Section, rng: np.random.Generator) -> None:
         self.section, self.rng = section, rng
@@ -78,6 +79,7 @@ class ArticulateExpert:
         assert link.joint is not None
         self.link, self.joint, self.joint_name = link.name, link.joint, joint_name
         self.phase, self.counter, self.contact, self.last = "reach", 0, None, None
+        self.flip = Pose()
 
     def _start(self, world: PyBulletWorld) -> Pose:
         X_WT = world.link_pose(self.link, self.fixture) @ self.spec.X_HT
@@ -85,10 +87,23 @@ class ArticulateExpert:
 
     def _rotation(self, world: PyBulletWorld, turned: Pose) -> Pose:
         """G's orientation at a point of the link's path: turned with the link, or held in the
-        fixture's base frame (`PreActionSpec.base_rotation`)."""
+        fixture's base frame (`PreActionSpec.base_rotation`); turned a half turn about G's
+        axis if that is nearer the hand (`_choose_flip`)."""
         if self.spec.base_rotation is None:
-            return turned
-        return world.pose(self.fixture) @ self.spec.base_rotation
+            return turned @ self.flip
+        return world.pose(self.fixture) @ self.spec.base_rotation @ self.flip
+
+    def _choose_flip(self, world: PyBulletWorld, X_WG: Pose) -> None:
+        """The hand is the same under a half turn about its axis (two like fingers), so the
+        contact can be taken either way round: the one nearer the hand's orientation. From the
+        other, after an insertion that left the wrist near a limit of its last joint, turning
+        stalled there and the lid stayed open (Coffee's close failed in 3 of 23 sections)."""
+        self.flip = Pose()
+        start = self._start(world)
+        half_turn = Pose.from_rpy(rpy=(0.0, 0.0, math.pi))
+        turned = Pose(start.xyz, (start @ half_turn).wxyz)
+        if X_WG.angle_to(turned) < X_WG.angle_to(start):
+            self.flip = half_turn
 
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         config = self.config
@@ -97,6 +112,8 @@ class ArticulateExpert:
         if self.phase == "reach":
             # Over the fixture, down to a point backed off along the gripper's axis, then in:
             # from after an insertion the straight way to a lid's back goes through the lid.
+            if self.counter == 1:
+                self._choose_flip(world, X_WG)
             start = self._start(world)
             here = np.array(X_WG.xyz)
             backed = np.array(start.xyz) - start.rotation()[:, 2] * 0.05

@@ -246,3 +246,25 @@ def test_joint_motions_follow_the_urdf_convention() -> None:
     assert np.allclose(turned.rotation() @ [1.0, 0.0, 0.0], [0.0, 0.0, 1.0], atol=1e-9)
     slide = Joint("prismatic", (-1.0, 0.0, 0.0), Pose(), 0.0, 0.16)
     assert np.allclose(joint_motion(slide, 0.1).xyz, (-0.1, 0.0, 0.0))
+
+
+def test_a_push_is_taken_the_way_round_nearer_the_hand() -> None:
+    from skills.experts.articulate import ArticulateExpert
+    from worlds.tasks import sample_task
+
+    definition = TASKS["coffee"]
+    instance = sample_task(definition, 0)
+    expert = ArticulateExpert(definition.pre_actions["close"], definition.fluent_joints)
+    expert.fixture, expert.link = "machine", "lid"
+    half_turn = Pose.from_rpy(rpy=(0.0, 0.0, np.pi))
+    with PyBulletWorld(instance.spec) as world:
+        world.set_joint("machine", "lid_joint", 1.5)
+        start = expert._start(world)
+        for hand, flipped in ((start, False), (start @ half_turn, True)):
+            expert._choose_flip(world, hand)
+            assert (expert.flip.angle_to(half_turn) < 1e-9) is flipped
+            # Either way the contact is the same point, with the fingers' axis the same.
+            contact = expert._start(world)
+            assert contact.distance_to(start) < 1e-9
+            assert np.allclose(contact.rotation()[:, 2], start.rotation()[:, 2])
+            assert contact.angle_to(hand) < 1e-6
