@@ -4,7 +4,8 @@
                             [--episodes 50] [--steps 10000] [--workers 2]
 
 Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
-on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present), train BC
+on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present, and
+continued after their last seed when an interrupted run left them short), train BC
 for each learned action on all of them (`tamp train bc`), evaluate `--episodes` whole-task
 rollouts on seeds 1000.. (`tamp eval`: each section gets one attempt), then repeat training and
 evaluation on the first 10 and 50 sections (the demo-efficiency sweep). The minimum demos for
@@ -31,7 +32,10 @@ PAPER_BC = {"square": 0.924, "coffee": 0.968, "three_piece": 0.636, "tool_hang":
 
 
 def collect(task: str, episodes: int) -> tuple[list[Path], float]:
-    """The task's demo files, collected (two processes side by side) unless already there."""
+    """The task's demo files, collected (two processes side by side) where not already there.
+    A file an interrupted run left is continued after the last seed it holds."""
+    from learning.datasets.hdf5 import recorded_seeds
+
     folder = DATA / task
     folder.mkdir(parents=True, exist_ok=True)
     half = episodes // 2
@@ -39,12 +43,13 @@ def collect(task: str, episodes: int) -> tuple[list[Path], float]:
     start = time.perf_counter()
     jobs = []
     for seed, path in zip((0, half), files, strict=True):
-        if path.exists():
+        end = half if seed == 0 else episodes
+        first = max(recorded_seeds(path), default=seed - 1) + 1 if path.exists() else seed
+        if first >= end:
             continue
-        count = half if seed == 0 else episodes - half
-        command = [sys.executable, "-m", "tamp.cli", "collect", task, "--episodes", str(count)]
-        command += ["--seed", str(seed), "--max-seconds", "60", "--out", str(path)]
-        jobs.append(subprocess.Popen(command, stdout=subprocess.DEVNULL))
+        command = [sys.executable, "-m", "tamp.cli", "collect", task, "--episodes"]
+        command += [str(end - first), "--seed", str(first), "--max-seconds", "60", "--out"]
+        jobs.append(subprocess.Popen([*command, str(path)], stdout=subprocess.DEVNULL))
     for job in jobs:
         if job.wait() != 0:
             raise RuntimeError(f"collection for {task} failed ({job.args})")

@@ -124,6 +124,12 @@ class DemoWriter:
         return names[0]
 
 
+def recorded_seeds(path: Path | str) -> set[int]:
+    """The episode seeds `path`'s demos came from (their attributes only; no arrays read)."""
+    with h5py.File(path, "r") as f:
+        return {int(group.attrs["seed"]) for group in f["data"].values()}
+
+
 def read_demos(path: Path | str, names: Sequence[str] | None = None) -> list[Demo]:
     """The demos of `path` (all, or those named)."""
     demos = []

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from learning.datasets import DemoWriter, read_demos
-from learning.datasets.hdf5 import Demo
+from learning.datasets.hdf5 import Demo, recorded_seeds
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -57,6 +57,7 @@ def test_demos_round_trip_in_robomimics_layout(tmp_path: Path) -> None:
         for key in b.observations:
             assert np.array_equal(a.observations[key], b.observations[key])
     assert DemoWriter(path, {"env_name": "square"}).count == 2  # reopened, appended to
+    assert recorded_seeds(path) == {5, 3}  # where an interrupted collection goes on from
 
 
 def test_a_demo_with_mismatched_lengths_is_refused() -> None:
