@@ -233,3 +233,24 @@ def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
         assert frame_inserted(world)
         world.set_pose("frame", Pose((0.0, 0.0, 0.038)) @ X_WS @ SOCKET)  # on the rim (seed 12)
         assert not frame_inserted(world)  # within tasks.md's 5 cm, yet not in the socket
+
+
+def test_a_tool_hang_frame_pulled_up_in_its_socket_stays_inserted_for_the_replan() -> None:
+    """The insert section must seat the frame; a replan after a failed hang, which lifted it
+    1.5 cm, must not take it out again (with the tool hanging on it)."""
+    from worlds.tasks.tool_hang.task import SOCKET, frame_inserted
+
+    fact = "(Inserted frame stand insert-policy)"
+    instance = sample_task(TASKS["tool_hang"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for body, pose in instance.poses.items():
+            world.set_pose(body, pose)
+        X_WS = world.pose("stand")
+        for lift, seated, observed in (
+            (0.0, True, True),
+            (0.015, False, True),
+            (0.038, False, False),
+        ):
+            world.set_pose("frame", Pose((0.0, 0.0, lift)) @ X_WS @ SOCKET)
+            assert frame_inserted(world) is seated, lift
+            assert (fact in instance.observe(world).achieved) is observed, lift

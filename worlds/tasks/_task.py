@@ -53,6 +53,11 @@ class TaskDefinition:
     achievements: Mapping[str, Success] = field(default_factory=dict)
     """Facts the learned actions achieve, each with its test on the physics state (read back by
     `TaskInstance.observe` when replanning)."""
+    kept: Mapping[str, Success] = field(default_factory=dict)
+    """Looser tests for some `achievements`, which `observe` uses instead: a fact a section had
+    to achieve strictly (Tool Hang's frame seated in its socket) still holds for the planner
+    while this does (the frame pulled up a little by a tool hanging on its arm). A section's
+    success keeps the strict test."""
     fluent_joints: Mapping[str, tuple[str, float]] = field(default_factory=dict)
     """A fact of this predicate about a fixture means its joint (name) is at this position,
     e.g. ``LidOpen`` -> ``("lid_joint", 1.7)``: fluent streams see the kinematic model so, and
@@ -130,7 +135,12 @@ class TaskInstance:
                 held = (body.name, grasp)
             else:
                 poses[body.name] = X_WO.rounded()
-        achieved = tuple(fact for fact, test in self.definition.achievements.items() if test(world))
+        kept = self.definition.kept
+        achieved = tuple(
+            fact
+            for fact, test in self.definition.achievements.items()
+            if kept.get(fact, test)(world)
+        )
         # Bullet lets a joint pushed against its stop pass it by a hair (the arm's joint 7 at
         # 2.96711 against a limit of 2.9671 after a failed insertion, a drawer pulled to its
         # end): the planner, which starts every motion and IK problem from this state, would

@@ -48,16 +48,31 @@ cm hold it. `success` allows tasks.md's 5 cm, which a frame resting on the socke
 up, also met; the insert section ended there and the frame fell at the next touch."""
 
 
-def frame_inserted(world: PyBulletWorld) -> bool:
-    """The stand upright and the frame's end down in its socket (the first half of `success`,
-    held to `SEATED`)."""
+IN_SOCKET = 0.025
+"""Metres the frame's end may stand above the socket's floor and still count as inserted when
+replanning (`TaskDefinition.kept`): a tool left on the arm by a failed hang tilts the frame in
+its socket and lifts its end 1.2-1.5 cm, and a replan that had to take the frame out again,
+with the tool on it, found no plan in 120 s. The rim, 3.8 cm up, stays out."""
+
+
+def frame_inserted(world: PyBulletWorld, height: float = SEATED) -> bool:
+    """The stand upright and the frame's end down in its socket, within `height` of its floor
+    (the first half of `success`, held to `SEATED`)."""
     stand, frame = world.pose("stand"), world.pose("frame")
     if stand.rotation()[2, 2] < math.cos(math.radians(10)):
         return False
     end = stand.inverse() @ frame
+    # Between the walls: the frame's origin is on the bar's face, so up to 6 mm off the axis
+    # (a tilted bar's end reads a hair more).
+    wall = 0.006 if height <= SEATED else 0.008
     return (
-        abs(end.xyz[2] - SOCKET.xyz[2]) < SEATED and max(abs(end.xyz[0]), abs(end.xyz[1])) <= 0.006
+        abs(end.xyz[2] - SOCKET.xyz[2]) < height and max(abs(end.xyz[0]), abs(end.xyz[1])) <= wall
     )
+
+
+def frame_in_socket(world: PyBulletWorld) -> bool:
+    """`frame_inserted` to `IN_SOCKET`: what a replan takes as inserted."""
+    return frame_inserted(world, IN_SOCKET)
 
 
 def success(world: PyBulletWorld) -> bool:
@@ -103,6 +118,7 @@ DEFINITION = TaskDefinition(
         "(Inserted frame stand insert-policy)": frame_inserted,
         "(Hung tool frame hang-policy)": success,
     },
+    kept={"(Inserted frame stand insert-policy)": frame_in_socket},
     pre_streams={"sample-pre-insert": "insert", "sample-pre-hang": "hang"},
     outcome_streams={"predict-insertion": "insert", "predict-hanging": "hang"},
 )
