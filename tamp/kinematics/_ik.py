@@ -3,9 +3,9 @@
 A target is a grasp-frame pose X_WG. Each attempt solves position and orientation constraints
 (within tolerances), the joint limits, and optionally a minimum distance to everything the
 collision filters keep; the first attempt starts from the seed, later ones from random
-configurations. Each attempt solves the plain problem first: if its solution puts the gripper
-or the held object into the environment, the target is blocked for every configuration and
-the call is over. A solution is accepted only
+configurations. Each attempt solves the plain problem first: if that fails the attempt is
+over, and if its solution puts the gripper or the held object into the environment, the
+target is blocked for every configuration and the call is over. A solution is accepted only
 if the collision checker agrees (with the held object attached, which the optimisation does
 not move).
 """
@@ -116,20 +116,24 @@ class Kinematics:
                 with self.checker.without(held), self.checker.holding(None, ignore):
                     plain = self._attempt(X_WG, current, guess, config, None)
                 plant.SetPositions(world.plant_context, current)
-                if plain is not None:
-                    with self.checker.holding(attachment, ignore):
+                if plain is None:
+                    # Out of reach from this guess even without obstacles, so (nearly always)
+                    # with them: the constrained solve failed in 85 ms, the plain one in 5 ms.
+                    # It costs 1 % of reachable targets (benchmarks/kinematics.py) and saves
+                    # 15-30 % of Coffee Preparation's first plans.
+                    continue
+                with self.checker.holding(attachment, ignore):
+                    if not self.checker.colliding(q=plain, attachment=attachment):
                         depth = 0.0
-                        if self.checker.colliding(plain, attachment):
-                            depth = self.checker.gripper_penetration(plain, attachment)
-                    plant.SetPositions(world.plant_context, current)
-                    if depth > config.blocked_depth:
-                        return IkResult(
-                            IkStatus.BLOCKED, (), attempt + 1, time.perf_counter() - start
-                        )
+                    else:
+                        depth = self.checker.gripper_penetration(plain, attachment)
+                plant.SetPositions(world.plant_context, current)
+                if depth > config.blocked_depth:
+                    return IkResult(IkStatus.BLOCKED, (), attempt + 1, time.perf_counter() - start)
                 # The distance constraint keeps a clearance the plain solution may lack, and
                 # sometimes stalls SNOPT from a colliding guess where the plain problem converges
                 # to a free solution; the checker judges both.
-                candidates = [plain] if plain is not None else []
+                candidates = [plain]
                 if config.min_distance is not None:
                     with self.checker.without(held), self.checker.holding(None, ignore):
                         q = self._attempt(X_WG, current, guess, config, config.min_distance)
