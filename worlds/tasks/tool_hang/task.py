@@ -55,24 +55,23 @@ its socket and lifts its end 1.2-1.5 cm, and a replan that had to take the frame
 with the tool on it, found no plan in 120 s. The rim, 3.8 cm up, stays out."""
 
 
-def frame_inserted(world: PyBulletWorld, height: float = SEATED) -> bool:
-    """The stand upright and the frame's end down in its socket, within `height` of its floor
-    (the first half of `success`, held to `SEATED`)."""
+def frame_inserted(world: PyBulletWorld, height: float = SEATED, wall: float = 0.006) -> bool:
+    """The stand upright and the frame's end down in its socket: within `height` of its floor
+    and `wall` of its axis (the first half of `success`, held to `SEATED`). The frame's origin
+    is on the bar's face, so up to 6 mm off the axis between the walls."""
     stand, frame = world.pose("stand"), world.pose("frame")
     if stand.rotation()[2, 2] < math.cos(math.radians(10)):
         return False
     end = stand.inverse() @ frame
-    # Between the walls: the frame's origin is on the bar's face, so up to 6 mm off the axis
-    # (a tilted bar's end reads a hair more).
-    wall = 0.006 if height <= SEATED else 0.008
     return (
         abs(end.xyz[2] - SOCKET.xyz[2]) < height and max(abs(end.xyz[0]), abs(end.xyz[1])) <= wall
     )
 
 
 def frame_in_socket(world: PyBulletWorld) -> bool:
-    """`frame_inserted` to `IN_SOCKET`: what a replan takes as inserted."""
-    return frame_inserted(world, IN_SOCKET)
+    """`frame_inserted` to `IN_SOCKET`, with 2 mm more off the axis for a tilted bar's end:
+    what a replan takes as inserted."""
+    return frame_inserted(world, IN_SOCKET, wall=0.008)
 
 
 def success(world: PyBulletWorld) -> bool:
