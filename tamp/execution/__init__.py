@@ -25,6 +25,7 @@ from tamp.execution._loop import (
     RunConfig,
     RunReport,
     nominal_outcomes,
+    plan_seed,
     run_episode,
 )
 
@@ -46,5 +47,6 @@ __all__ = [
     "follow",
     "ground_effects",
     "nominal_outcomes",
+    "plan_seed",
     "run_episode",
 ]
