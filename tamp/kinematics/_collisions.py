@@ -22,9 +22,11 @@ from pydrake.geometry import (
     GeometrySet,
     Role,
 )
+from pydrake.math import RigidTransform
 from pydrake.multibody.tree import BodyIndex
+from pydrake.multibody.tree import RigidBody as DrakeBody
 
-from worlds.drake_world import DrakeWorld
+from worlds.drake_world import DrakeWorld, to_drake
 from worlds.pose import Pose
 from worlds.robot import FINGER_LINKS, HAND_LINK, X_HandGrasp
 
@@ -62,6 +64,8 @@ class CollisionChecker:
         for index in plant.GetBodyIndices(world.robot):
             frame = plant.GetBodyFrameIdOrThrow(BodyIndex(index))
             self._robot.extend(inspector.GetGeometries(frame, Role.kProximity))
+        self._hand = plant.GetBodyByName(HAND_LINK, world.robot)
+        self._held: dict[Attachment, tuple[DrakeBody, RigidTransform]] = {}
         environment = GeometrySet([g for ids in self._geometries.values() for g in ids])
         self._manager().Apply(CollisionFilterDeclaration().ExcludeWithin(environment))
 
@@ -145,21 +149,44 @@ class CollisionChecker:
         self.world.set_arm(q)
         return self.world.link_pose(HAND_LINK) @ X_HandGrasp
 
-    def colliding(
-        self, q: Joints, attachment: Attachment | None = None, padding: float = 0.0
-    ) -> bool:
-        """Whether the arm at `q` (holding `attachment`) touches anything or itself; the state
-        to check under (filters from `holding`) is the caller's."""
+    def place(self, q: Joints, attachment: Attachment | None = None) -> NDArray[np.float64] | None:
+        """Put the arm at `q` and `attachment`'s object in the hand; the object's position
+        p_WO (None without one). In Drake's transforms throughout: this runs for every
+        validity check, and going through `Pose` cost more than the collision query."""
         world = self.world
         world.set_arm(q)
-        if attachment is not None:
-            world.set_pose(attachment.body, self.grasp_pose(q) @ attachment.X_GO)
-        query = world.query()
+        if attachment is None:
+            return None
+        held = self._held.get(attachment)
+        if held is None:
+            held = self._held[attachment] = (
+                world.body(attachment.body),
+                to_drake(X_HandGrasp @ attachment.X_GO),
+            )
+        body, X_HandO = held
+        context = world.plant_context
+        X_WO = world.plant.EvalBodyPoseInWorld(context, self._hand).multiply(X_HandO)
+        world.plant.SetFreeBodyPose(context, body, X_WO)
+        position: NDArray[np.float64] = X_WO.translation()
+        return position
+
+    def touching(self, padding: float = 0.0) -> bool:
+        """Whether anything is in collision (closer than `padding`) as the world stands, under
+        the caller's filters."""
+        query = self.world.query()
         if padding <= 0:
             return bool(query.HasCollisions())
         return any(
             d.distance < padding for d in query.ComputeSignedDistancePairwiseClosestPoints(padding)
         )
+
+    def colliding(
+        self, q: Joints, attachment: Attachment | None = None, padding: float = 0.0
+    ) -> bool:
+        """Whether the arm at `q` (holding `attachment`) touches anything or itself; the state
+        to check under (filters from `holding`) is the caller's."""
+        self.place(q, attachment)
+        return self.touching(padding)
 
     def gripper_penetration(self, q: Joints, attachment: Attachment | None = None) -> float:
         """How deep (metres, 0 if not at all) the gripper or the held object at `q` reaches into

@@ -90,17 +90,16 @@ def arm_motion_problem(
     )
     waived = np.array(clearance.waived if clearance is not None else ()).reshape(-1, 3)
 
-    def margin(q: Array) -> float:
+    def margin(p_WO: Array | None) -> float:
         if clearance is None or clearance.distance <= padding:
             return padding
-        if len(waived) and attachment is not None:
-            X_WO = checker.grasp_pose(q) @ attachment.X_GO
-            if np.min(np.linalg.norm(waived - np.array(X_WO.xyz), axis=1)) < clearance.radius:
-                return padding
+        near = len(waived) and p_WO is not None
+        if near and np.min(np.linalg.norm(waived - p_WO, axis=1)) < clearance.radius:
+            return padding
         return clearance.distance
 
     def validity(q: Array) -> bool:
-        return not checker.colliding(q, attachment, margin(q))
+        return not checker.touching(margin(checker.place(q, attachment)))
 
     def self_free(q: Array) -> bool:
         with checker.without_self():
