@@ -154,10 +154,16 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             queue, (binding.skeleton.trace.attempts, -binding.index, next(counter), binding)
         )
 
+    progressed = False  # a binding got further than any before it in the last round
+    search_seconds = _MIN_SAMPLE_SECONDS
     while not deadline.expired():
         version = (len(context.trace.calls), limit)
-        search_seconds = _MIN_SAMPLE_SECONDS
-        if version != stale_version:
+        # While a skeleton binds further each round, it is finished before another is looked
+        # for: searched for meanwhile, it came back as itself (Coffee Preparation's first plan
+        # searched five times, 2 s in all, while its first skeleton bound in 0.6 s). Search
+        # resumes after a round without progress; a round lasts as long as the last search.
+        finishing = progressed and bool(queue)
+        if not finishing and version != stale_version:
             optimistic, result, search_seconds = search.plan(limit)
             if result.solved:
                 skeleton = search.skeleton(optimistic, result)
@@ -195,6 +201,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
         )
         sample_start = time.perf_counter()
         processed = 0
+        progressed = False
         while (
             queue
             and (processed == 0 or time.perf_counter() < sample_until)
@@ -220,6 +227,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
                 child, alive = advance(context, binding)
             if skeleton.trace.bound > reached:
                 skeleton.progressed_at = skeleton.trace.attempts
+                progressed = True
             elif (
                 skeleton.trace.attempts - skeleton.progressed_at
                 > config.stall_attempts_per_stream * len(skeleton.stream_plan)
