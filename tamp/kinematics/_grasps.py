@@ -6,7 +6,8 @@ opening it needs. The gripper approaches along G's z. Samplers by part shape:
 
 - boxes: top grasps (fingers across a horizontal extent that fits), side grasps (approach along
   a horizontal axis); any named part, such as a nut's handle, is grasped as a box;
-- cylinders: top grasps at any angle about the axis, side grasps from any direction;
+- cylinders: top grasps at any angle about the axis, side grasps from any direction; lying on
+  their side, top grasps across the diameter anywhere along them;
 - meshes: antipodal grasps, two surface points whose normals oppose, found by ray casting.
 """
 
@@ -122,9 +123,14 @@ def _box_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Gra
         )
 
 
-def _cylinder_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Grasp]:
+def _cylinder_grasps(
+    part: Part, rng: np.random.Generator, kind: str, up: NDArray[np.float64]
+) -> Iterator[Grasp]:
     assert isinstance(part.shape, Cylinder)
     r, h = part.shape.radius, part.shape.half_height
+    if abs(float(part.pose.rotation()[:, 2] @ up)) < math.cos(math.pi / 4):
+        yield from _lying_cylinder_grasps(part, rng, up)
+        return
     while True:
         angle = rng.uniform(-math.pi, math.pi)
         radial = np.array([math.cos(angle), math.sin(angle), 0.0])
@@ -142,6 +148,26 @@ def _cylinder_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterato
             yield Grasp((part.pose @ X_PG).inverse(), 2 * r, "top")
         else:
             return
+
+
+def _lying_cylinder_grasps(
+    part: Part, rng: np.random.Generator, up: NDArray[np.float64]
+) -> Iterator[Grasp]:
+    """Top grasps of a cylinder on its side: straight down along `up`, the fingers across its
+    diameter, anywhere along it (from its end, the only top a standing cylinder has, the hand
+    came in along the table)."""
+    assert isinstance(part.shape, Cylinder)
+    r, h = part.shape.radius, part.shape.half_height
+    if 2 * r >= _FIT:
+        return
+    axis = part.pose.rotation()[:, 2]
+    across = np.cross(axis, up)
+    centre = np.array(part.pose.xyz)
+    while True:
+        along = rng.uniform(-max(0.0, h - 0.01), max(0.0, h - 0.01))
+        flip = 1.0 if rng.random() < 0.5 else -1.0
+        origin = centre + axis * along + up * (r - min(_DEPTH, r))
+        yield Grasp(_frame(-up, flip * across, origin).inverse(), 2 * r, "top")
 
 
 def _ray_hits(origin: np.ndarray, direction: np.ndarray, triangles: np.ndarray) -> np.ndarray:
@@ -212,7 +238,7 @@ def _upright(part: Part) -> Part:
     """The same box described with its axis nearest the vertical as its z: the box sampler
     grasps "from the top" along the part's own z."""
     if not isinstance(part.shape, Box):
-        return part  # a cylinder on its side is not grasped from its end: left as it is
+        return part  # a cylinder on its side is grasped across its body (`_lying_cylinder_grasps`)
     X_RP = part.pose.matrix()
     M = _turn_onto_z(X_RP[2, :3])  # the part's axes' vertical components
     half = np.abs(M[:3, :3]).T @ np.array(part.shape.half_extents)
@@ -230,29 +256,33 @@ def sample_grasps(
     kind: str = "any",
     part: str | None = None,
     R_WO: NDArray[np.float64] | None = None,
+    up: NDArray[np.float64] | None = None,
 ) -> Iterator[Grasp]:
     """Grasps of `body` (of its part named `part`, if given), forever or until none exist.
     `kind` "top" keeps to top grasps (and handles). Given the object's orientation `R_WO`,
     "top" is the side that is up in the world: a box that fell on its side is grasped from
-    above, not along the table."""
+    above, not along the table. `up`: the world's vertical in the body's frame (its z by
+    default; `R_WO` gives it), which a cylinder lying on its side is grasped along."""
     if R_WO is not None:
         X_RO = resting_frame(R_WO).inverse()
+        up_R = X_RO.rotation() @ (np.asarray(R_WO).T @ np.array([0.0, 0.0, 1.0]))
         if not np.allclose(X_RO.rotation(), np.eye(3)):
             turned = tuple(_upright(replace(p, pose=X_RO @ p.pose)) for p in body.base.parts)
             resting = replace(body, links=(replace(body.base, parts=turned), *body.links[1:]))
-            for in_resting in sample_grasps(resting, rng, kind=kind, part=part):
+            for in_resting in sample_grasps(resting, rng, kind=kind, part=part, up=up_R):
                 yield replace(in_resting, X_GO=in_resting.X_GO @ X_RO)  # X_GR @ X_RO
             return
     parts = [p for p in body.base.parts if part is None or p.name == part]
     if not parts:
         raise ValueError(f"{body.name} has no part named {part!r}")
     floor = lowest_point(body.base.parts)
+    vertical = np.array([0.0, 0.0, 1.0]) if up is None else np.asarray(up, dtype=float)
     generators = []
     for candidate in parts:
         if isinstance(candidate.shape, Box):
             grasps = _box_grasps(candidate, rng, kind)
         elif isinstance(candidate.shape, Cylinder):
-            grasps = _cylinder_grasps(candidate, rng, kind)
+            grasps = _cylinder_grasps(candidate, rng, kind, vertical)
         else:
             grasps = _antipodal_grasps(candidate, rng)
         top = highest_point((candidate,))

@@ -160,6 +160,41 @@ def test_top_grasps_come_from_above_whichever_face_is_up(rpy: tuple[float, float
         assert X_WG.xyz[2] > centre.xyz[2]
 
 
+@pytest.mark.parametrize(
+    "rpy", [(math.pi / 2, 0.0, 0.4), (0.0, math.pi / 2, 0.0), (1.4, 0.0, -1.0)]
+)
+def test_a_cylinder_on_its_side_is_grasped_from_above_across_its_body(
+    rpy: tuple[float, float, float], kinematics: Kinematics
+) -> None:
+    """Coffee Preparation's pod, dropped on its side: grasped from its end, the hand had to come
+    in along the table, and every IK call failed."""
+    can = SPEC.body("can")  # radius 3 cm, 10 cm long, its axis the object's z
+    X_WO = Pose((0.1, 0.0, 0.03), Pose.from_rpy(rpy=rpy).wxyz)
+    axis = X_WO.rotation()[:, 2]
+    centre = np.array((X_WO @ Pose((0.0, 0.0, 0.05))).xyz)
+    grasps = sample_grasps(can, np.random.default_rng(1), kind="top", R_WO=X_WO.rotation())
+    along = []
+    for grasp, _ in zip(grasps, range(30), strict=False):
+        X_WG = X_WO @ grasp.X_GO.inverse()
+        R = X_WG.rotation()
+        assert R[2, 2] == pytest.approx(-1.0)  # straight down, however the body rolled
+        assert abs(float(R[:, 1] @ axis)) < 1e-9  # the fingers close across the axis
+        assert grasp.width == pytest.approx(0.06)
+        offset = np.array(X_WG.xyz) - centre
+        along.append(float(offset @ axis))
+        assert abs(along[-1]) <= 0.04 + 1e-9 and X_WG.xyz[2] > centre[2]
+    assert max(along) - min(along) > 0.03  # spread along the body, not at one spot
+    world, rng = kinematics.world, np.random.default_rng(2)
+    with world.preserved():
+        world.set_pose("can", X_WO)
+        grasps = sample_grasps(can, rng, kind="top", R_WO=X_WO.rotation())
+        reached = [
+            kinematics.solve(X_WO @ g.X_GO.inverse(), rng, ignore=("can",)).solved
+            for g, _ in zip(grasps, range(5), strict=False)
+        ]
+    assert any(reached)  # and the arm can take them
+
+
 def test_placements_rest_on_their_surface() -> None:
     body = SPEC.body("can")
     region = body.region
