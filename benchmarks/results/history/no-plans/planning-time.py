@@ -1,0 +1,44 @@
+"""Where one episode's planning time goes: the solve phases summed over its plans, and the six
+streams that took longest (seconds in all calls, and in the calls that produced nothing).
+
+    PYTHONPATH=. python benchmarks/results/history/no-plans/planning-time.py TASK SEED
+"""
+
+from __future__ import annotations
+
+import sys
+from collections import Counter
+from typing import Any
+
+import tamp.execution._loop as loop
+from skills.episode import EpisodeConfig, run_task
+
+results: list[Any] = []
+original = loop.solve
+
+
+def recorded(problem: Any, config: Any) -> Any:
+    result = original(problem, config)
+    results.append(result)
+    return result
+
+
+loop.solve = recorded
+
+if __name__ == "__main__":
+    seed = int(sys.argv[2])
+    instance, report = run_task(EpisodeConfig(task=sys.argv[1], seed=seed))
+    phases: Counter[str] = Counter()
+    streams: Counter[str] = Counter()
+    failed: Counter[str] = Counter()
+    for result in results:
+        phases.update(result.trace.seconds)
+        for call in result.trace.calls:
+            streams[call.stream] += call.seconds
+            if call.failed:
+                failed[call.stream] += call.seconds
+    total = round(sum(report.planning_seconds), 2)
+    print(seed, report.outcome.value, f"{len(results)} plans, {total} s planning")
+    print("  phases:", {k: round(v, 2) for k, v in phases.items()})
+    top = streams.most_common(6)
+    print("  streams (all, failed):", {k: (round(v, 2), round(failed[k], 2)) for k, v in top})
