@@ -21,7 +21,8 @@ class SolveConfig:
     max_skeletons: int | None = None
     """Most skeletons kept in the adaptive queue (the oldest are dropped); None for no limit."""
     search_sample_ratio: float = 1.0
-    """Seconds of sampling queued skeletons per second of optimistic search (adaptive)."""
+    """Seconds of sampling queued skeletons per second of optimistic search (adaptive), for
+    rounds in which no binding got further than before (after one that did, it samples on)."""
     stall_attempts_per_stream: int = 20
     """Adaptive sets a skeleton aside after this many attempts per stream plan entry without any
     of its bindings getting further than before."""
