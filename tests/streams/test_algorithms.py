@@ -4,6 +4,7 @@ import itertools
 import json
 import math
 import threading
+import time
 from collections.abc import Iterator
 from typing import Any
 
@@ -143,6 +144,27 @@ def test_algorithms_agree_on_small_problems(algorithm: str) -> None:
     result = solve(impossible, SolveConfig(algorithm=algorithm, max_time=2))
     expected = SolveStatus.TIMEOUT if algorithm == "incremental" else SolveStatus.INFEASIBLE
     assert result.status is expected and result.trace.seconds["total"] < 4
+
+
+def test_adaptive_binds_a_progressing_skeleton_before_searching_again() -> None:
+    """Coffee Preparation's first plan searched five more times while its first skeleton was
+    still binding, and got that skeleton back four times."""
+
+    def slow(item: str) -> tuple[float]:  # succeeds, at a motion planner's pace
+        time.sleep(0.05)
+        return (0.9,)
+
+    problem = spots_problem(
+        {
+            "sample-left": from_sampler(slow),
+            "sample-right": from_sampler(slow),
+            "test-good": from_test(lambda s: True),
+        }
+    )
+    result = solve(problem, SolveConfig(max_time=10))
+    assert result.solved
+    assert sum(it.optimistic_plan is not None for it in result.trace.iterations) == 1
+    assert len(result.trace.skeletons) == 1
 
 
 def test_streams_that_never_certify_end_within_the_limit() -> None:
