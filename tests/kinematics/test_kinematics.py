@@ -122,6 +122,19 @@ def test_collision_checks_with_and_without_a_held_object(kinematics: Kinematics)
         assert checker.colliding(into_table.q, padding=0.1)  # the table is within 10 cm
 
 
+def test_placing_the_arm_puts_the_held_object_in_the_hand(kinematics: Kinematics) -> None:
+    checker, world = kinematics.checker, kinematics.world
+    held = Attachment("block", Pose((0.01, -0.02, 0.05), Pose.from_rpy(rpy=(0.3, 0.0, 1.0)).wxyz))
+    q = np.array(SPEC.robot.home) + 0.2
+    with world.preserved():
+        p_WO = checker.place(q, held)
+        X_WO = checker.grasp_pose(q) @ held.X_GO
+        assert p_WO is not None and np.allclose(p_WO, X_WO.xyz, atol=1e-9)
+        assert world.pose("block").distance_to(X_WO) < 1e-9
+        assert world.pose("block").angle_to(X_WO) < 1e-9
+        assert checker.place(q) is None  # without a held object, the arm alone
+
+
 def test_grasps_fit_the_gripper_and_point_into_the_object() -> None:
     rng = np.random.default_rng(4)
     for name in ("block", "can"):
