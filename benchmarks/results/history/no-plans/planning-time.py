@@ -1,5 +1,6 @@
-"""Where one episode's planning time goes: the solve phases summed over its plans, and the six
-streams that took longest (seconds in all calls, and in the calls that produced nothing).
+"""Where one episode's planning time goes: each plan's time and optimistic iterations, the solve
+phases summed over its plans, and the six streams that took longest (seconds in all calls, and
+in the calls that produced nothing).
 
     PYTHONPATH=. python benchmarks/results/history/no-plans/planning-time.py TASK SEED
 """
@@ -39,6 +40,12 @@ if __name__ == "__main__":
                 failed[call.stream] += call.seconds
     total = round(sum(report.planning_seconds), 2)
     print(seed, report.outcome.value, f"{len(results)} plans, {total} s planning")
+    for index, result in enumerate(results):
+        searches = sum(it.optimistic_plan is not None for it in result.trace.iterations)
+        print(
+            f"  plan {index}: {result.trace.seconds['total']:.2f} s,"
+            f" {len(result.trace.iterations)} iterations, {searches} with an optimistic plan"
+        )
     print("  phases:", {k: round(v, 2) for k, v in phases.items()})
     top = streams.most_common(6)
     print("  streams (all, failed):", {k: (round(v, 2), round(failed[k], 2)) for k, v in top})
