@@ -1,6 +1,6 @@
-"""Where one episode's planning time goes: each plan's time and optimistic iterations, the solve
-phases summed over its plans, and the six streams that took longest (seconds in all calls, and
-in the calls that produced nothing).
+"""Where one episode's planning time goes: each plan's time and optimistic iterations (the first
+plan's one by one, with its skeletons), the solve phases summed over its plans, and the six
+streams that took longest (seconds in all calls, and in the calls that produced nothing).
 
     PYTHONPATH=. python benchmarks/results/history/no-plans/planning-time.py TASK SEED
 """
@@ -46,6 +46,19 @@ if __name__ == "__main__":
             f"  plan {index}: {result.trace.seconds['total']:.2f} s,"
             f" {len(result.trace.iterations)} iterations, {searches} with an optimistic plan"
         )
+        if index == 0:  # the first plan, iteration by iteration
+            for it in result.trace.iterations:
+                outcome = (
+                    "-" if it.skeleton is None else result.trace.skeletons[it.skeleton].outcome
+                )
+                print(
+                    f"    iteration {it.index}: complexity {it.complexity_limit},"
+                    f" {it.optimistic_facts} facts, {it.search_seconds:.3f} s, skeleton {outcome}"
+                )
+            for skeleton in result.trace.skeletons:
+                print(
+                    f"    skeleton {skeleton.index}: {skeleton.attempts} attempts, {skeleton.outcome}"
+                )
     print("  phases:", {k: round(v, 2) for k, v in phases.items()})
     top = streams.most_common(6)
     print("  streams (all, failed):", {k: (round(v, 2), round(failed[k], 2)) for k, v in top})
