@@ -22,10 +22,9 @@ from the robot, and from above the fingers found nothing to hold)."""
 
 KNOB = Pose.from_rpy((-0.102, 0.0, 0.045), (0.0, math.pi / 2, 0.0))
 """The drawer's knob, approached from the front: the grasp frame in the drawer link's frame,
-its z axis into the drawer, 5 mm out from the knob's middle. At the middle the fingertips
-reached the drawer's front: Drake passed the classical move there and Bullet blocked it
-with a finger 4-5 mm into the front, on every sample (two episodes of 20 ended at the replan
-limit)."""
+its z axis into the drawer, 5 mm out from the knob's middle. At the middle Drake passed the
+classical move there and Bullet blocked it with a finger 4-5 mm into the drawer beside the
+knob, on every sample (two episodes of 20 ended at the replan limit)."""
 
 
 def mug_placed(world: PyBulletWorld) -> bool:
