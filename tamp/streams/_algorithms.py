@@ -160,9 +160,10 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
     while not deadline.expired():
         version = (len(context.trace.calls), limit)
         # While a skeleton binds further each round, it is finished before another is looked
-        # for: searched for meanwhile, it came back as itself (Coffee Preparation's first plan
-        # searched five times, 2 s in all, while its first skeleton bound in 0.6 s). Search
-        # resumes after a round without progress; a round lasts as long as the last search.
+        # for: Coffee Preparation's first plan searched five more times while its first
+        # skeleton bound, at ever higher complexities, and got that skeleton back
+        # (benchmarks/results/history/adaptive-finish-first/). Search resumes after a round
+        # without progress; a round lasts as long as the last search.
         finishing = progressed and bool(queue)
         if not finishing and version != stale_version:
             optimistic, result, search_seconds = search.plan(limit)
