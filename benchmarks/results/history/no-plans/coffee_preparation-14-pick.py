@@ -8,32 +8,17 @@ ignoring the pod, the pod and the machine, and the pod and the mug.
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
+from replay import last_plan_state
 
-from skills.episode import EpisodeConfig, run_task
 from tamp.execution import RunConfig
 from tamp.kinematics._streams import RobotStreams
-from tamp.streams import SolveConfig, StreamProblem
-from worlds.tasks._task import TaskInstance
-
-states: list[Any] = []
-original = TaskInstance.stream_problem
-
-
-def recorded(self: TaskInstance, scene: Any, state: Any = None) -> StreamProblem:
-    states.append(state)
-    return original(self, scene, state)
-
-
-TaskInstance.stream_problem = recorded  # type: ignore[method-assign]
+from tamp.streams import SolveConfig
 
 if __name__ == "__main__":
     run = RunConfig(solve=SolveConfig(max_time=15))
-    instance, report = run_task(EpisodeConfig(task="coffee_preparation", seed=14, run=run))
+    instance, report, state = last_plan_state("coffee_preparation", 14, run)
     print(report.outcome.value, [str(failure) for failure in report.failures])
-    state = states[-1]
     scene = instance.scene()
     scene.set_poses(state.poses)
     for (body, joint), value in state.joints.items():

@@ -10,28 +10,15 @@ from __future__ import annotations
 
 import sys
 from collections import Counter
-from typing import Any
 
-from skills.episode import EpisodeConfig, run_task
-from tamp.streams import SolveConfig, StreamProblem, solve
-from worlds.tasks._task import TaskInstance
+from replay import last_plan_state
 
-states: list[Any] = []
-original = TaskInstance.stream_problem
-
-
-def recorded(self: TaskInstance, scene: Any, state: Any = None) -> StreamProblem:
-    states.append(state)
-    return original(self, scene, state)
-
-
-TaskInstance.stream_problem = recorded  # type: ignore[method-assign]
+from tamp.streams import SolveConfig, solve
 
 if __name__ == "__main__":
-    instance, report = run_task(EpisodeConfig(task=sys.argv[1], seed=int(sys.argv[2])))
+    instance, report, state = last_plan_state(sys.argv[1], int(sys.argv[2]))
     print(report.outcome.value, report.reason)
     print("failures:", [str(failure) for failure in report.failures])
-    state = states[-1]
     print(instance.problem_text(state))
     print(state)
     result = solve(instance.stream_problem(instance.scene(), state), SolveConfig(max_time=30))

@@ -8,34 +8,19 @@ and how far the nearest free configuration is (the single-joint and random direc
 
 from __future__ import annotations
 
-from typing import Any
-
 import numpy as np
+from replay import last_plan_state
 
-from skills.episode import EpisodeConfig, run_task
 from tamp.execution import RunConfig
 from tamp.kinematics._motion import arm_motion_problem
 from tamp.motion import plan_motion
 from tamp.motion._plan import _nearest_free
-from tamp.streams import SolveConfig, StreamProblem
-from worlds.tasks._task import TaskInstance
-
-states: list[Any] = []
-original = TaskInstance.stream_problem
-
-
-def recorded(self: TaskInstance, scene: Any, state: Any = None) -> StreamProblem:
-    states.append(state)
-    return original(self, scene, state)
-
-
-TaskInstance.stream_problem = recorded  # type: ignore[method-assign]
+from tamp.streams import SolveConfig
 
 if __name__ == "__main__":
     run = RunConfig(solve=SolveConfig(max_time=15))
-    instance, report = run_task(EpisodeConfig(task="tool_hang", seed=5, run=run))
+    instance, report, state = last_plan_state("tool_hang", 5, run)
     print(report.outcome.value, [str(failure) for failure in report.failures])
-    state = states[-1]
     scene = instance.scene()
     scene.set_poses(state.poses)
     world, q0 = scene.world, np.array(state.conf)

@@ -1,0 +1,35 @@
+"""Replay an episode with the scripted experts and keep the state its last plan started from
+(shared by the scripts in this folder)."""
+
+from __future__ import annotations
+
+from typing import Any
+
+from skills.episode import EpisodeConfig, run_task
+from tamp.execution import RunConfig, RunReport
+from tamp.streams import StreamProblem
+from worlds.tasks._task import SymbolicState, TaskInstance
+
+
+def last_plan_state(
+    task: str, seed: int, run: RunConfig | None = None
+) -> tuple[TaskInstance, RunReport, SymbolicState]:
+    """The episode's instance, its report and the observed state of its last plan."""
+    states: list[SymbolicState] = []
+    original = TaskInstance.stream_problem
+
+    def recorded(self: TaskInstance, scene: Any, state: Any = None) -> StreamProblem:
+        states.append(state)
+        return original(self, scene, state)
+
+    TaskInstance.stream_problem = recorded  # type: ignore[method-assign]
+    try:
+        config = (
+            EpisodeConfig(task=task, seed=seed)
+            if run is None
+            else EpisodeConfig(task=task, seed=seed, run=run)
+        )
+        instance, report = run_task(config)
+    finally:
+        TaskInstance.stream_problem = original  # type: ignore[method-assign]
+    return instance, report, states[-1]
