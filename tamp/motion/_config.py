@@ -56,11 +56,12 @@ class MotionConfig:
     escape_attempts: int = 30
     """Random escape directions tried at each of a quarter, a half and all of `start_escape`,
     after each joint alone, both ways."""
-    self_escape: float = 0.2
+    self_escape: float = 0.4
     """Metres of sweep a start that collides with the arm itself only may travel to a free
     configuration, along a segment checked against everything else (`MotionProblem.self_free`;
     0 to refuse). Closed-loop skills fold the wrist onto the forearm, which the simulator does
-    not prevent; one joint frees it, often further than `start_escape` allows unchecked."""
+    not prevent; one joint frees it, often further than `start_escape` allows unchecked. A
+    failed Tool Hang insertion left the wrist 4 cm into link 5, 0.3 m of sweep from free."""
 
     def __post_init__(self) -> None:
         if min(self.start_escape, self.escape_attempts, self.self_escape) < 0:

@@ -10,6 +10,7 @@ fine resolution with the time that is left.
 from __future__ import annotations
 
 import enum
+import math
 import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
@@ -170,9 +171,10 @@ def _escape(
         steps = problem.space.steps(q, candidate, config.verify_resolution)[1:-1]
         return all(self_free(p) for p in steps)
 
-    # Finer rings: the way out of a fold can be a narrow window (a little further along, the
-    # fingers meet the table).
-    rings = tuple(k / 10 for k in range(1, 11))
+    # Finer rings, 2 cm of sweep apart: the way out of a fold can be a narrow window (a little
+    # further along, the fingers meet the table).
+    count = max(10, math.ceil(config.self_escape / 0.02))
+    rings = tuple(k / count for k in range(1, count + 1))
     return _nearest_free(problem, q, rng, config.self_escape, rings, attempts, segment_free)
 
 
