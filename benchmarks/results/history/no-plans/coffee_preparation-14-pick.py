@@ -11,13 +11,10 @@ from __future__ import annotations
 import numpy as np
 from replay import last_plan_state
 
-from tamp.execution import RunConfig
 from tamp.kinematics._streams import RobotStreams
-from tamp.streams import SolveConfig
 
 if __name__ == "__main__":
-    run = RunConfig(solve=SolveConfig(max_time=15))
-    instance, report, state = last_plan_state("coffee_preparation", 14, run)
+    instance, report, state = last_plan_state("coffee_preparation", 14, plan_seconds=15)
     print(report.outcome.value, [str(failure) for failure in report.failures])
     scene = instance.scene()
     scene.set_poses(state.poses)

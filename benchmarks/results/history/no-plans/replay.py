@@ -3,18 +3,20 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import Any
 
 from skills.episode import EpisodeConfig, run_task
 from tamp.execution import RunConfig, RunReport
-from tamp.streams import StreamProblem
+from tamp.streams import SolveConfig, StreamProblem
 from worlds.tasks._task import SymbolicState, TaskInstance
 
 
 def last_plan_state(
-    task: str, seed: int, run: RunConfig | None = None
+    task: str, seed: int, plan_seconds: float | None = None
 ) -> tuple[TaskInstance, RunReport, SymbolicState]:
-    """The episode's instance, its report and the observed state of its last plan."""
+    """The episode's instance, its report and the observed state of its last plan; each plan
+    gets `plan_seconds` (the episode's default, 120 s, if None)."""
     states: list[SymbolicState] = []
     original = TaskInstance.stream_problem
 
@@ -22,13 +24,11 @@ def last_plan_state(
         states.append(state)
         return original(self, scene, state)
 
+    config = EpisodeConfig(task=task, seed=seed)
+    if plan_seconds is not None:
+        config = replace(config, run=RunConfig(solve=SolveConfig(max_time=plan_seconds)))
     TaskInstance.stream_problem = recorded  # type: ignore[method-assign]
     try:
-        config = (
-            EpisodeConfig(task=task, seed=seed)
-            if run is None
-            else EpisodeConfig(task=task, seed=seed, run=run)
-        )
         instance, report = run_task(config)
     finally:
         TaskInstance.stream_problem = original  # type: ignore[method-assign]

@@ -12,14 +12,11 @@ from dataclasses import replace
 import numpy as np
 from replay import last_plan_state
 
-from tamp.execution import RunConfig
 from tamp.kinematics._motion import arm_motion_problem
 from tamp.motion import plan_motion
-from tamp.streams import SolveConfig
 
 if __name__ == "__main__":
-    run = RunConfig(solve=SolveConfig(max_time=15))
-    instance, report, state = last_plan_state("tool_hang", 5, run)
+    instance, report, state = last_plan_state("tool_hang", 5, plan_seconds=15)
     scene = instance.scene()
     scene.set_poses(state.poses)
     q0, home = np.array(state.conf), np.array(scene.spec.robot.home)

@@ -11,15 +11,12 @@ from __future__ import annotations
 import numpy as np
 from replay import last_plan_state
 
-from tamp.execution import RunConfig
 from tamp.kinematics._motion import arm_motion_problem
 from tamp.motion import plan_motion
 from tamp.motion._plan import _nearest_free
-from tamp.streams import SolveConfig
 
 if __name__ == "__main__":
-    run = RunConfig(solve=SolveConfig(max_time=15))
-    instance, report, state = last_plan_state("tool_hang", 5, run)
+    instance, report, state = last_plan_state("tool_hang", 5, plan_seconds=15)
     print(report.outcome.value, [str(failure) for failure in report.failures])
     scene = instance.scene()
     scene.set_poses(state.poses)
