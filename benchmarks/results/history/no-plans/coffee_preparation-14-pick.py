@@ -9,17 +9,14 @@ ignoring the pod, the pod and the machine, and the pod and the mug.
 from __future__ import annotations
 
 import numpy as np
-from replay import last_plan_state
+from replay import last_plan_state, scene_at
 
 from tamp.kinematics._streams import RobotStreams
 
 if __name__ == "__main__":
     instance, report, state = last_plan_state("coffee_preparation", 14, plan_seconds=15)
     print(report.outcome.value, [str(failure) for failure in report.failures])
-    scene = instance.scene()
-    scene.set_poses(state.poses)
-    for (body, joint), value in state.joints.items():
-        scene.world.set_joint(body, joint, value)
+    scene = scene_at(instance, state)
     X_WO = state.poses["pod"]
     print("pod:", X_WO, "its axis in the world:", np.round(X_WO.rotation()[:, 2], 3))
     robot, rng = RobotStreams(scene), np.random.default_rng(0)

@@ -8,6 +8,7 @@ from typing import Any
 
 from skills.episode import EpisodeConfig, run_task
 from tamp.execution import RunConfig, RunReport
+from tamp.kinematics._streams import Scene
 from tamp.streams import SolveConfig, StreamProblem
 from worlds.tasks._task import SymbolicState, TaskInstance
 
@@ -33,3 +34,12 @@ def last_plan_state(
     finally:
         TaskInstance.stream_problem = original  # type: ignore[method-assign]
     return instance, report, states[-1]
+
+
+def scene_at(instance: TaskInstance, state: SymbolicState) -> Scene:
+    """The planner's Drake scene with the objects and fixture joints where `state` has them."""
+    scene = instance.scene()
+    scene.set_poses(state.poses)
+    for (body, joint), value in state.joints.items():
+        scene.world.set_joint(body, joint, value)
+    return scene

@@ -10,15 +10,14 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-from replay import last_plan_state
+from replay import last_plan_state, scene_at
 
 from tamp.kinematics._motion import arm_motion_problem
 from tamp.motion import plan_motion
 
 if __name__ == "__main__":
     instance, report, state = last_plan_state("tool_hang", 5, plan_seconds=15)
-    scene = instance.scene()
-    scene.set_poses(state.poses)
+    scene = scene_at(instance, state)
     q0, home = np.array(state.conf), np.array(scene.spec.robot.home)
     for reach in (0.2, 0.3, 0.4, 0.5):
         config = replace(scene.motion, self_escape=reach)

@@ -9,7 +9,7 @@ and how far the nearest free configuration is (the single-joint and random direc
 from __future__ import annotations
 
 import numpy as np
-from replay import last_plan_state
+from replay import last_plan_state, scene_at
 
 from tamp.kinematics._motion import arm_motion_problem
 from tamp.motion import plan_motion
@@ -18,8 +18,7 @@ from tamp.motion._plan import _nearest_free
 if __name__ == "__main__":
     instance, report, state = last_plan_state("tool_hang", 5, plan_seconds=15)
     print(report.outcome.value, [str(failure) for failure in report.failures])
-    scene = instance.scene()
-    scene.set_poses(state.poses)
+    scene = scene_at(instance, state)
     world, q0 = scene.world, np.array(state.conf)
     with arm_motion_problem(scene.kinematics) as problem:
         assert problem.self_free is not None
