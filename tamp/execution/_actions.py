@@ -11,7 +11,7 @@ from typing import Any
 from tamp.execution._controller import ControllerConfig, Tracking, follow, hold
 from tamp.kinematics._grasps import Grasp
 from tamp.kinematics._streams import Trajectory
-from tamp.streams import PlanAction
+from tamp.streams import Deferred, PlanAction
 from worlds.pybullet_world import PyBulletWorld
 from worlds.robot import MAX_FINGER_WIDTH
 from worlds.tasks._success import pinched
@@ -68,7 +68,7 @@ def execute_classical(
 
 def _run(
     world: PyBulletWorld,
-    trajectory: Trajectory,
+    trajectory: Trajectory | Deferred,
     config: ExecutionConfig,
     tracking: list[Tracking],
     gripper: tuple[float, float],
@@ -76,6 +76,8 @@ def _run(
     reverse: bool = False,
     speed: float = 1.0,
 ) -> str:
+    if isinstance(trajectory, Deferred):
+        return "the plan left this trajectory to a replan (it follows a learned action)"
     if trajectory.unknown_start:
         return "the trajectory starts where a learned action ended (replan from there)"
     path = trajectory.path[::-1] if reverse else trajectory.path

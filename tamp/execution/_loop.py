@@ -12,7 +12,7 @@ import numpy as np
 
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
-from tamp.language import load_domain
+from tamp.language import load_domain, load_streams
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
@@ -50,6 +50,11 @@ class RunConfig:
     evaluation scores each section's one attempt."""
     max_seconds: float = 600.0
     """Wall-clock seconds for the episode."""
+    deferred_streams: frozenset[str] = frozenset({"plan-free-motion", "plan-holding-motion"})
+    """Streams each plan leaves to the replans where only steps after its first learned action
+    need them (`SolveConfig.deferred_streams`, set for each plan; names the task does not
+    declare are left out): those steps start from where the learned action ends, which only
+    the replan after it knows. Empty to plan every motion of every plan."""
 
 
 @dataclass(frozen=True)
@@ -114,6 +119,10 @@ def run_episode(
     report = RunReport()
     definition = instance.definition
     scene = instance.scene()
+    domain = load_domain(definition.folder / "domain.pddl")
+    streams = load_streams(str(definition.folder / "stream.pddl"), domain)
+    deferred = config.deferred_streams & {s.name for s in streams.streams}
+    handed_off = frozenset(a.name for a in domain.actions if a.name not in CLASSICAL)
     controller = config.execution.controller
     hold(world, controller, 1, (world.gripper_width(), controller.grip_force))
     while True:
@@ -139,6 +148,8 @@ def run_episode(
             config.solve,
             seed=plan_seed(config.solve.seed, instance.seed, len(report.planning_seconds)),
             max_time=min(config.solve.max_time, remaining),
+            deferred_streams=deferred,
+            replan_after=handed_off,
         )
         result = solve(instance.stream_problem(scene, state), solve_config)
         report.planning_seconds.append(time.perf_counter() - planning)

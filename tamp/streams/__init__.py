@@ -21,6 +21,7 @@ from tamp.streams._bindings import (
 from tamp.streams._config import ALGORITHMS, SolveConfig
 from tamp.streams._problem import StreamBindingError, StreamProblem, load_task_directory
 from tamp.streams._trace import (
+    Deferred,
     IterationTrace,
     PlanAction,
     SkeletonTrace,
@@ -34,6 +35,7 @@ from tamp.streams._trace import (
 __all__ = [
     "ALGORITHMS",
     "Binding",
+    "Deferred",
     "IterationTrace",
     "PlanAction",
     "SkeletonTrace",

@@ -101,6 +101,7 @@ class _Search:
             result.cost or 0.0,
             len(trace.skeletons),
             self.iteration,
+            self.config,
         )
         trace.skeletons.append(skeleton.trace)
         trace.iterations[-1].skeleton = skeleton.trace.index
@@ -379,6 +380,7 @@ _ALGORITHMS = {"adaptive": _adaptive, "focused": _focused, "incremental": _incre
 def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveResult:
     """Find a plan whose continuous arguments come from the problem's streams."""
     config = config or SolveConfig()
+    _check_names(problem, config)
     start = time.perf_counter()
     context = SolveContext(problem, config.seed, Deadline.after(config.max_time))
     try:
@@ -396,3 +398,17 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
         outcome.reason,
         {name: context.values[name] for name in sorted(made)},
     )
+
+
+def _check_names(problem: StreamProblem, config: SolveConfig) -> None:
+    """The config's stream and action names are the problem's (a typo would defer nothing)."""
+    for field_name, given, known in (
+        ("deferred_streams", config.deferred_streams, {s.name for s in problem.streams.streams}),
+        ("replan_after", config.replan_after, set(problem.task.domain.actions_by_name)),
+    ):
+        unknown = sorted(set(given) - known)
+        if unknown:
+            raise ValueError(
+                f"SolveConfig.{field_name} names {', '.join(unknown)}, which the problem does "
+                f"not declare (it has: {', '.join(sorted(known))})"
+            )

@@ -39,6 +39,16 @@ class SolveConfig:
     """Seeds the ``numpy.random.Generator`` passed to bindings that take ``rng``."""
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     """The symbolic planner used on the optimistic problems."""
+    deferred_streams: frozenset[str] = frozenset()
+    """Streams taken on trust where only the steps after the first `replan_after` action need
+    their results (adaptive and focused): the outputs are `Deferred` values and the certified
+    facts hold in that plan alone. Whoever runs the plan replans after that action, so those
+    steps are never run as planned; a motion planned for them was wasted (PDDLStream defers
+    streams so for online replanning). A result that another stream, a function or an
+    external predicate reads is always computed."""
+    replan_after: frozenset[str] = frozenset()
+    """Actions after which the plan's user plans again from what it observes (the learned,
+    stochastic ones)."""
 
     def __post_init__(self) -> None:
         if self.algorithm not in ALGORITHMS:

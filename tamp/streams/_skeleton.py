@@ -9,6 +9,9 @@ A `PartialBinding` walks the stream plan: at each entry it maps the entry's plac
 objects, takes the next real result of that instance (calling it when every result so far is
 used), and branches. When every entry is bound, the plan's functions and external predicates are
 evaluated on the real values, and the real plan is validated on the real facts.
+
+An entry of a deferred stream that only steps after the first replan-after action need, and
+whose outputs nothing else reads, is bound without a call: its outputs are `Deferred` values.
 """
 
 from __future__ import annotations
@@ -20,9 +23,10 @@ from dataclasses import dataclass, field
 from tamp.language import Semantics
 from tamp.language._semantics import GroundAtom
 from tamp.search import PlanStep
+from tamp.streams._config import SolveConfig
 from tamp.streams._context import SolveContext, StreamResult
 from tamp.streams._optimistic import Optimistic, build_task
-from tamp.streams._trace import SkeletonTrace
+from tamp.streams._trace import Deferred, SkeletonTrace
 
 
 @dataclass
@@ -36,6 +40,8 @@ class Skeleton:
     functions: tuple[tuple[str, tuple[str, ...]], ...]
     optimistic_cost: float
     trace: SkeletonTrace
+    deferred: tuple[bool, ...] = ()
+    """For each stream plan entry, whether it is taken on trust (`SolveConfig.deferred_streams`)."""
     alive: int = 0
     """Bindings of this skeleton still in the queue."""
     retired: str = ""
@@ -60,6 +66,7 @@ def retrace(
     optimistic_cost: float,
     index: int,
     iteration: int,
+    config: SolveConfig,
 ) -> Skeleton:
     facts: dict[GroundAtom, object] = {**optimistic.real, **optimistic.facts}
     task = build_task(context, facts, optimistic.function_values, "optimistic")
@@ -116,20 +123,46 @@ def retrace(
         placed.add(choice)
         ordered.append(choice)
     negatives = tuple(sorted(atom for positive, atom in explanation.support if not positive))
+    functions = tuple(sorted(explanation.functions))
+    deferred = _deferred(ordered, needed, plan, negatives, functions, config)
     trace = SkeletonTrace(
         index=index,
         iteration=iteration,
         actions=tuple(str(a) for a in plan),
         stream_plan=tuple(str(r) for r in ordered),
+        deferred=tuple(str(r) for r, d in zip(ordered, deferred, strict=True) if d),
     )
     return Skeleton(
         tuple(plan),
         tuple(ordered),
         tuple(needed[r] for r in ordered),
         negatives,
-        tuple(sorted(explanation.functions)),
+        functions,
         optimistic_cost,
         trace,
+        deferred,
+    )
+
+
+def _deferred(
+    ordered: Sequence[StreamResult],
+    needed: dict[StreamResult, int],
+    plan: Sequence[PlanStep],
+    negatives: Sequence[GroundAtom],
+    functions: Sequence[tuple[str, tuple[str, ...]]],
+    config: SolveConfig,
+) -> tuple[bool, ...]:
+    """Which entries to take on trust: a deferred stream's, needed only after the plan's first
+    replan-after step, whose outputs no stream, function or external predicate reads."""
+    first = next((i for i, a in enumerate(plan) if a.name in config.replan_after), len(plan))
+    read = {n for r in ordered for n in r.instance.inputs}
+    read.update(n for _, args in functions for n in args)
+    read.update(n for atom in negatives for n in atom[1:])
+    return tuple(
+        r.instance.stream.name in config.deferred_streams
+        and needed[r] > first
+        and not read.intersection(r.outputs)
+        for r in ordered
     )
 
 
@@ -184,6 +217,8 @@ def advance(
     inputs = binding.real(result.instance.inputs)
     if any(context.is_placeholder(i) for i in inputs):
         return None, False  # an input's producer failed to bind it (should not happen)
+    if skeleton.deferred[binding.index]:
+        return _trusted(context, binding, result, inputs), False
     fluent_facts: frozenset[GroundAtom] = frozenset()
     if stream.fluents:
         state = _state_before(context, binding, skeleton.needed_at[binding.index])
@@ -215,6 +250,25 @@ def advance(
     skeleton.trace.bound = max(skeleton.trace.bound, child.index)
     alive = binding.consumed < len(instance.results) or not instance.exhausted
     return child, alive
+
+
+def _trusted(
+    context: SolveContext, binding: PartialBinding, result: StreamResult, inputs: tuple[str, ...]
+) -> PartialBinding:
+    """`binding` with a deferred entry bound: its outputs `Deferred` values, its facts local."""
+    stream = result.instance.stream
+    outputs = tuple(
+        context.intern(Deferred(stream.name, inputs, p.name), p) for p in stream.outputs
+    )
+    mapping = {**binding.mapping, **dict(zip(result.outputs, outputs, strict=True))}
+    local = {p.name: i for p, i in zip(stream.inputs, inputs, strict=True)}
+    local.update((p.name, o) for p, o in zip(stream.outputs, outputs, strict=True))
+    certified = tuple((a.predicate, *(local.get(t, t) for t in a.args)) for a in stream.certified)
+    child = PartialBinding(
+        binding.skeleton, binding.index + 1, mapping, binding.local_facts + certified
+    )
+    binding.skeleton.trace.bound = max(binding.skeleton.trace.bound, child.index)
+    return child
 
 
 def finish(context: SolveContext, binding: PartialBinding) -> tuple[list[PlanStep], float] | str:

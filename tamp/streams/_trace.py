@@ -48,6 +48,8 @@ class SkeletonTrace:
     """The most stream plan steps any of its bindings reached."""
     attempts: int = 0
     outcome: str = "queued"
+    deferred: tuple[str, ...] = ()
+    """The stream plan entries taken on trust (`SolveConfig.deferred_streams`)."""
 
 
 @dataclass
@@ -83,7 +85,12 @@ class Trace:
                 for i in self.iterations
             ],
             "skeletons": [
-                vars(s) | {"actions": list(s.actions), "stream_plan": list(s.stream_plan)}
+                vars(s)
+                | {
+                    "actions": list(s.actions),
+                    "stream_plan": list(s.stream_plan),
+                    "deferred": list(s.deferred),
+                }
                 for s in self.skeletons
             ],
             "calls": [
@@ -100,6 +107,21 @@ class Trace:
             "solutions": [[round(t, 6), c] for t, c in self.solutions],
             "seconds": {k: round(v, 6) for k, v in self.seconds.items()},
         }
+
+
+@dataclass(frozen=True)
+class Deferred:
+    """The value of a stream output left uncomputed (`SolveConfig.deferred_streams`): only
+    steps after an action the plan's user replans after needed it."""
+
+    stream: str
+    inputs: tuple[str, ...]
+    """The instance's input objects, as the solve that deferred it named them."""
+    output: str
+    """The output parameter it stands for (``?t``)."""
+
+    def __str__(self) -> str:
+        return f"deferred {self.output} of {self.stream}({' '.join(self.inputs)})"
 
 
 @dataclass(frozen=True)

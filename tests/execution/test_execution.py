@@ -168,3 +168,53 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
     assert len(set(seeds)) == 3
     other_episodes = {_loop.plan_seed(7, episode, 0) for episode in range(100)}
     assert len(other_episodes) == 100 and _loop.plan_seed(7, 0, 0) == _loop.plan_seed(7, 0, 0)
+
+
+def test_motions_after_the_first_learned_action_are_left_to_the_replan(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Three Piece's first plan carries the second piece to its stand after the first handoff:
+    that motion would start from wherever the skill leaves the arm, so it is planned only by
+    the replan that starts there."""
+    from tamp.execution import RunConfig, _loop
+    from tamp.streams import Deferred, SolveResult
+    from worlds.tasks import sample_task
+
+    results: list[SolveResult] = []
+
+    def recording(problem: object, config: SolveConfig) -> SolveResult:
+        results.append(solve(problem, config))  # type: ignore[arg-type]
+        return results[-1]
+
+    monkeypatch.setattr(_loop, "solve", recording)
+    instance = sample_task(TASKS["three_piece"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for name, pose in instance.poses.items():
+            world.set_pose(name, pose)
+        report = run_episode(world, instance, nominal_outcomes(instance))
+        assert report.outcome is Outcome.SUCCESS, report.reason
+        first = results[0].plan
+        handoff = next(
+            i for i, a in enumerate(first) if a.name not in ("move", "move_holding", "pick")
+        )
+        deferred = [
+            i for i, a in enumerate(first) if any(isinstance(v, Deferred) for v in a.values)
+        ]
+        assert deferred and min(deferred) > handoff
+        # The move to the second piece (from the skill's end) and its carry to the stand.
+        assert [first[i].name for i in deferred] == ["move", "move_holding"]
+        last = results[-1].plan  # planned from the first skill's end: its motions are real
+        assert not any(isinstance(v, Deferred) for a in last for v in a.values)
+        # A deferred trajectory is never run: it says so if it is asked to be.
+        step = execute_classical(world, first[deferred[0]], ExecutionConfig())
+        assert (
+            step.status is StepStatus.FAILED and "left this trajectory to a replan" in step.reason
+        )
+    # Without deferral, every motion of the first plan is real.
+    results.clear()
+    with PyBulletWorld(instance.spec) as world:
+        for name, pose in instance.poses.items():
+            world.set_pose(name, pose)
+        config = RunConfig(deferred_streams=frozenset(), max_plans=1)
+        run_episode(world, instance, nominal_outcomes(instance), config)
+    assert not any(isinstance(v, Deferred) for a in results[0].plan for v in a.values)

@@ -6,6 +6,7 @@ import math
 import threading
 import time
 from collections.abc import Iterator
+from dataclasses import replace
 from typing import Any
 
 import pytest
@@ -14,10 +15,12 @@ from tamp.language import parse_domain, parse_problem
 from tamp.language._task import Task
 from tamp.streams import (
     ALGORITHMS,
+    Deferred,
     SolveConfig,
     SolveResult,
     SolveStatus,
     StreamProblem,
+    from_fn,
     from_sampler,
     from_test,
     load_task_directory,
@@ -355,3 +358,80 @@ def test_a_deadline_inside_a_later_search_keeps_the_plan_found(
         assert result.solved and result.plan, (algorithm, result.reason)
         assert result.cost == result.trace.solutions[-1][1]
         assert "best plan found" in result.reason
+
+
+RELAY_DOMAIN = """(define (domain relay) (:requirements :strips :typing)
+  (:types conf traj)
+  (:predicates (Conf ?q - conf) (Home ?q - conf) (Far ?q - conf) (Smooth ?t - traj) (Traj ?t - traj)
+               (Motion ?q1 - conf ?t - traj ?q2 - conf) (At ?q - conf) (Tossed) (Rested))
+  (:action move :parameters (?q1 - conf ?t - traj ?q2 - conf)
+    :precondition (and (Motion ?q1 ?t ?q2) (At ?q1) {smooth})
+    :effect (and (At ?q2) (not (At ?q1))))
+  (:action toss :parameters (?q - conf) :precondition (and (At ?q) (Far ?q)) :effect (Tossed))
+  (:action rest :parameters (?q - conf)
+    :precondition (and (Tossed) (At ?q) (Home ?q)) :effect (Rested)))"""
+
+RELAY_STREAMS = """(define (stream relay)
+  (:stream sample-far :inputs (?q - conf) :domain (Home ?q) :outputs (?f - conf)
+    :certified (and (Conf ?f) (Far ?f)))
+  (:stream plan-motion :inputs (?q1 ?q2 - conf) :domain (and (Conf ?q1) (Conf ?q2))
+    :outputs (?t - traj) :certified (and (Traj ?t) (Motion ?q1 ?t ?q2)))
+  (:stream test-smooth :inputs (?t - traj) :domain (Traj ?t) :certified (Smooth ?t)))"""
+
+
+def relay_problem(smooth: bool, planned: list[tuple[Any, Any]]) -> StreamProblem:
+    """Go out, toss (after which the caller replans), come home and rest."""
+    domain = parse_domain(RELAY_DOMAIN.format(smooth="(Smooth ?t)" if smooth else ""))
+    problem = parse_problem(
+        "(define (problem p) (:domain relay) (:objects q0 - conf)"
+        " (:init (Conf q0) (Home q0) (At q0)) (:goal (Rested)))",
+        domain,
+    )
+
+    def motion(q1: Any, q2: Any) -> tuple[tuple[Any, Any]]:
+        planned.append((q1, q2))
+        return ((q1, q2),)
+
+    bindings = {
+        "sample-far": from_sampler(lambda q: (5.0,)),
+        "plan-motion": from_fn(motion),
+        "test-smooth": from_test(lambda t: True),
+    }
+    return StreamProblem.create(Task(domain, problem), RELAY_STREAMS, bindings)
+
+
+@pytest.mark.parametrize("algorithm", ["adaptive", "focused"])
+def test_a_deferred_stream_is_not_called_after_the_first_replan_step(algorithm: str) -> None:
+    deferring = SolveConfig(
+        algorithm=algorithm,
+        max_time=10,
+        deferred_streams=frozenset({"plan-motion"}),
+        replan_after=frozenset({"toss"}),
+    )
+    planned: list[tuple[Any, Any]] = []
+    result = solve(relay_problem(False, planned), deferring)
+    assert [a.name for a in result.plan] == ["move", "toss", "move", "rest"]
+    out, home = result.plan[0], result.plan[2]
+    assert planned == [("q0", 5.0)] and out.values[1] == ("q0", 5.0)
+    assert isinstance(home.values[1], Deferred) and home.values[1].stream == "plan-motion"
+    skeleton = result.trace.skeletons[-1]  # its one deferred entry, the motion home
+    assert len(skeleton.deferred) == 1 and skeleton.deferred[0] in skeleton.stream_plan
+    assert skeleton.deferred[0].startswith("plan-motion(#") and " q0)" in skeleton.deferred[0]
+    # The same plan in full without the option; and a result another stream reads (a test
+    # of the trajectory) is computed even where only later steps need it.
+    for smooth, config in (
+        (False, replace(deferring, deferred_streams=frozenset())),
+        (True, deferring),
+    ):
+        planned.clear()
+        result = solve(relay_problem(smooth, planned), config)
+        assert result.solved and planned == [("q0", 5.0), (5.0, "q0")]
+        assert not any(isinstance(v, Deferred) for a in result.plan for v in a.values)
+
+
+def test_deferral_names_must_be_the_problems() -> None:
+    problem = relay_problem(False, [])
+    with pytest.raises(ValueError, match="deferred_streams names plan-motions"):
+        solve(problem, SolveConfig(deferred_streams=frozenset({"plan-motions"})))
+    with pytest.raises(ValueError, match="replan_after names throw"):
+        solve(problem, SolveConfig(replan_after=frozenset({"throw"})))
