@@ -125,6 +125,7 @@ def _parser() -> argparse.ArgumentParser:
     bc.add_argument("--steps", type=int, default=10000, help="gradient steps")
     bc.add_argument("--batch-size", type=int, default=256)
     bc.add_argument("--lr", type=float, default=1e-3)
+    bc.add_argument("--lr-schedule", default="constant", help="constant, or cosine (falls to zero)")
     bc.add_argument("--hidden", type=int, default=256, help="units per hidden layer")
     bc.add_argument("--max-demos", type=int, default=None, help="use the first N sections")
     bc.add_argument("--history", type=int, default=4, help="past observation changes seen")
@@ -553,6 +554,7 @@ def _train_bc(args: argparse.Namespace) -> int:
             steps=args.steps,
             batch_size=args.batch_size,
             lr=args.lr,
+            lr_schedule=args.lr_schedule,
             network=NetworkConfig(hidden=args.hidden),
             history=args.history,
             eval_every=args.eval_every,

@@ -13,6 +13,7 @@ A run writes into its output folder:
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from collections.abc import Callable
@@ -29,6 +30,7 @@ from learning.bc.policy import INPUT_CLIP, TrainedPolicy
 from learning.curves import CsvLog, plot_curves
 from tamp.errors import SkillError
 
+LR_SCHEDULES = ("constant", "cosine")
 COLUMNS = ("step", "loss", "eval_success", "eval_steps", "seconds")
 
 
@@ -46,6 +48,9 @@ class BCConfig:
     """Gradient steps (Square's insert: 40 % success after 3000, 90 % after 10000)."""
     batch_size: int = 256
     lr: float = 1e-3
+    lr_schedule: str = "constant"
+    """``constant``, or ``cosine``: the rate falls from `lr` to zero over `steps` along a half
+    cosine, so the last steps fine-tune instead of jumping between minibatches' optima."""
     weight_decay: float = 0.0
     network: NetworkConfig = field(default_factory=NetworkConfig)
     history: int = 4
@@ -74,6 +79,10 @@ class BCConfig:
             raise ValueError("eval_every, eval_episodes and history must not be negative")
         if not self.data:
             raise ValueError("no demo files given (data)")
+        if self.lr_schedule not in LR_SCHEDULES:
+            raise ValueError(
+                f"lr_schedule {self.lr_schedule!r}: expected one of {', '.join(LR_SCHEDULES)}"
+            )
 
 
 @dataclass(frozen=True)
@@ -143,6 +152,8 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
     loss_value = float("nan")
     network.train()
     while step < config.steps:
+        for group in optimiser.param_groups:
+            group["lr"] = _rate(config, step)
         batch = torch.randint(0, data.size, (config.batch_size,), generator=sampler)
         loss = network.nll(
             low_dim[batch], actions[batch], None if images is None else images[batch]
@@ -182,6 +193,14 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         evaluations,
         time.perf_counter() - start,
     )
+
+
+def _rate(config: BCConfig, step: int) -> float:
+    """The learning rate of the step after `step` (a function of the step alone, so a resumed
+    run goes on along the same schedule)."""
+    if config.lr_schedule == "cosine":
+        return config.lr * 0.5 * (1.0 + math.cos(math.pi * step / config.steps))
+    return config.lr
 
 
 def _evaluate(config: BCConfig) -> dict[str, float]:

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import dataclasses
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
@@ -126,10 +127,26 @@ def test_a_policy_refuses_to_load_for_another_action_or_task(demos: Path, tmp_pa
         TrainedPolicy.load(junk)
 
 
-def test_a_resumed_run_ends_where_an_uninterrupted_one_does(demos: Path, tmp_path: Path) -> None:
-    straight = train_bc(_config(tmp_path / "a", demos, steps=200))
-    train_bc(_config(tmp_path / "b", demos, steps=100))  # "interrupted" at its checkpoint
-    resumed = train_bc(_config(tmp_path / "b", demos, steps=200))
+class _Interrupted(Exception):
+    pass
+
+
+def _interrupt_at(at: int) -> Callable[[int, dict[str, float]], None]:
+    def progress(step: int, row: dict[str, float]) -> None:
+        if step == at:
+            raise _Interrupted
+
+    return progress
+
+
+@pytest.mark.parametrize("schedule", ["constant", "cosine"])
+def test_a_resumed_run_ends_where_an_uninterrupted_one_does(
+    demos: Path, tmp_path: Path, schedule: str
+) -> None:
+    straight = train_bc(_config(tmp_path / "a", demos, lr_schedule=schedule))
+    with pytest.raises(_Interrupted):  # killed between checkpoints: steps 101-130 are lost
+        train_bc(_config(tmp_path / "b", demos, lr_schedule=schedule), _interrupt_at(130))
+    resumed = train_bc(_config(tmp_path / "b", demos, lr_schedule=schedule))
     assert resumed.resumed_from == 100 and resumed.steps == 200
     for a, b in zip(
         straight.policy.network.state_dict().values(),
@@ -139,6 +156,11 @@ def test_a_resumed_run_ends_where_an_uninterrupted_one_does(demos: Path, tmp_pat
         assert torch.equal(a, b)
     rows = (tmp_path / "b" / "policies" / "insert" / "log.csv").read_text().splitlines()
     assert [r.split(",")[0] for r in rows[1:]] == ["50", "100", "150", "200"]
+
+
+def test_an_unknown_schedule_is_refused_with_the_known_ones(demos: Path, tmp_path: Path) -> None:
+    with pytest.raises(ValueError, match="constant, cosine"):
+        _config(tmp_path, demos, lr_schedule="linear")
 
 
 def test_a_checkpoint_of_another_action_is_not_resumed(demos: Path, tmp_path: Path) -> None:
