@@ -130,6 +130,18 @@ class Kinematics:
                 plant.SetPositions(world.plant_context, current)
                 if depth > config.blocked_depth:
                     return IkResult(IkStatus.BLOCKED, (), attempt + 1, time.perf_counter() - start)
+                if depth == 0.0 and config.min_distance is not None:
+                    # Already clear by the distance the constrained solve would impose: that
+                    # solve (85 ms, against 5 ms for the plain one) has nothing to add.
+                    with self.checker.holding(attachment, ignore):
+                        clear = not self.checker.colliding(
+                            plain, attachment, max(config.padding, config.min_distance)
+                        )
+                    plant.SetPositions(world.plant_context, current)
+                    if clear:
+                        return IkResult(
+                            IkStatus.SOLVED, plain, attempt + 1, time.perf_counter() - start
+                        )
                 # The distance constraint keeps a clearance the plain solution may lack, and
                 # sometimes stalls SNOPT from a colliding guess where the plain problem converges
                 # to a free solution; the checker judges both.

@@ -65,6 +65,31 @@ def test_ik_reaches_targets_and_fk_agrees(kinematics: Kinematics) -> None:
         )
 
 
+def test_a_plain_solution_already_clear_skips_the_constrained_solve(
+    kinematics: Kinematics, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    """Out in the open the plain solve's answer keeps `min_distance` anyway: the constrained
+    solve, 15 times dearer, is not run. Beside the wall it is, when the plain one is too near."""
+    constrained: list[float | None] = []
+    attempt = Kinematics._attempt
+
+    def counted(self: Kinematics, *args: object) -> object:
+        constrained.append(args[-1])  # type: ignore[arg-type]
+        return attempt(self, *args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(Kinematics, "_attempt", counted)
+    config = IkConfig()
+    assert config.min_distance is not None
+    result = kinematics.solve(Pose.from_rpy((0.15, 0.0, 0.3), DOWN), np.random.default_rng(0))
+    assert result.solved and constrained == [None]
+    with kinematics.world.preserved():  # the next solve starts where the arm is
+        assert not kinematics.checker.colliding(result.q, padding=config.min_distance)
+    # A finger beside the wall, under 2 mm from it: the plain answer is too near.
+    constrained.clear()
+    kinematics.solve(Pose.from_rpy((0.1, 0.23, 0.264), DOWN), np.random.default_rng(0))
+    assert config.min_distance in constrained
+
+
 def test_unreachable_targets_give_no_solution_after_the_restarts(kinematics: Kinematics) -> None:
     rng = np.random.default_rng(1)
     result = kinematics.solve(

@@ -1,18 +1,20 @@
-"""The table of README.md from the two run files in this folder.
+"""The table of README.md from the two run files in this folder, or of the run files named.
 
-    python benchmarks/results/history/deferred-motions/table.py
+    python benchmarks/results/history/deferred-motions/table.py [RUN.json ...]
 """
 
 from __future__ import annotations
 
 import json
 import statistics
+import sys
 from pathlib import Path
 
 HERE = Path(__file__).parent
 
 if __name__ == "__main__":
-    for name in ("run-d37e176.json", "run-f5c1559.json"):
+    names = sys.argv[1:] or ["run-d37e176.json", "run-f5c1559.json"]
+    for name in names:
         run = json.loads((HERE / name).read_text())
         print(name)
         for task, summary in run["tasks"].items():
