@@ -67,10 +67,19 @@ class PreActionSpec:
     pinch: bool = False
     """With the hand empty: the fingers close on the link (a knob, a lid's edge) and carry it;
     otherwise they push it, closed into a fist."""
+    standoff: float = 0.0
+    """Without `holding`: metres G starts backed off from `X_HT` along its own z, where the
+    fingers point. The fingertips reach 13.5 mm past G, so a start pinching a knob deep has them
+    millimetres from the drawer's face, and the move there (planned to touch nothing, not to keep
+    a margin) brushed it and stuck; the skill closes the rest."""
     base_rotation: Pose | None = None
     """G's orientation in the holder's base frame, kept while the link moves, instead of
     X_HT's (which turns with the link): the fingers hang straight down to push a lid shut from
     behind, where a hand turned with the open lid met the arm's joint limits."""
+
+    def __post_init__(self) -> None:
+        if self.standoff < 0 or (self.standoff > 0 and self.holding):
+            raise ValueError(f"standoff {self.standoff}: at least 0, and 0 when holding")
 
 
 @dataclass
@@ -287,7 +296,9 @@ class RobotStreams:
         def empty(
             holder: str, X_WH: Pose, rng: np.random.Generator
         ) -> Iterator[tuple[Conf] | None]:
-            for X_WG in self._targets(spec, self._frame(spec, holder, X_WH), rng):
+            backed = Pose((0.0, 0.0, -spec.standoff))
+            for X_WT in self._targets(spec, self._frame(spec, holder, X_WH), rng):
+                X_WG = X_WT @ backed
                 result = scene.kinematics.solve(X_WG, rng, ignore=(holder,), config=scene.ik)
                 yield (result.q,) if result.solved else None
 

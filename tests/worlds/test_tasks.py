@@ -254,3 +254,30 @@ def test_a_tool_hang_frame_pulled_up_in_its_socket_stays_inserted_for_the_replan
             world.set_pose("frame", Pose((0.0, 0.0, lift)) @ X_WS @ SOCKET)
             assert frame_inserted(world) is seated, lift
             assert (fact in instance.observe(world).achieved) is observed, lift
+
+
+def test_the_drawer_is_taken_from_a_start_that_keeps_the_fingertips_off_its_face() -> None:
+    from tamp.kinematics._streams import RobotStreams
+    from worlds.robot import MAX_FINGER_WIDTH
+    from worlds.tasks.coffee_preparation.task import KNOB
+
+    instance = sample_task(TASKS["coffee_preparation"], 8)
+    scene = instance.scene()
+    standoff = TASKS["coffee_preparation"].pre_actions["open-drawer"].standoff
+    sample = RobotStreams(scene).pre_action("open-drawer")
+    X_WK = scene.world.link_pose("drawer", "cabinet") @ KNOB
+    starts = [
+        s
+        for s, _ in zip(
+            sample("cabinet", scene.world.pose("cabinet"), np.random.default_rng(0)),
+            range(8),
+            strict=False,
+        )
+        if s
+    ]
+    assert len(starts) >= 4
+    for (q,) in starts:
+        X_KG = X_WK.inverse() @ scene.checker.grasp_pose(q)
+        assert X_KG.xyz[2] < -standoff / 2  # backed off along G's z (sampled 2 mm about it)
+        scene.world.set_gripper(MAX_FINGER_WIDTH)  # open, as the move there has them
+        assert scene.world.robot_distances(0.02).get("cabinet", 0.02) > 0.008

@@ -24,7 +24,10 @@ KNOB = Pose.from_rpy((-0.102, 0.0, 0.045), (0.0, math.pi / 2, 0.0))
 """The drawer's knob, approached from the front: the grasp frame in the drawer link's frame,
 its z axis into the drawer, 5 mm out from the knob's middle. At the middle Drake passed the
 classical move there and Bullet blocked it with a finger 4-5 mm into the drawer beside the
-knob, on every sample (two episodes of 20 ended at the replan limit)."""
+knob, on every sample (two episodes of 20 ended at the replan limit). The section starts 1 cm
+further out (`PreActionSpec.standoff`): from 5 mm, the fingertips were 4-5 mm off the drawer's
+face, and seed 8's moves there brushed it and stuck, ten plans running
+(`benchmarks/results/history/coffee-prep-8/`)."""
 
 
 def mug_placed(world: PyBulletWorld) -> bool:
@@ -83,7 +86,13 @@ DEFINITION = TaskDefinition(
             LID_LIFT, height=(0.0, 0.002), radius=0.002, link="lid", holding=False, pinch=True
         ),
         "open-drawer": PreActionSpec(
-            KNOB, height=(0.0, 0.005), radius=0.002, link="drawer", holding=False, pinch=True
+            KNOB,
+            height=(0.0, 0.005),
+            radius=0.002,
+            link="drawer",
+            holding=False,
+            pinch=True,
+            standoff=0.01,
         ),
         "insert": PreActionSpec(
             HOLDER, height=(0.07, 0.09), radius=0.003, yaw_noise=math.pi, outcome=HOLDER
