@@ -1,7 +1,8 @@
 """TAMP-gated behaviour cloning, the paper's BC baseline, on this machine (issue 7):
 
     python benchmarks/bc.py [--tasks square,tool_hang] [--demos 200] [--sweep 10,50]
-                            [--episodes 50] [--steps 10000] [--workers 2]
+                            [--episodes 50] [--steps 10000] [--lr-schedule constant]
+                            [--workers 2]
 
 Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
 on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present, and
@@ -69,7 +70,13 @@ def train_and_evaluate(
     start = time.perf_counter()
     for action in TASKS[task].learned:
         config = BCConfig(
-            task=task, action=action, data=tuple(files), out=out, steps=args.steps, max_demos=demos
+            task=task,
+            action=action,
+            data=tuple(files),
+            out=out,
+            steps=args.steps,
+            lr_schedule=args.lr_schedule,
+            max_demos=demos,
         )
         trained[action] = result_summary(train_bc(config))
     training = time.perf_counter() - start
@@ -98,6 +105,7 @@ def main() -> None:
     parser.add_argument("--sweep", default="10,50", help="smaller section counts to train on")
     parser.add_argument("--episodes", type=int, default=50, help="evaluation rollouts")
     parser.add_argument("--steps", type=int, default=10000, help="gradient steps per action")
+    parser.add_argument("--lr-schedule", default="constant", help="constant or cosine")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
     args = parser.parse_args()
@@ -132,7 +140,13 @@ def main() -> None:
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(
             json.dumps(
-                {"benchmark": "bc", "code": code_version(), "steps": args.steps, "tasks": results},
+                {
+                    "benchmark": "bc",
+                    "code": code_version(),
+                    "steps": args.steps,
+                    "lr_schedule": args.lr_schedule,
+                    "tasks": results,
+                },
                 indent=2,
             )
             + "\n"
