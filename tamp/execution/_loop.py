@@ -50,11 +50,12 @@ class RunConfig:
     evaluation scores each section's one attempt."""
     max_seconds: float = 600.0
     """Wall-clock seconds for the episode."""
-    deferred_streams: frozenset[str] = frozenset({"plan-free-motion", "plan-holding-motion"})
+    deferred_streams: frozenset[str] | None = None
     """Streams each plan leaves to the replans where only steps after its first learned action
     need them (`SolveConfig.deferred_streams`, set for each plan; names the task does not
-    declare are left out): those steps start from where the learned action ends, which only
-    the replan after it knows. Empty to plan every motion of every plan."""
+    declare are left out): those steps are never run as planned, since the replan after the
+    learned action plans them again from where it ended. None for every stream the task
+    declares (grasps, IK, placements, motions); empty to compute every step of every plan."""
 
 
 @dataclass(frozen=True)
@@ -121,7 +122,8 @@ def run_episode(
     scene = instance.scene()
     domain = load_domain(definition.folder / "domain.pddl")
     streams = load_streams(str(definition.folder / "stream.pddl"), domain)
-    deferred = config.deferred_streams & {s.name for s in streams.streams}
+    declared = frozenset(s.name for s in streams.streams)
+    deferred = declared if config.deferred_streams is None else config.deferred_streams & declared
     handed_off = frozenset(a.name for a in domain.actions if a.name not in CLASSICAL)
     controller = config.execution.controller
     hold(world, controller, 1, (world.gripper_width(), controller.grip_force))

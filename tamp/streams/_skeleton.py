@@ -153,17 +153,23 @@ def _deferred(
     config: SolveConfig,
 ) -> tuple[bool, ...]:
     """Which entries to take on trust: a deferred stream's, needed only after the plan's first
-    replan-after step, whose outputs no stream, function or external predicate reads."""
+    replan-after step, whose outputs no function or external predicate reads, and no stream
+    that is itself computed (a grasp only a deferred motion reads is deferred with it)."""
     first = next((i for i, a in enumerate(plan) if a.name in config.replan_after), len(plan))
-    read = {n for r in ordered for n in r.instance.inputs}
-    read.update(n for _, args in functions for n in args)
+    read = {n for _, args in functions for n in args}
     read.update(n for atom in negatives for n in atom[1:])
-    return tuple(
-        r.instance.stream.name in config.deferred_streams
-        and needed[r] > first
-        and not read.intersection(r.outputs)
-        for r in ordered
-    )
+    deferred = [False] * len(ordered)
+    # Readers come after what they read: from the last entry back, every reader is decided.
+    for index in reversed(range(len(ordered))):
+        result = ordered[index]
+        deferred[index] = (
+            result.instance.stream.name in config.deferred_streams
+            and needed[result] > first
+            and not read.intersection(result.outputs)
+        )
+        if not deferred[index]:
+            read.update(result.instance.inputs)
+    return tuple(deferred)
 
 
 @dataclass

@@ -170,12 +170,12 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
     assert len(other_episodes) == 100 and _loop.plan_seed(7, 0, 0) == _loop.plan_seed(7, 0, 0)
 
 
-def test_motions_after_the_first_learned_action_are_left_to_the_replan(
+def test_steps_after_the_first_learned_action_are_left_to_the_replan(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    """Three Piece's first plan carries the second piece to its stand after the first handoff:
-    that motion would start from wherever the skill leaves the arm, so it is planned only by
-    the replan that starts there."""
+    """Three Piece's first plan picks the second piece and carries it to the first after the
+    first handoff: those steps start from wherever the skill leaves the arm, so their grasp,
+    IK and motions are computed only by the replan that starts there."""
     from tamp.execution import RunConfig, _loop
     from tamp.streams import Deferred, SolveResult
     from worlds.tasks import sample_task
@@ -201,8 +201,9 @@ def test_motions_after_the_first_learned_action_are_left_to_the_replan(
             i for i, a in enumerate(first) if any(isinstance(v, Deferred) for v in a.values)
         ]
         assert deferred and min(deferred) > handoff
-        # The move to the second piece (from the skill's end) and its carry to the stand.
-        assert [first[i].name for i in deferred] == ["move", "move_holding"]
+        # Everything about the second piece: the move to it (from the skill's end), its grasp
+        # and pick, the carry, and the start of its placing.
+        assert [first[i].name for i in deferred] == ["move", "pick", "move_holding", "place-on"]
         last = results[-1].plan  # planned from the first skill's end: its motions are real
         assert not any(isinstance(v, Deferred) for a in last for v in a.values)
         # A deferred trajectory is never run: it says so if it is asked to be.

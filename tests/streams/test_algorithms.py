@@ -429,6 +429,24 @@ def test_a_deferred_stream_is_not_called_after_the_first_replan_step(algorithm: 
         assert not any(isinstance(v, Deferred) for a in result.plan for v in a.values)
 
 
+def test_a_stream_read_only_by_deferred_streams_is_deferred_with_them() -> None:
+    tested: list[Any] = []
+    planned: list[tuple[Any, Any]] = []
+    problem = relay_problem(True, planned)
+    problem.bindings["test-smooth"] = from_test(lambda t: tested.append(t) or True)
+    config = SolveConfig(
+        max_time=10,
+        deferred_streams=frozenset({"plan-motion", "test-smooth"}),
+        replan_after=frozenset({"toss"}),
+    )
+    result = solve(problem, config)
+    assert [a.name for a in result.plan] == ["move", "toss", "move", "rest"]
+    # The way out is planned and tested; the way home, and its test, are left to the replan.
+    assert planned == [("q0", 5.0)] and tested == [("q0", 5.0)]
+    assert isinstance(result.plan[2].values[1], Deferred)
+    assert len(result.trace.skeletons[-1].deferred) == 2
+
+
 def test_deferral_names_must_be_the_problems() -> None:
     problem = relay_problem(False, [])
     with pytest.raises(ValueError, match="deferred_streams names plan-motions"):
