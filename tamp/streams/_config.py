@@ -44,8 +44,9 @@ class SolveConfig:
     their results (adaptive and focused): the outputs are `Deferred` values and the certified
     facts hold in that plan alone. Whoever runs the plan replans after that action, so those
     steps are never run as planned; a motion planned for them was wasted (PDDLStream defers
-    streams so for online replanning). A result that another stream, a function or an
-    external predicate reads is always computed."""
+    streams so for online replanning). A result that a function, an external predicate or a
+    computed stream reads is always computed; one read only by deferred results is deferred
+    with them."""
     replan_after: frozenset[str] = frozenset()
     """Actions after which the plan's user plans again from what it observes (the learned,
     stochastic ones)."""
