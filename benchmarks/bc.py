@@ -1,7 +1,7 @@
 """TAMP-gated behaviour cloning, the paper's BC baseline, on this machine (issue 7):
 
     python benchmarks/bc.py [--tasks square,tool_hang] [--demos 200] [--sweep 10,50]
-                            [--episodes 50] [--steps 10000] [--lr-schedule constant]
+                            [--episodes 50] [--steps 10000] [--lr-schedule cosine]
                             [--workers 2]
 
 Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
@@ -105,7 +105,7 @@ def main() -> None:
     parser.add_argument("--sweep", default="10,50", help="smaller section counts to train on")
     parser.add_argument("--episodes", type=int, default=50, help="evaluation rollouts")
     parser.add_argument("--steps", type=int, default=10000, help="gradient steps per action")
-    parser.add_argument("--lr-schedule", default="constant", help="constant or cosine")
+    parser.add_argument("--lr-schedule", default="cosine", help="cosine or constant")
     parser.add_argument("--workers", type=int, default=2)
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
     args = parser.parse_args()

@@ -125,7 +125,7 @@ def _parser() -> argparse.ArgumentParser:
     bc.add_argument("--steps", type=int, default=10000, help="gradient steps")
     bc.add_argument("--batch-size", type=int, default=256)
     bc.add_argument("--lr", type=float, default=1e-3)
-    bc.add_argument("--lr-schedule", default="constant", help="constant, or cosine (falls to zero)")
+    bc.add_argument("--lr-schedule", default="cosine", help="cosine (falls to zero) or constant")
     bc.add_argument("--hidden", type=int, default=256, help="units per hidden layer")
     bc.add_argument("--max-demos", type=int, default=None, help="use the first N sections")
     bc.add_argument("--history", type=int, default=4, help="past observation changes seen")

@@ -48,9 +48,11 @@ class BCConfig:
     """Gradient steps (Square's insert: 40 % success after 3000, 90 % after 10000)."""
     batch_size: int = 256
     lr: float = 1e-3
-    lr_schedule: str = "constant"
-    """``constant``, or ``cosine``: the rate falls from `lr` to zero over `steps` along a half
-    cosine, so the last steps fine-tune instead of jumping between minibatches' optima."""
+    lr_schedule: str = "cosine"
+    """``cosine``: the rate falls from `lr` to zero over `steps` along a half cosine, so the
+    last steps settle instead of jumping between minibatches' optima; or ``constant``. On
+    Coffee's close, over two training seeds and 100 rollouts each, cosine gave 95 and 84 %
+    against constant's 93 and 77 % (benchmarks/results/history/bc-coffee-schedule/)."""
     weight_decay: float = 0.0
     network: NetworkConfig = field(default_factory=NetworkConfig)
     history: int = 4
