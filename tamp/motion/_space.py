@@ -10,6 +10,8 @@ can be tunnelled through.
 
 from __future__ import annotations
 
+import collections
+import functools
 import itertools
 import math
 from collections.abc import Callable, Sequence
@@ -87,9 +89,12 @@ class MotionProblem:
         return bool(self.validity(q))
 
     def segment_valid(self, a: Point, b: Point, resolution: float) -> bool:
-        """Whether the straight segment is free, checked every `resolution` of sweep (from the
-        end after `a`; `a` itself is the caller's)."""
-        return all(self.valid(q) for q in self.space.steps(a, b, resolution)[1:])
+        """Whether the straight segment is free, checked every `resolution` of sweep (`a`
+        itself is the caller's). The checks go coarse to fine, the middle first: an obstacle
+        across the segment is met after a few checks instead of after all those before it,
+        and a free segment costs the same."""
+        points = self.space.steps(a, b, resolution)
+        return all(self.valid(points[i]) for i in _coarse_to_fine(len(points) - 1))
 
     def first_invalid_segment(self, path: Sequence[Point], resolution: float) -> int | None:
         """The index of the first segment of `path` that is not free (checked from its first
@@ -100,6 +105,20 @@ class MotionProblem:
             if not self.segment_valid(path[index], path[index + 1], resolution):
                 return index
         return None
+
+
+@functools.lru_cache(maxsize=1024)
+def _coarse_to_fine(count: int) -> tuple[int, ...]:
+    """1 .. count, each interval's middle before its halves' middles (breadth first)."""
+    order = []
+    intervals = collections.deque([(1, count)])
+    while intervals:
+        low, high = intervals.popleft()
+        if low <= high:
+            middle = (low + high) // 2
+            order.append(middle)
+            intervals.extend(((low, middle - 1), (middle + 1, high)))
+    return tuple(order)
 
 
 def path_sweep(space: JointSpace, path: Sequence[Point]) -> float:

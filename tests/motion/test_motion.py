@@ -52,6 +52,15 @@ def test_a_coarse_step_tunnels_and_the_fine_one_does_not() -> None:
     assert problem.first_invalid_segment(straight, resolution=0.01) == 0
 
 
+def test_a_segment_is_checked_middle_first_and_a_free_one_at_every_step() -> None:
+    problem = wall(0.02)
+    across, beside = ((0.1, 0.5), (0.9, 0.5)), ((0.1, 0.95), (0.9, 0.95))
+    assert not problem.segment_valid(*across, resolution=0.01)
+    assert problem.checks == 1  # the wall is in the middle: found by the first check of 80
+    assert problem.segment_valid(*beside, resolution=0.01)
+    assert problem.checks == 1 + 80
+
+
 @pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
 def test_the_path_around_a_thin_wall_never_crosses_it(planner: str) -> None:
     problem = wall(0.02)
