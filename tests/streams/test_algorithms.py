@@ -433,7 +433,12 @@ def test_a_stream_read_only_by_deferred_streams_is_deferred_with_them() -> None:
     tested: list[Any] = []
     planned: list[tuple[Any, Any]] = []
     problem = relay_problem(True, planned)
-    problem.bindings["test-smooth"] = from_test(lambda t: tested.append(t) or True)
+
+    def smooth(t: Any) -> bool:
+        tested.append(t)
+        return True
+
+    problem.bindings["test-smooth"] = from_test(smooth)
     config = SolveConfig(
         max_time=10,
         deferred_streams=frozenset({"plan-motion", "test-smooth"}),

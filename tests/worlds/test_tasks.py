@@ -3,6 +3,7 @@ test answers from the physics state."""
 
 from __future__ import annotations
 
+import itertools
 import math
 from pathlib import Path
 
@@ -266,15 +267,8 @@ def test_the_drawer_is_taken_from_a_start_that_keeps_the_fingertips_off_its_face
     standoff = TASKS["coffee_preparation"].pre_actions["open-drawer"].standoff
     sample = RobotStreams(scene).pre_action("open-drawer")
     X_WK = scene.world.link_pose("drawer", "cabinet") @ KNOB
-    starts = [
-        s
-        for s, _ in zip(
-            sample("cabinet", scene.world.pose("cabinet"), np.random.default_rng(0)),
-            range(8),
-            strict=False,
-        )
-        if s
-    ]
+    samples = sample("cabinet", scene.world.pose("cabinet"), np.random.default_rng(0))
+    starts = [s for s in itertools.islice(samples, 8) if s]
     assert len(starts) >= 4
     for (q,) in starts:
         X_KG = X_WK.inverse() @ scene.checker.grasp_pose(q)
