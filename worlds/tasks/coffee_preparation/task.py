@@ -25,7 +25,7 @@ KNOB = Pose.from_rpy((-0.102, 0.0, 0.045), (0.0, math.pi / 2, 0.0))
 its z axis into the drawer, 5 mm out from the knob's middle. At the middle Drake passed the
 classical move there and Bullet blocked it with a finger 4-5 mm into the drawer beside the
 knob, on every sample (two episodes of 20 ended at the replan limit). The section starts 1 cm
-further out (`PreActionSpec.standoff`): from 5 mm, the fingertips were 4-5 mm off the drawer's
+further out (`PreActionSpec.standoff`): from 5 mm, the fingertips were 3.7-4.7 mm off the drawer's
 face, and seed 8's moves there brushed it and stuck, ten plans running
 (`benchmarks/results/history/coffee-prep-8/`)."""
 
