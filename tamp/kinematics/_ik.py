@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 from pydrake.math import RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
-from pydrake.solvers import SnoptSolver
+from pydrake.solvers import SnoptSolver, SolverOptions
 
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from worlds.pose import Pose
@@ -49,10 +49,21 @@ class IkConfig:
     """Minimum distance from the arm to the environment inside the optimisation; None for none."""
     padding: float = 0.0
     """Clearance the final collision check demands."""
+    distance_iterations: int | None = 50
+    """SNOPT's major iteration limit for the solve with the minimum-distance constraint; None
+    for SNOPT's own (1000). Most of these solves fail, and without the limit a failure took up
+    to 0.7 s; the successes nearly all take under 20 ms
+    (benchmarks/results/history/ik-iteration-limit/)."""
     blocked_depth: float = 0.005
     """Metres the gripper or held object may reach into the environment at a reached target
     before the target counts as blocked. Above what the tolerances can shift them by (1 mm per
     axis and 0.01 rad at up to 20 cm from the grasp frame)."""
+
+    def __post_init__(self) -> None:
+        if self.restarts < 0:
+            raise ValueError(f"restarts {self.restarts}: must not be negative")
+        if self.distance_iterations is not None and self.distance_iterations < 1:
+            raise ValueError(f"distance_iterations {self.distance_iterations}: at least 1")
 
 
 @dataclass(frozen=True)
@@ -206,7 +217,10 @@ class Kinematics:
         if others:  # everything but the arm stays where it is
             program.AddBoundingBoxConstraint(current[others], current[others], variables[others])
         program.SetInitialGuess(variables, guess)
-        result = self._solver.Solve(program)
+        options = SolverOptions()
+        if min_distance is not None and config.distance_iterations is not None:
+            options.SetOption(SnoptSolver.id(), "Major iterations limit", config.distance_iterations)
+        result = self._solver.Solve(program, None, options)
         if not result.is_success():
             return None
         solution = result.GetSolution(variables)

@@ -86,8 +86,16 @@ def test_a_plain_solution_already_clear_skips_the_constrained_solve(
         assert not kinematics.checker.colliding(result.q, padding=config.min_distance)
     # A finger beside the wall, under 2 mm from it: the plain answer is too near.
     constrained.clear()
-    kinematics.solve(Pose.from_rpy((0.1, 0.23, 0.264), DOWN), np.random.default_rng(0))
+    beside = kinematics.solve(Pose.from_rpy((0.1, 0.23, 0.264), DOWN), np.random.default_rng(0))
     assert config.min_distance in constrained
+    # Within the constrained solve's iteration limit.
+    assert config.distance_iterations is not None and beside.solved
+
+
+@pytest.mark.parametrize("options", [{"restarts": -1}, {"distance_iterations": 0}])
+def test_bad_ik_options_are_refused(options: dict[str, int]) -> None:
+    with pytest.raises(ValueError, match=next(iter(options))):
+        IkConfig(**options)  # type: ignore[arg-type]
 
 
 def test_unreachable_targets_give_no_solution_after_the_restarts(kinematics: Kinematics) -> None:
