@@ -219,7 +219,9 @@ class Kinematics:
         program.SetInitialGuess(variables, guess)
         options = SolverOptions()
         if min_distance is not None and config.distance_iterations is not None:
-            options.SetOption(SnoptSolver.id(), "Major iterations limit", config.distance_iterations)
+            options.SetOption(
+                SnoptSolver.id(), "Major iterations limit", config.distance_iterations
+            )
         result = self._solver.Solve(program, None, options)
         if not result.is_success():
             return None
