@@ -2,7 +2,7 @@
 
     python benchmarks/bc.py [--tasks square,tool_hang] [--demos 200] [--sweep 10,50]
                             [--episodes 50] [--steps 10000] [--lr-schedule cosine]
-                            [--workers 2]
+                            [--workers 2] [--candidates 1]
 
 Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
 on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present, and
@@ -10,7 +10,9 @@ continued after their last seed when an interrupted run left them short), train 
 for each learned action on all of them (`tamp train bc`), evaluate `--episodes` whole-task
 rollouts on seeds 1000.. (`tamp eval`: each section gets one attempt), then repeat training and
 evaluation on the first 10 and 50 sections (the demo-efficiency sweep). The minimum demos for
-80 % success is the smallest count of the sweep that reaches it. Goal: BC at least the paper's BC
+80 % success is the smallest count of the sweep that reaches it. `--candidates K` trains K
+policies per action (training seeds 0..K-1) and deploys the one whose section succeeds most often
+on 50 validation rollouts from seed 2000 (`BCConfig.candidates`), apart from the evaluation's. Goal: BC at least the paper's BC
 success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
 """
 
@@ -77,6 +79,7 @@ def train_and_evaluate(
             steps=args.steps,
             lr_schedule=args.lr_schedule,
             max_demos=demos,
+            candidates=args.candidates,
         )
         trained[action] = result_summary(train_bc(config))
     training = time.perf_counter() - start
@@ -107,6 +110,9 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=10000, help="gradient steps per action")
     parser.add_argument("--lr-schedule", default="cosine", help="cosine or constant")
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument(
+        "--candidates", type=int, default=1, help="BC policies per action, best on validation"
+    )
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
     args = parser.parse_args()
     from learning.eval import EvalResult, markdown_table
@@ -145,6 +151,7 @@ def main() -> None:
                     "code": code_version(),
                     "steps": args.steps,
                     "lr_schedule": args.lr_schedule,
+                    "candidates": args.candidates,
                     "tasks": results,
                 },
                 indent=2,

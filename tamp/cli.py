@@ -132,6 +132,15 @@ def _parser() -> argparse.ArgumentParser:
     bc.add_argument("--eval-every", type=int, default=0, help="steps between evaluations")
     bc.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
     bc.add_argument("--seed", type=int, default=0)
+    bc.add_argument(
+        "--candidates",
+        type=int,
+        default=1,
+        help="policies trained from seeds SEED.., the best on validation rollouts deployed",
+    )
+    bc.add_argument(
+        "--select-episodes", type=int, default=50, help="validation rollouts per candidate"
+    )
     bc.add_argument("--json", action="store_true", help="print the summary as JSON")
     rl = methods.add_parser("rl", help="RL finetuning anchored to a BC policy (SPIRE)")
     rl.add_argument("task")
@@ -560,6 +569,8 @@ def _train_bc(args: argparse.Namespace) -> int:
             eval_every=args.eval_every,
             eval_episodes=args.eval_episodes,
             seed=args.seed,
+            candidates=args.candidates,
+            select_episodes=args.select_episodes,
         )
     except ValueError as error:
         print(f"tamp train: {error}", file=sys.stderr)

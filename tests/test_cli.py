@@ -260,6 +260,9 @@ def test_run_lists_each_plans_handoffs_under_it() -> None:
     assert _first_section(("move", "pick")) == []
 
 
+BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out", "o")
+
+
 @pytest.mark.parametrize(
     ("args", "message"),
     [
@@ -274,6 +277,10 @@ def test_run_lists_each_plans_handoffs_under_it() -> None:
         (
             ("train", "bc", "square", "--data", "/no/x.hdf5", "--action", "insert", "--out", "o"),
             "/no/x.hdf5: no such demo file",
+        ),
+        (
+            (*BC, "--candidates", "0"),
+            "candidates and select_episodes must be at least 1",
         ),
         (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
         (RL, "mode 'init' starts from a BC policy: give bc"),

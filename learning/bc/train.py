@@ -9,15 +9,21 @@ A run writes into its output folder:
                                    again with the same output resumes from it, losing nothing
     <out>/<action>/log.csv         loss, and evaluation success and steps when evaluated
     <out>/<action>/curves.png      the curves of log.csv
+
+With several candidates (`BCConfig.candidates`), each is such a run in its own folder,
+``<out>/<action>/seed-<k>/``, and ``<out>/<action>/selection.json`` holds their validation
+figures; ``<out>/<action>.pt`` is the selected candidate's policy.
 """
 
 from __future__ import annotations
 
+import json
 import math
 import os
+import shutil
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -73,10 +79,34 @@ class BCConfig:
     threads: int = 1
     """Torch threads while training: one is fastest for these small networks (10 ms a step
     against 42 ms with two, measured on this 2-core machine beside two other processes)."""
+    candidates: int = 1
+    """Policies trained, from seeds `seed`, `seed` + 1, ...; with more than one, each is
+    validated on `select_episodes` whole-task rollouts (the task's other learned actions
+    scripted) and the one whose section succeeds most often is deployed, the first on a tie.
+    One recipe on one dataset gives policies far apart: Coffee's close scored 96 and 84 % from
+    training seeds 0 and 1 (benchmarks/results/history/bc-coffee-noise/)."""
+    select_episodes: int = 50
+    """Validation rollouts per candidate."""
+    select_seed: int = 2000
+    """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
+    rollouts that choose the policy are not the ones that then measure it."""
 
     def __post_init__(self) -> None:
-        if min(self.steps, self.batch_size, self.checkpoint_every, self.threads) < 1:
-            raise ValueError("steps, batch_size, checkpoint_every and threads must be at least 1")
+        if (
+            min(
+                self.steps,
+                self.batch_size,
+                self.checkpoint_every,
+                self.threads,
+                self.candidates,
+                self.select_episodes,
+            )
+            < 1
+        ):
+            raise ValueError(
+                "steps, batch_size, checkpoint_every, threads, candidates and select_episodes"
+                " must be at least 1"
+            )
         if self.eval_every < 0 or self.eval_episodes < 0 or self.history < 0:
             raise ValueError("eval_every, eval_episodes and history must not be negative")
         if not self.data:
@@ -99,6 +129,9 @@ class BCResult:
     samples: int
     evaluations: list[dict[str, float]]
     seconds: float
+    selection: tuple[dict[str, float], ...] = ()
+    """Each candidate's seed and validation figures (`success`, `steps`), when there were
+    several; this result is the selected one's."""
 
 
 def _paths(config: BCConfig) -> tuple[Path, Path]:
@@ -114,9 +147,62 @@ def train_bc(
     threads = torch.get_num_threads()
     torch.set_num_threads(config.threads)
     try:
-        return _train(config, progress)
+        return _train(config, progress) if config.candidates == 1 else _select(config, progress)
     finally:
         torch.set_num_threads(threads)  # the process's setting, as it was
+
+
+def _select(config: BCConfig, progress: Callable[[int, dict[str, float]], None] | None) -> BCResult:
+    """Train every candidate (each resumes from its own checkpoint), validate each, and deploy
+    the best. Validations already in selection.json for the same settings are not run again."""
+    start = time.perf_counter()
+    policy_path, folder = _paths(config)
+    record = folder / "selection.json"
+    settings = {
+        "steps": config.steps,
+        "episodes": config.select_episodes,
+        "first_seed": config.select_seed,
+    }
+    known: dict[int, dict[str, float]] = {}
+    if record.is_file():
+        saved = json.loads(record.read_text())
+        if saved.get("settings") == settings:
+            known = {int(row["seed"]): row for row in saved["candidates"]}
+    results, rows = [], []
+    for seed in range(config.seed, config.seed + config.candidates):
+        candidate = replace(config, out=folder / f"seed-{seed}", seed=seed, candidates=1)
+        results.append(_train(candidate, progress))
+        row = known.get(seed)
+        if row is None:
+            validation = _evaluate(
+                replace(
+                    candidate, eval_episodes=config.select_episodes, eval_seed=config.select_seed
+                )
+            )
+            row = {
+                "seed": seed,
+                "success": validation["eval_success"],
+                "steps": validation["eval_steps"],
+            }
+        rows.append(row)
+        _write_atomically(record, json.dumps({"settings": settings, "candidates": rows}, indent=2))
+    best = max(range(len(rows)), key=lambda k: (rows[k]["success"], -k))
+    chosen = _paths(replace(config, out=folder / f"seed-{config.seed + best}"))[0]
+    partial = policy_path.with_name(policy_path.name + ".partial")
+    shutil.copyfile(chosen, partial)
+    os.replace(partial, policy_path)
+    return replace(
+        results[best],
+        policy=TrainedPolicy.load(policy_path),
+        seconds=time.perf_counter() - start,
+        selection=tuple(rows),
+    )
+
+
+def _write_atomically(path: Path, text: str) -> None:
+    partial = path.with_name(path.name + ".partial")
+    partial.write_text(text + "\n")
+    os.replace(partial, path)
 
 
 def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] | None) -> BCResult:
@@ -284,5 +370,6 @@ def result_summary(result: BCResult) -> dict[str, Any]:
         "demos": result.demos,
         "samples": result.samples,
         "evaluations": result.evaluations,
+        "selection": list(result.selection),
         "seconds": round(result.seconds, 1),
     }

@@ -227,3 +227,43 @@ def test_inputs_far_off_the_demos_are_clipped_at_ten_deviations() -> None:
     low_dim, _ = policy.inputs([far])
     assert float(low_dim.abs().max()) == 10.0
     assert np.array_equal(policy.act([far]), policy.act([edge]))
+
+
+def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
+    demos: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import learning.bc.train as training
+
+    validated: list[tuple[Path, int, int]] = []
+
+    def validate(config: BCConfig) -> dict[str, float]:
+        validated.append((config.out, config.eval_episodes, config.eval_seed))
+        return {"eval_success": {0: 0.5, 1: 0.9, 2: 0.9}[config.seed], "eval_steps": 30.0}
+
+    monkeypatch.setattr(training, "_evaluate", validate)
+    config = _config(tmp_path, demos, steps=20, candidates=3, select_episodes=7)
+    result = train_bc(config)
+    folder = config.out / "insert"
+    assert validated == [(folder / f"seed-{k}", 7, 2000) for k in range(3)]
+    assert [row["success"] for row in result.selection] == [0.5, 0.9, 0.9]
+    chosen = TrainedPolicy.load(folder / "seed-1" / "insert.pt")  # the first of the tie
+    deployed = TrainedPolicy.load(config.out / "insert.pt")
+    for a, b in zip(
+        chosen.network.state_dict().values(), deployed.network.state_dict().values(), strict=True
+    ):
+        assert torch.equal(a, b)
+    validated.clear()  # run again: trained and validated already, nothing is redone
+    again = train_bc(config)
+    assert validated == [] and again.selection == result.selection
+    # Other validation settings validate again.
+    train_bc(dataclasses.replace(config, select_seed=3000))
+    assert [seed for _, _, seed in validated] == [3000] * 3
+
+
+def test_a_candidate_is_validated_on_whole_task_rollouts(demos: Path, tmp_path: Path) -> None:
+    """The real validation: Square with this (poorly trained) insert and the scripted others."""
+    config = _config(tmp_path, demos, steps=20, candidates=2, select_episodes=1)
+    result = train_bc(config)
+    assert [row["seed"] for row in result.selection] == [0, 1]
+    assert all(row["success"] in (0.0, 1.0) for row in result.selection)  # one rollout each
+    assert (config.out / "insert.pt").is_file()
