@@ -144,7 +144,9 @@ def plan_motion(
             deadline=deadline,
             check_limit=problem.checks + budget,
         )
-        if problem.first_invalid_segment(path, config.verify_resolution) is None:
+        # Nested in the planning steps: the segments checked at `resolution` on the way are
+        # checked again only in between.
+        if problem.first_invalid_segment(path, config.verify_resolution, within=resolution) is None:
             return result(MotionStatus.SOLVED, path, raw=raw_length)
     return result(
         MotionStatus.NO_MOTION,

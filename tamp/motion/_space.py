@@ -62,11 +62,16 @@ class JointSpace:
         """Weighted L1 distance: a bound on how far any robot point moves from `a` to `b`."""
         return float(np.abs((np.asarray(a) - np.asarray(b)) * self.weights).sum())
 
-    def steps(self, a: Point, b: Point, resolution: float) -> Array:
+    def steps(self, a: Point, b: Point, resolution: float, *, within: float | None = None) -> Array:
         """Configurations from `a` to `b`, both included, consecutive ones at most `resolution`
-        apart in sweep."""
-        count = max(1, math.ceil(self.sweep(a, b) / resolution))
-        fractions = np.linspace(0.0, 1.0, count + 1)[:, None]
+        apart in sweep. With `within` (a coarser resolution) their count is a multiple of the
+        count at `within`, so that the steps at `within` are among them, as the same floats:
+        k / n and kd / nd round alike."""
+        sweep = self.sweep(a, b)
+        count = max(1, math.ceil(sweep / resolution))
+        if within is not None:
+            count = max(1, math.ceil(sweep / within)) * max(1, math.ceil(within / resolution))
+        fractions = (np.arange(count + 1) / count)[:, None]
         start = np.asarray(a, dtype=float)
         points: Array = start + fractions * (np.asarray(b, dtype=float) - start)
         return points
@@ -75,7 +80,8 @@ class JointSpace:
 @dataclass
 class MotionProblem:
     """What a planner sees: the space and a validity function (True when a configuration is
-    free). Every validity call is counted."""
+    free). Each configuration is checked once (a re-validation at a finer resolution meets the
+    coarser one's steps again), and every check is counted."""
 
     space: JointSpace
     validity: Callable[[Array], bool]
@@ -83,26 +89,36 @@ class MotionProblem:
     """Validity not counting the arm's collisions with itself, for leaving a start stuck in
     itself only (`MotionConfig.self_escape`); None: such a start is treated like any other."""
     checks: int = field(default=0, init=False)
+    _known: dict[bytes, bool] = field(default_factory=dict, init=False, repr=False)
 
     def valid(self, q: Array) -> bool:
-        self.checks += 1
-        return bool(self.validity(q))
+        key = np.asarray(q, dtype=float).tobytes()
+        known = self._known.get(key)
+        if known is None:
+            self.checks += 1
+            known = self._known[key] = bool(self.validity(q))
+        return known
 
-    def segment_valid(self, a: Point, b: Point, resolution: float) -> bool:
+    def segment_valid(
+        self, a: Point, b: Point, resolution: float, *, within: float | None = None
+    ) -> bool:
         """Whether the straight segment is free, checked every `resolution` of sweep (`a`
-        itself is the caller's). The checks go coarse to fine, the middle first: an obstacle
-        across the segment is met after a few checks instead of after all those before it,
-        and a free segment costs the same."""
-        points = self.space.steps(a, b, resolution)
+        itself is the caller's), including the steps at `within` (`JointSpace.steps`). The
+        checks go coarse to fine, the middle first: an obstacle across the segment is met
+        after a few checks instead of after all those before it, and a free segment costs the
+        same."""
+        points = self.space.steps(a, b, resolution, within=within)
         return all(self.valid(points[i]) for i in _coarse_to_fine(len(points) - 1))
 
-    def first_invalid_segment(self, path: Sequence[Point], resolution: float) -> int | None:
+    def first_invalid_segment(
+        self, path: Sequence[Point], resolution: float, *, within: float | None = None
+    ) -> int | None:
         """The index of the first segment of `path` that is not free (checked from its first
-        configuration on), or None when the whole path is."""
+        configuration on), or None when the whole path is; `within` as in `segment_valid`."""
         if not self.valid(np.asarray(path[0], dtype=float)):
             return 0
         for index in range(len(path) - 1):
-            if not self.segment_valid(path[index], path[index + 1], resolution):
+            if not self.segment_valid(path[index], path[index + 1], resolution, within=within):
                 return index
         return None
 

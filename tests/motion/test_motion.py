@@ -61,6 +61,21 @@ def test_a_segment_is_checked_middle_first_and_a_free_one_at_every_step() -> Non
     assert problem.checks == 1 + 80
 
 
+def test_a_finer_check_within_a_coarser_one_checks_only_the_steps_in_between() -> None:
+    problem = wall(0.02)
+    beside = ((0.1, 0.95), (0.9, 0.95))  # 0.8 of sweep
+    assert problem.segment_valid(*beside, resolution=0.03)
+    assert problem.checks == 27  # ceil(0.8 / 0.03)
+    coarse = SPACE.steps(*beside, 0.03)
+    fine = SPACE.steps(*beside, 0.01, within=0.03)
+    assert len(fine) == 3 * 27 + 1 and np.array_equal(fine[::3], coarse)  # the same floats
+    assert problem.segment_valid(*beside, resolution=0.01, within=0.03)
+    assert problem.checks == 27 + 2 * 27  # the coarse steps were not checked again
+    in_wall = np.array([0.5, 0.5])
+    assert not problem.valid(in_wall) and not problem.valid(in_wall.copy())
+    assert problem.checks == 27 + 2 * 27 + 1
+
+
 @pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
 def test_the_path_around_a_thin_wall_never_crosses_it(planner: str) -> None:
     problem = wall(0.02)
