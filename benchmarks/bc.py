@@ -12,8 +12,8 @@ rollouts on seeds 1000.. (`tamp eval`: each section gets one attempt), then repe
 evaluation on the first 10 and 50 sections (the demo-efficiency sweep). The minimum demos for
 80 % success is the smallest count of the sweep that reaches it. `--candidates K` trains K
 policies per action (training seeds 0..K-1) and deploys the one whose section succeeds most often
-on 50 validation rollouts from seed 2000 (`BCConfig.candidates`), apart from the evaluation's. Goal: BC at least the paper's BC
-success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
+on 50 validation rollouts from seed 2000 (`BCConfig.candidates`), apart from the evaluation's.
+Goal: BC at least the paper's BC success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
 """
 
 from __future__ import annotations

@@ -20,7 +20,6 @@ from __future__ import annotations
 import json
 import math
 import os
-import shutil
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -187,15 +186,10 @@ def _select(config: BCConfig, progress: Callable[[int, dict[str, float]], None] 
         rows.append(row)
         _write_atomically(record, json.dumps({"settings": settings, "candidates": rows}, indent=2))
     best = max(range(len(rows)), key=lambda k: (rows[k]["success"], -k))
-    chosen = _paths(replace(config, out=folder / f"seed-{config.seed + best}"))[0]
-    partial = policy_path.with_name(policy_path.name + ".partial")
-    shutil.copyfile(chosen, partial)
-    os.replace(partial, policy_path)
+    chosen = results[best].policy
+    chosen.save(policy_path)
     return replace(
-        results[best],
-        policy=TrainedPolicy.load(policy_path),
-        seconds=time.perf_counter() - start,
-        selection=tuple(rows),
+        results[best], policy=chosen, seconds=time.perf_counter() - start, selection=tuple(rows)
     )
 
 
