@@ -4,17 +4,17 @@
     python benchmarks/rl.py [--tasks square] [--bc bc-10] [--frames 20000] [--modes init,scratch]
                             [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
                             [--repeats 4] [--with-demos] [--std 0.2,0.05] [--critic-warmup U]
+                            [--agent kl_std_floor=0.3,discount=0.95]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
-seeds 1000.. (each section one attempt), beside the BC policies' own evaluation and the BC
-policies drawing with the finetuned ones' exploration deviation (a control for the noise).
+seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
 `--kl-alphas` adds runs of the default mode with other KL weights (the paper's ablation: 0).
 `--actions` finetunes only those learned actions, the others keep their BC policies;
 `--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
 `--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
-exploration deviation and critic warm-up. Each variant trains in its own folder,
+exploration deviation and critic warm-up, and `--agent` any other `AgentConfig` field of theirs. Each variant trains in its own folder,
 benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds). Goal: finetuned
 success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
 Markdown table beside it.
@@ -71,6 +71,8 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
         agent = replace(agent, std_start=start, std_end=end)
     if args.critic_warmup is not None and mode != "scratch":
         agent = replace(agent, critic_warmup=args.critic_warmup)
+    if mode != "scratch":
+        agent = replace(agent, **overrides(args.agent))
     with_demos = args.with_demos and mode != "scratch"
     start = time.perf_counter()
     for action in TASKS[task].learned:
@@ -111,17 +113,20 @@ def demos_of(bc: Path) -> int | None:
     return int(count)
 
 
-def bc_at_rl_std(task: str, bc: Path, rl: Path, out: Path) -> Path:
-    """The BC policies, drawing their actions with the finetuned policies' deviation: the
-    control that tells what RL changed from what its exploration noise alone does."""
-    from learning.bc.policy import TrainedPolicy
-    from worlds.tasks import TASKS
+def overrides(text: str) -> dict[str, float]:
+    """`--agent`'s ``field=value,...`` as `AgentConfig` keyword arguments (numeric fields)."""
+    from dataclasses import fields
 
-    for action in TASKS[task].learned:
-        policy = TrainedPolicy.load(bc / f"{action}.pt", action=action, task=task)
-        policy.action_std = TrainedPolicy.load(rl / f"{action}.pt").action_std
-        policy.save(out / f"{action}.pt")
-    return out
+    from learning.rl import AgentConfig
+
+    known = {f.name: f.type for f in fields(AgentConfig)}
+    values: dict[str, float] = {}
+    for item in (i for i in text.split(",") if i):
+        name, _, value = item.partition("=")
+        if name not in known or known[name] not in ("int", "float"):
+            raise SystemExit(f"--agent {item!r}: not a numeric AgentConfig field")
+        values[name] = int(value) if known[name] == "int" else float(value)
+    return values
 
 
 def write(out: Path, results: dict[str, Any]) -> None:
@@ -143,6 +148,7 @@ def main() -> int:
     )
     parser.add_argument("--std", default=None, help="warm started: exploration START,END")
     parser.add_argument("--critic-warmup", type=int, default=None, help="warm started modes")
+    parser.add_argument("--agent", default="", help="warm started: FIELD=VALUE,... (AgentConfig)")
     parser.add_argument(
         "--with-demos", action="store_true", help="the BC policy's demos in every batch"
     )
@@ -157,6 +163,7 @@ def main() -> int:
         "critic_warmup": args.critic_warmup,
         "with_demos": args.with_demos,
         "std": args.std,
+        "agent": args.agent,
         "actions": args.actions or "all",
         "tasks": {},
     }
@@ -176,13 +183,12 @@ def main() -> int:
                 name += "-demos"
             if args.std is not None and mode != "scratch":
                 name += f"-std{args.std.replace(',', '-')}"
+            if args.agent and mode != "scratch":
+                name += "-" + args.agent.replace("=", "").replace(",", "-")
             out = DATA / task / f"rl-{args.bc}-{name}"
             seconds = finetune(task, bc, out, mode, alpha, args)
             rows[name] = evaluate(task, out, args.episodes, args.workers)
             rows[name]["training_seconds"] = round(seconds, 1)
-            if mode != "scratch" and alpha is None and not args.with_demos:
-                control = bc_at_rl_std(task, bc, out, DATA / task / f"{args.bc}-at-{name}-std")
-                rows[f"bc-at-{name}-std"] = evaluate(task, control, args.episodes, args.workers)
             write(args.out, results)  # after every run: a long benchmark stopped keeps the rest
         write(args.out, results)
     lines = ["| task | method | success | mean steps |", "|---|---|---|---|"]

@@ -53,8 +53,7 @@ class TrainedPolicy:
     """An RL residual (`tamp train rl --residual`): its mean is added to the network's."""
     action_std: float | None = None
     """The standard deviation (in action units) the actions are drawn with; None: the
-    network's own (BC). An RL actor has no trained deviation: it keeps its last exploration
-    one."""
+    network's own (BC). An RL actor has no trained deviation: it acts with its mean (0)."""
 
     @classmethod
     def create(

@@ -204,12 +204,14 @@ class Agent:
             mean = mean + self.config.std(frame) * rng.standard_normal(ACTION_DIM)
         return np.clip(mean, -1.0, 1.0).astype(np.float32)
 
-    def deployable(self, frame: int) -> TrainedPolicy:
-        """The policy as a skill: the actor's mean, drawn with the current exploration std."""
+    def deployable(self) -> TrainedPolicy:
+        """The policy as a skill: the actor's mean, without exploration noise (DrQ-v2's
+        evaluation mode). Drawn with the exploration deviation, the finetuned Square policy
+        took 20.7 steps; its mean, 18.7."""
         policy = copy.copy(self.policy)
         policy.network = copy.deepcopy(self._deployed_network())
         policy.residual = copy.deepcopy(self.actor) if self.config.mode == "residual" else None
-        policy.action_std = self.config.std(frame)
+        policy.action_std = 0.0
         return policy
 
     # --- learning -------------------------------------------------------------------------

@@ -1,7 +1,7 @@
 """RL finetuning of one learned action (SPIRE), fed by the multi-worker TAMP scheduler.
 
-    <out>/<action>.pt              the deployable policy (`TrainedPolicy`: the actor's mean, drawn
-                                   with the last exploration std), rewritten at each checkpoint
+    <out>/<action>.pt              the deployable policy (`TrainedPolicy`: the actor's mean, no
+                                   exploration noise), rewritten at each checkpoint
     <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters
     <out>/<action>/log.csv         one row per section played
     <out>/<action>/curves.png      success rate, deviation from BC, actor loss, reward
@@ -281,11 +281,11 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
             last = frame >= config.frames
             if frame >= next_checkpoint or last:
                 next_checkpoint = frame + config.checkpoint_every
-                agent.deployable(frame).save(policy_path)
+                agent.deployable().save(policy_path)
                 state.save(checkpoint)
             if config.eval_episodes and (frame >= next_eval or last):
                 next_eval = frame + config.eval_every if config.eval_every else config.frames
-                agent.deployable(frame).save(policy_path)
+                agent.deployable().save(policy_path)
                 row["eval_success"] = _evaluate(config, action, fill)
                 evaluations.append(dict(row))
             row["seconds"] = round(time.perf_counter() - start, 2)
@@ -307,7 +307,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         ("success_rate", "deviation", "actor_loss", "reward", "eval_success"),
     )
     return RLResult(
-        agent.deployable(frame),
+        agent.deployable(),
         frame,
         resumed_from,
         state.episodes,

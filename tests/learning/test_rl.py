@@ -174,9 +174,11 @@ def test_the_warm_started_policy_starts_at_the_bc_action(mode: str) -> None:
         "h_pos": np.array([0.1, 0, -0.1], np.float32),
         "h_quat": np.array([1, 0, 0, 0], np.float32),
     }
-    deployed = agent.deployable(frame=0)
+    deployed = agent.deployable()
     assert np.allclose(deployed.act([observation]), _bc().act([observation]), atol=1e-6)
-    assert deployed.action_std == agent.config.std_start
+    assert deployed.action_std == 0.0
+    rng = np.random.default_rng(0)
+    assert np.array_equal(deployed.act([observation], rng), deployed.act([observation], rng))
 
 
 def test_the_residual_policy_saves_and_reloads_with_its_residual(tmp_path: Path) -> None:
@@ -184,9 +186,9 @@ def test_the_residual_policy_saves_and_reloads_with_its_residual(tmp_path: Path)
     with torch.no_grad():
         agent.actor.mean.bias.fill_(0.05)  # as if trained
     path = tmp_path / "insert.pt"
-    agent.deployable(frame=10).save(path)
+    agent.deployable().save(path)
     loaded = TrainedPolicy.load(path, action="insert", task="square")
-    assert loaded.residual is not None and loaded.action_std == agent.config.std(10)
+    assert loaded.residual is not None and loaded.action_std == 0.0
     x = np.random.default_rng(3).normal(size=FEATURES).astype(np.float32)
     with torch.no_grad():
         z = (
@@ -361,7 +363,7 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     rows = (folder / "log.csv").read_text().splitlines()
     assert rows[0].startswith("frame,episode,success_rate") and len(rows) == result.episodes + 1
     policy = TrainedPolicy.load(tmp_path / "rl" / "insert.pt", action="insert", task="square")
-    assert policy.residual is not None and policy.action_std is not None
+    assert policy.residual is not None and policy.action_std == 0.0
 
     longer = train_rl(dataclasses.replace(config, frames=40))
     assert longer.resumed_from == result.frames and longer.frames >= 40
