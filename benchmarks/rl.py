@@ -113,14 +113,14 @@ def demos_of(bc: Path) -> int | None:
     return int(count)
 
 
-def overrides(text: str) -> dict[str, float]:
+def overrides(text: str) -> dict[str, Any]:
     """`--agent`'s ``field=value,...`` as `AgentConfig` keyword arguments (numeric fields)."""
     from dataclasses import fields
 
     from learning.rl import AgentConfig
 
     known = {f.name: f.type for f in fields(AgentConfig)}
-    values: dict[str, float] = {}
+    values: dict[str, Any] = {}
     for item in (i for i in text.split(",") if i):
         name, _, value = item.partition("=")
         if name not in known or known[name] not in ("int", "float"):
