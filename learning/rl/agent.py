@@ -49,7 +49,10 @@ class AgentConfig:
     kl_alpha: float = 0.05
     """Weight of KL(pi_theta || pi_BC) in the actor loss (0: no anchor)."""
     lr: float = 1e-4
-    discount: float = 0.99
+    discount: float = 0.95
+    """The paper's is 0.99. Under the sparse reward a step saved is worth 1 - discount of the
+    return: at 0.99 the finetuned Square policy stayed at BC's 18 steps in 20,000 frames, at
+    0.95 it fell to 14.5 (`benchmarks/results/history/rl-square-discount/`)."""
     nstep: int = 3
     batch_size: int = 256
     critic_hidden: int = 256
@@ -75,10 +78,11 @@ class AgentConfig:
     already halved Square's success before any update)."""
     std_clip: float = 0.3
     """Exploration noise is clipped to this in the losses (DrQ-v2's stddev_clip)."""
-    kl_std_floor: float = 0.05
+    kl_std_floor: float = 0.3
     """The BC policy's standard deviation is taken as at least this in the KL. BC fitted on
     scripted experts is nearly deterministic (0.002 on Square), and the KL's 1 / sigma_BC^2
-    would pin the actor to it whatever alpha."""
+    would pin the actor to it whatever alpha. At 0.05, alpha = 0.05 priced moving Square's
+    descent from BC's -0.5 to -1 (half the steps) at 2.5, against a return of at most 1."""
 
     def __post_init__(self) -> None:
         if self.mode not in MODES:

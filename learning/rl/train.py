@@ -4,7 +4,7 @@
                                    exploration noise), rewritten at each checkpoint
     <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters
     <out>/<action>/log.csv         one row per section played
-    <out>/<action>/curves.png      success rate, deviation from BC, actor loss, reward
+    <out>/<action>/curves.png      success rate, steps, deviation from BC, actor loss, reward
 
 A checkpoint is written at the end of a section, so it holds no half-played one; a resumed run
 continues the agent, its buffer and its random streams exactly. The TAMP workers' own state is
@@ -304,7 +304,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         log,
         folder / "curves.png",
         f"RL {config.agent.mode} {config.task} {action}",
-        ("success_rate", "deviation", "actor_loss", "reward", "eval_success"),
+        ("success_rate", "steps", "deviation", "actor_loss", "reward", "eval_success"),
     )
     return RLResult(
         agent.deployable(),

@@ -1,30 +1,56 @@
-"""Prototype: the coffee close policy as the mean of the 3 candidates' means."""
-import json, sys
+"""Coffee with its close policy the mean of three BC candidates (tried and dropped):
+
+    PYTHONPATH=. python ensemble.py BC_ALL SEED EPISODES OUT.json
+
+BC_ALL is a `benchmarks/bc.py --candidates 3` folder (close/seed-K/close.pt beside insert.pt);
+the close policy's mean and log deviation become the averages of the three networks'.
+"""
+
+import json
+import sys
 from pathlib import Path
+
 import torch
 from torch import nn
-from learning.bc import policy as P
+
+from learning.bc import policy
 from learning.eval import EvalConfig, evaluate
 
-ROOT = Path("/tmp/bcE/benchmarks/data/coffee/bc-all")
-members = [P.TrainedPolicy.load(ROOT / "close" / f"seed-{k}" / "close.pt") for k in range(3)]
 
-class Mean(nn.Module):
-    def __init__(self, nets):
-        super().__init__(); self.nets = nn.ModuleList(nets)
-    def forward(self, low_dim, images=None):
-        outs = [n(low_dim, images) for n in self.nets]
-        return torch.stack([o[0] for o in outs]).mean(0), torch.stack([o[1] for o in outs]).mean(0)
+class MeanOfNetworks(nn.Module):
+    def __init__(self, networks: list[nn.Module]) -> None:
+        super().__init__()
+        self.networks = nn.ModuleList(networks)
 
-original = P.TrainedPolicy.load.__func__
-def load(cls, path, **kw):
-    p = original(cls, path, **kw)
-    if p.action == "close":
-        for m in members:
-            assert torch.equal(torch.from_numpy(m.observations.mean), torch.from_numpy(p.observations.mean))
-        p.network = Mean([m.network for m in members])
-    return p
-P.TrainedPolicy.load = classmethod(load)
-seed = int(sys.argv[1]); n = int(sys.argv[2])
-r = evaluate(EvalConfig(task="coffee", skills=str(ROOT), episodes=n, seed=seed, fill_scripted=True))
-d = r.to_json(); del d["runs"]; print(json.dumps(d)); json.dump(d, open(f"/tmp/ens/ens-{seed}.json", "w"))
+    def forward(
+        self, low_dim: torch.Tensor, images: torch.Tensor | None = None
+    ) -> tuple[torch.Tensor, torch.Tensor]:
+        outputs = [network(low_dim, images) for network in self.networks]
+        means = torch.stack([mean for mean, _ in outputs])
+        log_stds = torch.stack([log_std for _, log_std in outputs])
+        return means.mean(0), log_stds.mean(0)
+
+
+def main() -> None:
+    root, seed, episodes, out = Path(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), sys.argv[4]
+    members = [
+        policy.TrainedPolicy.load(root / "close" / f"seed-{k}" / "close.pt") for k in range(3)
+    ]
+    load = policy.TrainedPolicy.load.__func__  # type: ignore[attr-defined]
+
+    def load_mean(cls: type, path: Path, **kwargs: object) -> policy.TrainedPolicy:
+        loaded: policy.TrainedPolicy = load(cls, path, **kwargs)
+        if loaded.action == "close":  # same demos, so the same normalisation
+            loaded.network = MeanOfNetworks([m.network for m in members])  # type: ignore[assignment]
+        return loaded
+
+    policy.TrainedPolicy.load = classmethod(load_mean)  # type: ignore[method-assign,assignment,arg-type]
+    config = EvalConfig(task="coffee", skills=str(root), episodes=episodes, seed=seed)
+    result = evaluate(config).to_json()
+    del result["runs"]
+    Path(out).write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()

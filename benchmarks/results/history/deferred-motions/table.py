@@ -1,6 +1,6 @@
 """The table of README.md from the two run files in this folder, or of the run files named.
 
-    python benchmarks/results/history/deferred-motions/table.py [RUN.json ...]
+python benchmarks/results/history/deferred-motions/table.py [RUN.json ...]
 """
 
 from __future__ import annotations
