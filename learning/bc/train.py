@@ -17,9 +17,11 @@ figures; ``<out>/<action>.pt`` is the selected candidate's policy.
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import os
+import shutil
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
@@ -80,10 +82,14 @@ class BCConfig:
     against 42 ms with two, measured on this 2-core machine beside two other processes)."""
     candidates: int = 1
     """Policies trained, from seeds `seed`, `seed` + 1, ...; with more than one, each is
-    validated on `select_episodes` whole-task rollouts (the task's other learned actions
-    scripted) and the one whose section succeeds most often is deployed, the first on a tie.
-    One recipe on one dataset gives policies far apart: Coffee's close scored 96 and 84 % from
-    training seeds 0 and 1 (benchmarks/results/history/bc-coffee-noise/)."""
+    validated on `select_episodes` whole-task rollouts and the one whose section succeeds most
+    often is deployed, the first on a tie. The task's other learned actions run the policies
+    beside it in `out` (``<out>/<other>.pt``, those it will be deployed with), else their
+    scripted experts: on the same 50 seeds one Coffee close policy succeeded 94 % of the time
+    after the scripted insert and 86 % after the BC insert
+    (benchmarks/results/history/bc-coffee-400/). One recipe on one
+    dataset gives policies far apart: Coffee's close scored 96 and 84 % from training seeds 0
+    and 1 (benchmarks/results/history/bc-coffee-noise/)."""
     select_episodes: int = 50
     """Validation rollouts per candidate."""
     select_seed: int = 2000
@@ -157,10 +163,12 @@ def _select(config: BCConfig, progress: Callable[[int, dict[str, float]], None] 
     start = time.perf_counter()
     policy_path, folder = _paths(config)
     record = folder / "selection.json"
+    others = sorted(p for p in config.out.glob("*.pt") if p != policy_path)
     settings = {
         "steps": config.steps,
         "episodes": config.select_episodes,
         "first_seed": config.select_seed,
+        "others": {p.stem: hashlib.sha256(p.read_bytes()).hexdigest()[:16] for p in others},
     }
     known: dict[int, dict[str, float]] = {}
     if record.is_file():
@@ -173,6 +181,8 @@ def _select(config: BCConfig, progress: Callable[[int, dict[str, float]], None] 
         results.append(_train(candidate, progress))
         row = known.get(seed)
         if row is None:
+            for other in others:  # validated beside the policies it will be deployed with
+                shutil.copyfile(other, candidate.out / other.name)
             validation = _evaluate(
                 replace(
                     candidate, eval_episodes=config.select_episodes, eval_seed=config.select_seed

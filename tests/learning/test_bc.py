@@ -238,10 +238,15 @@ def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
 
     def validate(config: BCConfig) -> dict[str, float]:
         validated.append((config.out, config.eval_episodes, config.eval_seed))
+        # beside the policy it will be deployed with
+        assert (config.out / "place.pt").read_bytes() == sibling.read_bytes()
         return {"eval_success": {0: 0.5, 1: 0.9, 2: 0.9}[config.seed], "eval_steps": 30.0}
 
     monkeypatch.setattr(training, "_evaluate", validate)
     config = _config(tmp_path, demos, steps=20, candidates=3, select_episodes=7)
+    sibling = config.out / "place.pt"  # another learned action's policy (its bytes only matter)
+    sibling.parent.mkdir(parents=True)
+    sibling.write_bytes(b"first")
     result = train_bc(config)
     folder = config.out / "insert"
     assert validated == [(folder / f"seed-{k}", 7, 2000) for k in range(3)]
@@ -255,9 +260,12 @@ def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
     validated.clear()  # run again: trained and validated already, nothing is redone
     again = train_bc(config)
     assert validated == [] and again.selection == result.selection
-    # Other validation settings validate again.
+    # Other validation settings validate again, and so does another policy beside it.
     train_bc(dataclasses.replace(config, select_seed=3000))
     assert [seed for _, _, seed in validated] == [3000] * 3
+    sibling.write_bytes(b"second")
+    train_bc(dataclasses.replace(config, select_seed=3000))
+    assert len(validated) == 6
 
 
 def test_a_candidate_is_validated_on_whole_task_rollouts(demos: Path, tmp_path: Path) -> None:
