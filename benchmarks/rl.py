@@ -14,10 +14,10 @@ seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
 `--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
 `--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
-exploration deviation and critic warm-up, and `--agent` any other `AgentConfig` field of theirs. Each variant trains in its own folder,
-benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds). Goal: finetuned
-success >= 90 % and above BC, mean steps below BC's. Results: benchmarks/results/rl.json and a
-Markdown table beside it.
+exploration deviation and critic warm-up, and `--agent` any other numeric `AgentConfig` field of
+theirs. Each variant trains in its own folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run
+resumes from a checkpoint it finds). Goal: finetuned success >= 90 % and above BC, mean steps
+below BC's. Results: benchmarks/results/rl.json and a Markdown table beside it.
 """
 
 from __future__ import annotations
@@ -125,7 +125,10 @@ def overrides(text: str) -> dict[str, Any]:
         name, _, value = item.partition("=")
         if name not in known or known[name] not in ("int", "float"):
             raise SystemExit(f"--agent {item!r}: not a numeric AgentConfig field")
-        values[name] = int(value) if known[name] == "int" else float(value)
+        try:
+            values[name] = int(value) if known[name] == "int" else float(value)
+        except ValueError:
+            raise SystemExit(f"--agent {item!r}: {value!r} is not of type {known[name]}") from None
     return values
 
 

@@ -87,9 +87,9 @@ class BCConfig:
     beside it in `out` (``<out>/<other>.pt``, those it will be deployed with), else their
     scripted experts: on the same 50 seeds one Coffee close policy succeeded 94 % of the time
     after the scripted insert and 86 % after the BC insert
-    (benchmarks/results/history/bc-coffee-400/). One recipe on one
-    dataset gives policies far apart: Coffee's close scored 96 and 84 % from training seeds 0
-    and 1 (benchmarks/results/history/bc-coffee-noise/)."""
+    (benchmarks/results/history/bc-coffee-400/). One recipe on one dataset gives policies far
+    apart: Coffee's close scored 96 and 84 % from training seeds 0 and 1
+    (benchmarks/results/history/bc-coffee-noise/)."""
     select_episodes: int = 50
     """Validation rollouts per candidate."""
     select_seed: int = 2000
