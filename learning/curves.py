@@ -43,7 +43,7 @@ class CsvLog:
 
 def plot_curves(log: CsvLog, out: Path, title: str, columns: Sequence[str] | None = None) -> None:
     """One panel per logged column (those of `columns`, if given) against the step column;
-    columns never logged get no panel."""
+    columns never logged (or only as NaN) get no panel."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -51,7 +51,7 @@ def plot_curves(log: CsvLog, out: Path, title: str, columns: Sequence[str] | Non
 
     rows = log.rows()
     step, *logged = log.columns
-    panels = [c for c in (columns or logged) if any(c in r for r in rows)]
+    panels = plotted(rows, columns or logged)
     if not panels:
         return
     width = min(3, len(panels))
@@ -69,3 +69,9 @@ def plot_curves(log: CsvLog, out: Path, title: str, columns: Sequence[str] | Non
     figure.tight_layout()
     figure.savefig(out, dpi=80)
     plt.close(figure)
+
+
+def plotted(rows: Sequence[dict[str, float]], columns: Sequence[str]) -> list[str]:
+    """The columns that get a panel: those with a number in some row. A column logged only as
+    NaN (RL from scratch's deviation from BC) would be an empty panel."""
+    return [c for c in columns if any(not math.isnan(r.get(c, math.nan)) for r in rows)]
