@@ -1,7 +1,7 @@
 """RL finetuning against BC and RL from scratch, the paper's main comparison, on this machine
 (issue 8):
 
-    python benchmarks/rl.py [--tasks square] [--bc bc-10] [--frames 20000] [--modes init,scratch]
+    python benchmarks/rl.py [--tasks square] [--bc bc-all] [--frames 20000] [--modes init,scratch]
                             [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
                             [--repeats 4] [--with-demos] [--std 0.2,0.05] [--critic-warmup U]
                             [--agent kl_std_floor=0.3,discount=0.95]
@@ -9,6 +9,7 @@
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
 seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
+benchmarks/rl_summary.py gathers the runs kept under benchmarks/results/history into the paper's table.
 `--kl-alphas` adds runs of the default mode with other KL weights (the paper's ablation: 0).
 `--actions` finetunes only those learned actions, the others keep their BC policies;
 `--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
@@ -140,7 +141,7 @@ def write(out: Path, results: dict[str, Any]) -> None:
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--tasks", default="square")
-    parser.add_argument("--bc", default="bc-10", help="the BC folder under benchmarks/data/TASK")
+    parser.add_argument("--bc", default="bc-all", help="the BC folder under benchmarks/data/TASK")
     parser.add_argument("--frames", type=int, default=20000)
     parser.add_argument("--modes", default="init,scratch")
     parser.add_argument("--kl-alphas", default="", help="ablation: comma-separated weights")

@@ -1,0 +1,101 @@
+"""The paper's main table from the RL runs kept under benchmarks/results/history (issue 8):
+
+    python benchmarks/rl_summary.py
+
+Each benchmarks/rl.py run writes its own JSON, one per variant and task, so the current
+comparison is spread over several history folders. `CELLS` names, per task and method, the file
+and row that stand for it; this script only reads them (it trains and evaluates nothing) and
+writes benchmarks/results/rl-summary.md, the paper's layout with the paper's figures beside ours.
+A method with no run kept says so rather than leaving a gap.
+"""
+
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+ROOT = Path(__file__).resolve().parent.parent
+HISTORY = ROOT / "benchmarks" / "results" / "history"
+METHODS = ("bc", "scratch", "spire")
+# tasks.md: success (mean over 5 seeds) and steps, per method; None where the paper gives none
+PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
+    "square": {"bc": (92.4, 18.1), "scratch": (83.6, 8.3), "spire": (99.2, 11.6)},
+    "coffee": {"bc": (96.8, 63.1), "scratch": (40.0, 15.0), "spire": (88.0, 38.4)},
+    "three_piece": {"bc": (63.6, 58.7), "scratch": (0.0, None), "spire": (84.0, 34.0)},
+    "tool_hang": {"bc": (9.2, 81.8), "scratch": (0.0, None), "spire": (54.0, 61.7)},
+}
+# (task, method) -> (file under history/, row of its task; None: a `tamp eval --json` file)
+CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
+    ("square", "bc"): ("rl-square-discount/floor0.3-discount0.95.json", "bc"),
+    ("square", "scratch"): ("rl-square-baselines/scratch.json", "scratch"),
+    ("square", "spire"): (
+        "rl-square-discount/floor0.3-discount0.95.json",
+        "init-kl_std_floor0.3-discount0.95",
+    ),
+    ("coffee", "bc"): ("rl-coffee/insert-defaults.json", "bc"),
+    ("coffee", "spire"): ("rl-coffee/insert-defaults.json", "init"),
+}
+
+
+def cell(task: str, method: str) -> dict[str, Any] | None:
+    """The evaluation standing for `method` on `task`, with its source; None if none is kept."""
+    if (task, method) not in CELLS:
+        return None
+    name, row = CELLS[(task, method)]
+    payload = json.loads((HISTORY / name).read_text())
+    result = payload if row is None else payload["tasks"][task][row]
+    return {
+        "success_rate": result["success_rate"],
+        "mean_steps": result["mean_steps"],
+        "episodes": result["episodes"],
+        "source": f"{name}" + ("" if row is None else f" [{row}]"),
+    }
+
+
+def figure(ours: dict[str, Any] | None, paper: tuple[float | None, float | None]) -> list[str]:
+    """Success and steps as 'ours (paper)'."""
+    success = "not run" if ours is None else f"{ours['success_rate']:.0%}"
+    steps = "-" if ours is None or ours["mean_steps"] is None else f"{ours['mean_steps']:.1f}"
+    return [
+        f"{success} ({'-' if paper[0] is None else f'{paper[0]:g} %'})",
+        f"{steps} ({'-' if paper[1] is None else f'{paper[1]:g}'})",
+    ]
+
+
+def main() -> int:
+    summary: dict[str, dict[str, Any]] = {}
+    lines = [
+        "| task | BC success | RL success | SPIRE success | BC steps | RL steps | SPIRE steps |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for task, paper in PAPER.items():
+        summary[task] = {m: cell(task, m) for m in METHODS}
+        pairs = [figure(summary[task][m], paper[m]) for m in METHODS]
+        lines.append(
+            f"| {task} | " + " | ".join([p[0] for p in pairs] + [p[1] for p in pairs]) + " |"
+        )
+    sources = [
+        f"- {task} {method}: `history/{c['source']}`, {c['episodes']} rollouts"
+        for task, row in summary.items()
+        for method, c in row.items()
+        if c is not None
+    ]
+    text = (
+        "# RL finetuning against BC and RL from scratch (ours, the paper's in brackets)\n\n"
+        "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
+        "each history folder's README gives the command behind its file.\n\n"
+        + "\n".join(lines)
+        + "\n\nSources:\n\n"
+        + "\n".join(sources)
+        + "\n"
+    )
+    out = ROOT / "benchmarks" / "results" / "rl-summary.md"
+    out.write_text(text)
+    print(text)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
