@@ -36,6 +36,8 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ),
     ("coffee", "bc"): ("rl-coffee/insert-defaults.json", "bc"),
     ("coffee", "spire"): ("rl-coffee/insert-defaults.json", "init"),
+    ("three_piece", "bc"): ("rl-three_piece-bc-all/insert-defaults.json", "bc"),
+    ("three_piece", "spire"): ("rl-three_piece-bc-all/both-finetuned.json", None),
 }
 
 
