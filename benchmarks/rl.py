@@ -16,8 +16,8 @@ benchmarks/rl_summary.py gathers the runs kept under benchmarks/results/history 
 `--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
 exploration deviation and critic warm-up, and `--agent` any other numeric `AgentConfig` field of
-theirs. Each variant trains in its own folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run
-resumes from a checkpoint it finds). Goal: finetuned success >= 90 % and above BC, mean steps
+theirs. Each variant, named after every setting that changes its training, trains in its own
+folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds). Goal: finetuned success >= 90 % and above BC, mean steps
 below BC's. Results: benchmarks/results/rl.json and a Markdown table beside it.
 """
 
@@ -133,6 +133,27 @@ def overrides(text: str) -> dict[str, Any]:
     return values
 
 
+def variant(mode: str, alpha: float | None, args: Any) -> str:
+    """The run's name, naming every setting that changes its training: a run resumes from the
+    checkpoints in its folder, so two settings must never share one (and `--actions` copies BC
+    policies over the actions it leaves out)."""
+    name = mode if alpha is None else f"{mode}-kl{alpha:g}"
+    if mode != "scratch":
+        if args.with_demos:
+            name += "-demos"
+        if args.std is not None:
+            name += f"-std{args.std.replace(',', '-')}"
+        if args.critic_warmup is not None:
+            name += f"-warmup{args.critic_warmup}"
+        if args.agent:
+            name += "-" + args.agent.replace("=", "").replace(",", "-")
+    if args.repeats != 1:
+        name += f"-repeats{args.repeats}"
+    if args.actions:
+        name += "-" + args.actions.replace(",", "+")
+    return name
+
+
 def write(out: Path, results: dict[str, Any]) -> None:
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(json.dumps(results, indent=2) + "\n")
@@ -182,13 +203,7 @@ def main() -> int:
         runs: list[tuple[str, float | None]] = [(m, None) for m in args.modes.split(",") if m]
         runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
         for mode, alpha in runs:
-            name = mode if alpha is None else f"{mode}-kl{alpha:g}"
-            if args.with_demos and mode != "scratch":
-                name += "-demos"
-            if args.std is not None and mode != "scratch":
-                name += f"-std{args.std.replace(',', '-')}"
-            if args.agent and mode != "scratch":
-                name += "-" + args.agent.replace("=", "").replace(",", "-")
+            name = variant(mode, alpha, args)
             out = DATA / task / f"rl-{args.bc}-{name}"
             seconds = finetune(task, bc, out, mode, alpha, args)
             rows[name] = evaluate(task, out, args.episodes, args.workers)
