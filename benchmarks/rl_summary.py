@@ -4,7 +4,7 @@
 
 Each benchmarks/rl.py run writes its own JSON, one per variant and task, so the current
 comparison is spread over several history folders. `CELLS` names, per task and method, the file
-and row that stand for it; this script only reads them (it trains and evaluates nothing) and
+and row that stand for it, `ABLATION` the KL ablation's; this script only reads them (it trains and evaluates nothing) and
 writes benchmarks/results/rl-summary.md, the paper's layout with the paper's figures beside ours.
 A method with no run kept says so rather than leaving a gap.
 """
@@ -39,13 +39,26 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("three_piece", "bc"): ("rl-three_piece-bc-all/insert-defaults.json", "bc"),
     ("three_piece", "spire"): ("rl-three_piece-bc-all/both-finetuned.json", None),
 }
+# the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
+ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
+    "three_piece": [
+        ("BC", "rl-three_piece-bc-all/place-on-kl0.json", "bc"),
+        ("place-on finetuned, KL 0.05", "rl-three_piece-bc-all/place-on-defaults.json", "init"),
+        ("place-on finetuned, no KL", "rl-three_piece-bc-all/place-on-kl0.json", "init-kl0"),
+    ],
+}
+PAPER_ABLATION = {"three_piece": (84.0, 17.6), "tool_hang": (74.4, 0.0)}
 
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
     """The evaluation standing for `method` on `task`, with its source; None if none is kept."""
     if (task, method) not in CELLS:
         return None
-    name, row = CELLS[(task, method)]
+    return read(task, *CELLS[(task, method)])
+
+
+def read(task: str, name: str, row: str | None) -> dict[str, Any]:
+    """Row `row` of `task` in the history file `name` (None: a `tamp eval --json` file)."""
     payload = json.loads((HISTORY / name).read_text())
     result = payload if row is None else payload["tasks"][task][row]
     return {
@@ -78,6 +91,15 @@ def main() -> int:
         lines.append(
             f"| {task} | " + " | ".join([p[0] for p in pairs] + [p[1] for p in pairs]) + " |"
         )
+    ablation = ["| task | policies | success | steps | source |", "|---|---|---|---|---|"]
+    for task, (with_kl, without) in PAPER_ABLATION.items():
+        for label, name, row in ABLATION.get(task, []):
+            r = read(task, name, row)
+            ablation.append(
+                f"| {task} | {label} | {r['success_rate']:.0%} | {r['mean_steps']:.1f} | "
+                f"`history/{r['source']}` |"
+            )
+        ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
     sources = [
         f"- {task} {method}: `history/{c['source']}`, {c['episodes']} rollouts"
         for task, row in summary.items()
@@ -91,6 +113,8 @@ def main() -> int:
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
+        + "\n\n## The KL ablation\n\n"
+        + "\n".join(ablation)
         + "\n"
     )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
