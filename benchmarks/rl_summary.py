@@ -4,8 +4,9 @@
 
 Each benchmarks/rl.py run writes its own JSON, one per variant and task, so the current
 comparison is spread over several history folders. `CELLS` names, per task and method, the file
-and row that stand for it, `ABLATION` the KL ablation's; this script only reads them (it trains and evaluates nothing) and
-writes benchmarks/results/rl-summary.md, the paper's layout with the paper's figures beside ours.
+and row that stand for it, `ABLATION` the KL ablation's; this script only reads them (it trains
+and evaluates nothing) and writes benchmarks/results/rl-summary.md, the paper's layout with the
+paper's figures beside ours.
 A method with no run kept says so rather than leaving a gap.
 """
 
