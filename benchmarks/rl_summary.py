@@ -39,6 +39,8 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "spire"): ("rl-coffee/insert-defaults.json", "init"),
     ("three_piece", "bc"): ("rl-three_piece-bc-all/insert-defaults.json", "bc"),
     ("three_piece", "spire"): ("rl-three_piece-bc-all/both-finetuned.json", None),
+    ("tool_hang", "bc"): ("rl-tool_hang-bc-all/hang-defaults.json", "bc"),
+    ("tool_hang", "spire"): ("rl-tool_hang-bc-all/hang-defaults.json", "init-repeats4-hang"),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
