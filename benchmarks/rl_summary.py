@@ -112,7 +112,10 @@ def main() -> int:
     text = (
         "# RL finetuning against BC and RL from scratch (ours, the paper's in brackets)\n\n"
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
-        "each history folder's README gives the command behind its file.\n\n"
+        "each history folder's README gives the command behind its file. Ours: 50 rollouts "
+        "from seed 1000, one trained policy per action. The paper's success: the mean over "
+        "its 5 seeds; its steps: those of its best seed (tasks.md). Coffee Preparation has "
+        "no RL run.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
