@@ -38,6 +38,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "bc"): ("rl-coffee/insert-defaults.json", "bc"),
     ("coffee", "spire"): ("rl-coffee/insert-defaults.json", "init"),
     ("three_piece", "bc"): ("rl-three_piece-bc-all/insert-defaults.json", "bc"),
+    ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("rl-three_piece-bc-all/both-finetuned.json", None),
     ("tool_hang", "bc"): ("rl-tool_hang-bc-all/hang-defaults.json", "bc"),
     ("tool_hang", "spire"): ("rl-tool_hang-bc-all/hang-defaults.json", "init-repeats4-hang"),
