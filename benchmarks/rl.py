@@ -9,7 +9,6 @@
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
 seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
-benchmarks/rl_summary.py gathers the runs kept under benchmarks/results/history into the paper's table.
 `--kl-alphas` adds runs of the default mode with other KL weights (the paper's ablation: 0).
 `--actions` finetunes only those learned actions, the others keep their BC policies;
 `--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
@@ -17,8 +16,10 @@ benchmarks/rl_summary.py gathers the runs kept under benchmarks/results/history 
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
 exploration deviation and critic warm-up, and `--agent` any other numeric `AgentConfig` field of
 theirs. Each variant, named after every setting that changes its training, trains in its own
-folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds). Goal: finetuned success >= 90 % and above BC, mean steps
-below BC's. Results: benchmarks/results/rl.json and a Markdown table beside it.
+folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
+Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
+benchmarks/results/rl.json and a Markdown table beside it; benchmarks/rl_summary.py gathers the
+runs kept under benchmarks/results/history into the paper's table.
 """
 
 from __future__ import annotations

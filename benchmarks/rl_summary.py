@@ -6,8 +6,7 @@ Each benchmarks/rl.py run writes its own JSON, one per variant and task, so the 
 comparison is spread over several history folders. `CELLS` names, per task and method, the file
 and row that stand for it, `ABLATION` the KL ablation's; this script only reads them (it trains
 and evaluates nothing) and writes benchmarks/results/rl-summary.md, the paper's layout with the
-paper's figures beside ours.
-A method with no run kept says so rather than leaving a gap.
+paper's figures beside ours. A method with no run kept says so rather than leaving a gap.
 """
 
 from __future__ import annotations
@@ -73,10 +72,17 @@ def read(task: str, name: str, row: str | None) -> dict[str, Any]:
     }
 
 
-def figure(ours: dict[str, Any] | None, paper: tuple[float | None, float | None]) -> list[str]:
+def ours(result: dict[str, Any] | None) -> tuple[str, str]:
+    """Success and mean steps as printed; steps '-' when nothing succeeded."""
+    if result is None:
+        return "not run", "-"
+    steps = result["mean_steps"]
+    return f"{result['success_rate']:.0%}", "-" if steps is None else f"{steps:.1f}"
+
+
+def figure(result: dict[str, Any] | None, paper: tuple[float | None, float | None]) -> list[str]:
     """Success and steps as 'ours (paper)'."""
-    success = "not run" if ours is None else f"{ours['success_rate']:.0%}"
-    steps = "-" if ours is None or ours["mean_steps"] is None else f"{ours['mean_steps']:.1f}"
+    success, steps = ours(result)
     return [
         f"{success} ({'-' if paper[0] is None else f'{paper[0]:g} %'})",
         f"{steps} ({'-' if paper[1] is None else f'{paper[1]:g}'})",
@@ -98,10 +104,10 @@ def main() -> int:
     ablation = ["| task | policies | success | steps | source |", "|---|---|---|---|---|"]
     for task, (with_kl, without) in PAPER_ABLATION.items():
         for label, name, row in ABLATION.get(task, []):
-            r = read(task, name, row)
+            result = read(task, name, row)
+            success, steps = ours(result)
             ablation.append(
-                f"| {task} | {label} | {r['success_rate']:.0%} | {r['mean_steps']:.1f} | "
-                f"`history/{r['source']}` |"
+                f"| {task} | {label} | {success} | {steps} | `history/{result['source']}` |"
             )
         ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
     sources = [
