@@ -12,7 +12,9 @@ The low-dimensional observation is a dict of float32 arrays (robomimic's convent
   travel), when the object is a fixture with joints.
 
 `ObservationSpec.flatten` concatenates them in a fixed order: the input of a low-dimensional
-policy. It gives each orientation as the first two columns of its rotation matrix, not as the
+policy. With `ObservationSpec.relative` it adds the first object in each later object's frame
+(X_HO for an insert of ``?o`` into ``?h``): the pose the action's effects test, which a policy
+would otherwise have to compose from two poses in G. It gives each orientation as the first two columns of its rotation matrix, not as the
 quaternion: a top-down gripper has w near 0, where keeping w >= 0 flips the sign of the whole
 quaternion between two nearly equal orientations; the matrix is continuous (Zhou et al., 2019).
 """
@@ -45,6 +47,9 @@ class ObservationSpec:
     camera: str | None = None
     """``wrist`` or ``front`` adds an RGB image (``<camera>_image``, uint8, size x size x 3)."""
     image_size: int = 84
+    relative: bool = False
+    """`flatten` adds the first object's pose in each later object's frame (computed from the
+    recorded poses in G, so demos need no re-recording)."""
 
     def __post_init__(self) -> None:
         if self.camera is not None and self.camera not in CAMERAS:
@@ -61,6 +66,12 @@ class ObservationSpec:
             keys += [(f"{name}_pos", 3), (f"{name}_quat", 6)]
             if joints.get(name, 0):
                 keys.append((f"{name}_joints", joints[name]))
+        if self.relative:
+            keys += [
+                (f"{self.objects[0]}_in_{name}_{part}", size)
+                for name in self.objects[1:]
+                for part, size in (("pos", 3), ("quat", 6))
+            ]
         return tuple(keys)
 
     def flatten(self, observation: Observation) -> NDArray[np.float32]:
@@ -74,25 +85,33 @@ class ObservationSpec:
             parts += [observation[f"{name}_pos"], rotation_6d(observation[f"{name}_quat"])]
             if f"{name}_joints" in observation:
                 parts.append(observation[f"{name}_joints"])
+        if self.relative:
+            first = self.objects[0]
+            R_GO, p_GO = rotation(observation[f"{first}_quat"]), observation[f"{first}_pos"]
+            for name in self.objects[1:]:
+                R_GH, p_GH = rotation(observation[f"{name}_quat"]), observation[f"{name}_pos"]
+                R_HO = R_GH.T @ R_GO
+                parts += [R_GH.T @ (p_GO - p_GH), R_HO[:, :2].T.ravel()]
         return np.concatenate(parts).astype(np.float32)
 
 
-def rotation_6d(wxyz: NDArray[Any]) -> NDArray[np.float32]:
-    """The first two columns of the rotation matrix of quaternion `wxyz` (the same for q and -q)."""
+def rotation(wxyz: NDArray[Any]) -> NDArray[np.float64]:
+    """The rotation matrix of quaternion `wxyz` (any norm; the identity for zero)."""
     w, x, y, z = (float(v) for v in wxyz)
     n = w * w + x * x + y * y + z * z
     s = 2.0 / n if n > 0 else 0.0
     return np.array(
         [
-            1 - s * (y * y + z * z),
-            s * (x * y + w * z),
-            s * (x * z - w * y),
-            s * (x * y - w * z),
-            1 - s * (x * x + z * z),
-            s * (y * z + w * x),
-        ],
-        dtype=np.float32,
+            [1 - s * (y * y + z * z), s * (x * y - w * z), s * (x * z + w * y)],
+            [s * (x * y + w * z), 1 - s * (x * x + z * z), s * (y * z - w * x)],
+            [s * (x * z - w * y), s * (y * z + w * x), 1 - s * (x * x + y * y)],
+        ]
     )
+
+
+def rotation_6d(wxyz: NDArray[Any]) -> NDArray[np.float32]:
+    """The first two columns of the rotation matrix of quaternion `wxyz` (the same for q and -q)."""
+    return rotation(wxyz)[:, :2].T.ravel().astype(np.float32)
 
 
 def _quat(pose: Pose) -> NDArray[np.float32]:

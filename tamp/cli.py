@@ -129,6 +129,12 @@ def _parser() -> argparse.ArgumentParser:
     bc.add_argument("--hidden", type=int, default=256, help="units per hidden layer")
     bc.add_argument("--max-demos", type=int, default=None, help="use the first N sections")
     bc.add_argument("--history", type=int, default=4, help="past observation changes seen")
+    bc.add_argument(
+        "--no-relative",
+        dest="relative",
+        action="store_false",
+        help="do not observe the held object in the other objects' frames",
+    )
     bc.add_argument("--eval-every", type=int, default=0, help="steps between evaluations")
     bc.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
     bc.add_argument("--seed", type=int, default=0)
@@ -566,6 +572,7 @@ def _train_bc(args: argparse.Namespace) -> int:
             lr_schedule=args.lr_schedule,
             network=NetworkConfig(hidden=args.hidden),
             history=args.history,
+            relative=args.relative,
             eval_every=args.eval_every,
             eval_episodes=args.eval_episodes,
             seed=args.seed,

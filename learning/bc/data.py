@@ -94,16 +94,17 @@ def stack_history(frames: NDArray[np.float32], history: int) -> NDArray[np.float
 
 
 def observation_spec(
-    task: str, action: str, keys: Sequence[str], image_size: int = 84
+    task: str, action: str, keys: Sequence[str], image_size: int = 84, relative: bool = True
 ) -> ObservationSpec:
     """The spec a section's observation `keys` were recorded with: the action's object
-    parameters that appear in them, in the PDDL schema's order (`LearnedSkill`'s default)."""
+    parameters that appear in them, in the PDDL schema's order (`LearnedSkill`'s default);
+    `relative` as in `ObservationSpec`."""
     schema = next(a for a in definition_domain(TASKS[task]).actions if a.name == action)
     objects = tuple(
         p.name.lstrip("?") for p in schema.parameters if f"{p.name.lstrip('?')}_pos" in keys
     )
     cameras = [c for c in CAMERAS if f"{c}_image" in keys]
-    return ObservationSpec(objects, cameras[0] if cameras else None, image_size)
+    return ObservationSpec(objects, cameras[0] if cameras else None, image_size, relative)
 
 
 def select_sections(
@@ -134,10 +135,12 @@ def load_sections(
     successful_only: bool = True,
     max_demos: int | None = None,
     history: int = 0,
+    relative: bool = True,
 ) -> SectionData:
     """The sections of learned action `action` in the demo files `paths`, in file order (the
     first `max_demos` of them, if given); only the successful ones unless told otherwise; each
-    observation followed by its last `history` changes (`stack_history`)."""
+    observation followed by its last `history` changes (`stack_history`); `relative` as in
+    `ObservationSpec`."""
     demos = select_sections(paths, action, successful_only=successful_only, max_demos=max_demos)
     where = ", ".join(str(p) for p in paths)
     tasks = {d.task for d in demos}
@@ -148,7 +151,9 @@ def load_sections(
         raise DatasetError(f"the demos are of task {task!r}, which this stack does not know", where)
     keys = sorted(demos[0].observations)
     images_of = [demos[0].observations[k] for k in keys if k.endswith("_image")]
-    spec = observation_spec(task, action, keys, images_of[0].shape[1] if images_of else 84)
+    spec = observation_spec(
+        task, action, keys, images_of[0].shape[1] if images_of else 84, relative
+    )
     for demo in demos:
         if sorted(demo.observations) != keys:
             raise DatasetError(

@@ -120,6 +120,7 @@ class TrainedPolicy:
                 "objects": list(self.spec.objects),
                 "camera": self.spec.camera,
                 "image_size": self.spec.image_size,
+                "relative": self.spec.relative,
             },
             "observations": self.observations.to_dict(),
             "actions": self.actions.to_dict(),
@@ -133,7 +134,10 @@ class TrainedPolicy:
     @classmethod
     def from_state(cls, state: dict[str, Any]) -> TrainedPolicy:
         spec = ObservationSpec(
-            tuple(state["spec"]["objects"]), state["spec"]["camera"], state["spec"]["image_size"]
+            tuple(state["spec"]["objects"]),
+            state["spec"]["camera"],
+            state["spec"]["image_size"],
+            bool(state["spec"].get("relative", False)),  # absent from policies before 2026-12-18
         )
         policy = cls.create(
             state["task"],

@@ -65,6 +65,9 @@ class BCConfig:
     history: int = 4
     """Past observation changes the policy sees (frame stacking): four let it see that the
     object has been stuck as long as the scripted experts wait before letting go."""
+    relative: bool = True
+    """The policy also observes the held object in the frame of each other object it acts on
+    (`ObservationSpec.relative`)."""
     checkpoint_every: int = 500
     """Steps between checkpoints (and rewrites of the deployable policy)."""
     eval_every: int = 0
@@ -212,7 +215,11 @@ def _write_atomically(path: Path, text: str) -> None:
 def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] | None) -> BCResult:
     start = time.perf_counter()
     data = load_sections(
-        config.data, config.action, max_demos=config.max_demos, history=config.history
+        config.data,
+        config.action,
+        max_demos=config.max_demos,
+        history=config.history,
+        relative=config.relative,
     )
     if data.task != config.task:
         raise SkillError(f"the demos are of task {data.task!r}, not {config.task!r}")

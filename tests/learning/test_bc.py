@@ -48,8 +48,8 @@ def _config(tmp_path: Path, data: Path, **changes: object) -> BCConfig:
 def test_the_dataset_is_the_successful_sections_in_the_skills_layout(demos: Path) -> None:
     data = load_sections([demos], "insert")
     assert data.demos == 6 and data.size == 120
-    assert data.spec == ObservationSpec(("o", "h"))
-    assert data.low_dim.shape == (120, 28) and data.actions.shape == (120, 7)
+    assert data.spec == ObservationSpec(("o", "h"), relative=True)
+    assert data.low_dim.shape == (120, 28 + 9) and data.actions.shape == (120, 7)
     assert load_sections([demos], "insert", successful_only=False).demos == 7
     assert load_sections([demos], "insert", max_demos=2).size == 40
 
@@ -108,7 +108,10 @@ def test_a_saved_policy_reloads_and_acts_identically(demos: Path, tmp_path: Path
         assert np.array_equal(first, second)
         drawn = [p.act([observation], np.random.default_rng(3)) for p in (result.policy, again)]
         assert np.array_equal(*drawn) and not np.array_equal(drawn[0], first)
-    assert again.spec == data.spec
+    assert again.spec == data.spec and again.spec.relative
+    state = again.state()
+    del state["spec"]["relative"]  # as policies saved before the option was written
+    assert not TrainedPolicy.from_state(state).spec.relative
 
 
 def test_a_policy_refuses_to_load_for_another_action_or_task(demos: Path, tmp_path: Path) -> None:
@@ -193,7 +196,7 @@ def test_a_policy_folder_registers_its_actions_or_names_the_missing_ones(
     train_bc(_config(tmp_path, demos, steps=10))
     registry = load_skills(tmp_path / "policies", "square")
     assert registry.learned_actions == ("insert",)
-    assert registry.learned("insert").observation == ObservationSpec(("o", "h"))
+    assert registry.learned("insert").observation == ObservationSpec(("o", "h"), relative=True)
     (tmp_path / "empty").mkdir()
     with pytest.raises(
         SkillError,

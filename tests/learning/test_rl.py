@@ -87,7 +87,7 @@ def test_demo_sections_enter_the_replay_as_the_features_bc_trained_on(tmp_path: 
     )
     episodes = demo_episodes(select_sections([file], "insert", max_demos=2), policy)
     assert [len(e.actions) for e in episodes] == [6, 9]  # the first two; the failed one never
-    data = load_sections([file], "insert", max_demos=2, history=1)
+    data = load_sections([file], "insert", max_demos=2, history=1, relative=False)
     features = np.concatenate([e.features[:-1] for e in episodes])
     np.testing.assert_allclose(features, policy.observations.apply(data.low_dim), atol=1e-6)
     np.testing.assert_allclose(np.concatenate([e.actions for e in episodes]), data.actions)

@@ -69,6 +69,17 @@ def test_observations_are_object_centric(world: PyBulletWorld) -> None:
     assert images["wrist_image"].shape == (84, 84, 3) and images["wrist_image"].dtype == np.uint8
 
 
+def test_a_relative_spec_adds_the_held_object_in_the_holders_frame(world: PyBulletWorld) -> None:
+    spec = ObservationSpec(("o", "h"), relative=True)
+    observation = observe(world, spec, {"o": "nut", "h": "peg"})
+    flat = spec.flatten(observation)
+    X_HO = world.pose("peg").inverse() @ world.pose("nut")
+    assert flat.shape == (3 + 6 + 1 + 3 * 9,) == (sum(n for _, n in spec.low_dim_keys({})),)
+    assert np.allclose(flat[-9:-6], X_HO.xyz, atol=1e-5)
+    assert np.allclose(flat[-6:], rotation_6d(np.array(X_HO.wxyz)), atol=1e-5)
+    assert np.array_equal(flat[:-9], ObservationSpec(("o", "h")).flatten(observation))
+
+
 def test_flattened_orientations_are_continuous_where_the_quaternion_flips() -> None:
     # A top-down gripper: w is near 0, so w >= 0 picks q or -q by the sign of a tiny number.
     q = np.array([0.002, 0.0, 1.0, 0.007])
