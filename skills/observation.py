@@ -15,8 +15,9 @@ The low-dimensional observation is a dict of float32 arrays (robomimic's convent
 policy. With `ObservationSpec.relative` it adds the first object in each later object's frame
 (X_HO for an insert of ``?o`` into ``?h``): the pose the action's effects test, which a policy
 would otherwise have to compose from two poses in G. It gives each orientation as the first two
-columns of its rotation matrix, not as the quaternion: a top-down gripper has w near 0, where keeping w >= 0 flips the sign of the whole
-quaternion between two nearly equal orientations; the matrix is continuous (Zhou et al., 2019).
+columns of its rotation matrix, not as the quaternion: a top-down gripper has w near 0, where
+keeping w >= 0 flips the sign of the whole quaternion between two nearly equal orientations; the
+matrix is continuous (Zhou et al., 2019).
 """
 
 from __future__ import annotations
