@@ -26,7 +26,9 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
     "three_piece": {"bc": (63.6, 58.7), "scratch": (0.0, None), "spire": (84.0, 34.0)},
     "tool_hang": {"bc": (9.2, 81.8), "scratch": (0.0, None), "spire": (54.0, 61.7)},
 }
-# (task, method) -> (file under history/, row of its task; None: a `tamp eval --json` file)
+# (task, method) -> (file under history/, row of its task; None: a `tamp eval --json` file).
+# Policies before 7e07a3c observed object poses in G only (`ObservationSpec.relative` false):
+# Square's runs and the RL-from-scratch runs are of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square", "bc"): ("rl-square-discount/floor0.3-discount0.95.json", "bc"),
     ("square", "scratch"): ("rl-square-baselines/scratch.json", "scratch"),
@@ -34,20 +36,32 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
         "rl-square-discount/floor0.3-discount0.95.json",
         "init-kl_std_floor0.3-discount0.95",
     ),
-    ("coffee", "bc"): ("rl-coffee/insert-defaults.json", "bc"),
-    ("coffee", "spire"): ("rl-coffee/insert-defaults.json", "init"),
-    ("three_piece", "bc"): ("rl-three_piece-bc-all/insert-defaults.json", "bc"),
+    ("coffee", "bc"): ("rl-coffee-relative/close-kl0.2-warmup2000.json", "bc"),
+    ("coffee", "spire"): (
+        "rl-coffee-relative/close-kl0.2-warmup2000.json",
+        "init-warmup2000-kl_alpha0.2-close",
+    ),
+    ("three_piece", "bc"): ("rl-three_piece-relative/place-on-defaults.json", "bc"),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
-    ("three_piece", "spire"): ("rl-three_piece-bc-all/both-finetuned.json", None),
-    ("tool_hang", "bc"): ("rl-tool_hang-bc-all/hang-defaults.json", "bc"),
-    ("tool_hang", "spire"): ("rl-tool_hang-bc-all/hang-defaults.json", "init-repeats4-hang"),
+    ("three_piece", "spire"): ("rl-three_piece-relative/both-finetuned.json", None),
+    ("tool_hang", "bc"): ("rl-tool_hang-relative/insert-defaults.json", "bc"),
+    ("tool_hang", "spire"): ("rl-tool_hang-relative/insert-defaults.json", "init-repeats4-insert"),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
     "three_piece": [
-        ("BC", "rl-three_piece-bc-all/place-on-kl0.json", "bc"),
+        ("BC (poses in G only)", "rl-three_piece-bc-all/place-on-kl0.json", "bc"),
         ("place-on finetuned, KL 0.05", "rl-three_piece-bc-all/place-on-defaults.json", "init"),
         ("place-on finetuned, no KL", "rl-three_piece-bc-all/place-on-kl0.json", "init-kl0"),
+    ],
+    "tool_hang": [
+        ("BC", "rl-tool_hang-relative/hang-kl0.json", "bc"),
+        (
+            "hang finetuned, KL 0.05",
+            "rl-tool_hang-relative/hang-defaults.json",
+            "init-repeats4-hang",
+        ),
+        ("hang finetuned, no KL", "rl-tool_hang-relative/hang-kl0.json", "init-kl0-repeats4-hang"),
     ],
 }
 PAPER_ABLATION = {"three_piece": (84.0, 17.6), "tool_hang": (74.4, 0.0)}
@@ -121,8 +135,10 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action. The paper's success: the mean over "
-        "its 5 seeds; its steps: those of its best seed (tasks.md). Coffee Preparation has "
-        "no RL run.\n\n"
+        "its 5 seeds; its steps: those of its best seed (tasks.md). Square's runs and the "
+        "RL-from-scratch runs began from policies that observed object poses in G only "
+        "(before 7e07a3c); the others from policies that also observe the held object in "
+        "the holder's frame. Coffee Preparation has no RL run.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
