@@ -367,3 +367,20 @@ def test_train_then_evaluate_from_the_command_line(
     assert code == 0 and payload["episodes"] == 1
     assert payload["sections"]["insert"]["attempts"] == 1
     assert payload["runs"][0]["handoffs"][0]["steps"] > 0
+
+
+def test_train_bc_without_the_relative_pose(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    import numpy as np
+
+    from learning.bc.policy import TrainedPolicy
+    from learning.datasets import DemoWriter
+
+    data = tmp_path / "demos.hdf5"
+    writer = DemoWriter(data, {"env_name": "square"})
+    writer.add(synthetic_section(np.random.default_rng(0), 12))
+    out = tmp_path / "policies"
+    args = ("train", "bc", "square", "--data", data, "--action", "insert", "--out", out)
+    assert run(capsys, *args, "--steps", "5", "--hidden", "16", "--no-relative")[0] == 0
+    assert not TrainedPolicy.load(out / "insert.pt", action="insert").spec.relative
