@@ -28,14 +28,11 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
 }
 # (task, method) -> (file under history/, row of its task; None: a `tamp eval --json` file).
 # Policies before 7e07a3c observed object poses in G only (`ObservationSpec.relative` false):
-# Square's runs and the RL-from-scratch runs are of that time.
+# the RL-from-scratch runs are of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
-    ("square", "bc"): ("rl-square-discount/floor0.3-discount0.95.json", "bc"),
+    ("square", "bc"): ("rl-square-relative/defaults.json", "bc"),
     ("square", "scratch"): ("rl-square-baselines/scratch.json", "scratch"),
-    ("square", "spire"): (
-        "rl-square-discount/floor0.3-discount0.95.json",
-        "init-kl_std_floor0.3-discount0.95",
-    ),
+    ("square", "spire"): ("rl-square-relative/defaults.json", "init"),
     ("coffee", "bc"): ("rl-coffee-relative/close-kl0.2-warmup2000.json", "bc"),
     ("coffee", "spire"): (
         "rl-coffee-relative/close-kl0.2-warmup2000.json",
@@ -50,7 +47,8 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
     "three_piece": [
-        ("BC (poses in G only)", "rl-three_piece-bc-all/place-on-kl0.json", "bc"),
+        # from the BC policies that observed poses in G only (before 7e07a3c)
+        ("BC", "rl-three_piece-bc-all/place-on-kl0.json", "bc"),
         ("place-on finetuned, KL 0.05", "rl-three_piece-bc-all/place-on-defaults.json", "init"),
         ("place-on finetuned, no KL", "rl-three_piece-bc-all/place-on-kl0.json", "init-kl0"),
     ],
@@ -135,14 +133,15 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action. The paper's success: the mean over "
-        "its 5 seeds; its steps: those of its best seed (tasks.md). Square's runs and the "
-        "RL-from-scratch runs began from policies that observed object poses in G only "
-        "(before 7e07a3c); the others from policies that also observe the held object in "
-        "the holder's frame. Coffee Preparation has no RL run.\n\n"
+        "its 5 seeds; its steps: those of its best seed (tasks.md). The RL-from-scratch runs "
+        "learned policies that observed object poses in G only (before 7e07a3c); BC and the "
+        "finetuned policies also observe the held object in the holder's frame. Coffee "
+        "Preparation has no RL run.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
-        + "\n\n## The KL ablation\n\n"
+        + "\n\n## The KL ablation\n\nThree Piece's runs began from the BC policies that "
+        "observed poses in G only (76 %); Tool Hang's from the relative-pose BC.\n\n"
         + "\n".join(ablation)
         + "\n"
     )
