@@ -92,7 +92,7 @@ class ObservationSpec:
             for name in self.objects[1:]:
                 R_GH, p_GH = rotation(observation[f"{name}_quat"]), observation[f"{name}_pos"]
                 R_HO = R_GH.T @ R_GO
-                parts += [R_GH.T @ (p_GO - p_GH), R_HO[:, :2].T.ravel()]
+                parts += [R_GH.T @ (p_GO - p_GH), _first_columns(R_HO)]
         return np.concatenate(parts).astype(np.float32)
 
 
@@ -112,7 +112,11 @@ def rotation(wxyz: NDArray[Any]) -> NDArray[np.float64]:
 
 def rotation_6d(wxyz: NDArray[Any]) -> NDArray[np.float32]:
     """The first two columns of the rotation matrix of quaternion `wxyz` (the same for q and -q)."""
-    return rotation(wxyz)[:, :2].T.ravel().astype(np.float32)
+    return _first_columns(rotation(wxyz))
+
+
+def _first_columns(R: NDArray[np.float64]) -> NDArray[np.float32]:
+    return R[:, :2].T.ravel().astype(np.float32)
 
 
 def _quat(pose: Pose) -> NDArray[np.float32]:
