@@ -42,7 +42,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("rl-three_piece-relative/both-finetuned.json", None),
     ("tool_hang", "bc"): ("rl-tool_hang-relative/insert-defaults.json", "bc"),
-    ("tool_hang", "spire"): ("rl-tool_hang-relative/insert-defaults.json", "init-repeats4-insert"),
+    ("tool_hang", "spire"): ("rl-tool_hang-relative/both-finetuned.json", None),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
