@@ -82,17 +82,17 @@ class ObservationSpec:
             rotation_6d(observation["eef_quat"]),
             observation["gripper"],
         ]
+        R_G = {name: rotation(observation[f"{name}_quat"]) for name in self.objects}
         for name in self.objects:
-            parts += [observation[f"{name}_pos"], rotation_6d(observation[f"{name}_quat"])]
+            parts += [observation[f"{name}_pos"], _first_columns(R_G[name])]
             if f"{name}_joints" in observation:
                 parts.append(observation[f"{name}_joints"])
         if self.relative:
             first = self.objects[0]
-            R_GO, p_GO = rotation(observation[f"{first}_quat"]), observation[f"{first}_pos"]
+            R_GO, p_GO = R_G[first], observation[f"{first}_pos"]
             for name in self.objects[1:]:
-                R_GH, p_GH = rotation(observation[f"{name}_quat"]), observation[f"{name}_pos"]
-                R_HO = R_GH.T @ R_GO
-                parts += [R_GH.T @ (p_GO - p_GH), _first_columns(R_HO)]
+                R_GH, p_GH = R_G[name], observation[f"{name}_pos"]
+                parts += [R_GH.T @ (p_GO - p_GH), _first_columns(R_GH.T @ R_GO)]
         return np.concatenate(parts).astype(np.float32)
 
 
