@@ -34,12 +34,23 @@ class ExpertConfig:
     """Radians of the object's rotation error before it moves in."""
     speed: float = 0.5
     """Fraction of the top speed used moving in."""
+    gain: float = 0.5
+    """Fraction of the pose error the servo corrects per step (below 1 it does not overshoot
+    the arm's lag)."""
+    turn_speed: float = 0.4
+    """Fraction of the top turning speed used while carrying the object."""
     release_steps: int = 6
     back_off: float = 0.06
     """Metres the gripper backs off along its axis after letting go."""
     stall_steps: int = 4
     """Steps without progress (under 1 mm each) moving in before it lets go anyway."""
     control: ControlConfig = field(default_factory=ControlConfig)
+
+    def __post_init__(self) -> None:
+        for name in ("gain", "turn_speed", "speed"):
+            value = getattr(self, name)
+            if not 0.0 < value <= 1.0:
+                raise ValueError(f"{name} {value}: must be in (0, 1]")
 
 
 def holder_frame(world: PyBulletWorld, spec: PreActionSpec, holder: str) -> Pose:
@@ -145,7 +156,12 @@ class ServoExpert:
                 @ X_OG
             )
             action = servo_action(
-                world, np.array(X_WG_goal.xyz), X_WG_goal.rotation(), 1.0, config.control
+                world,
+                np.array(X_WG_goal.xyz),
+                X_WG_goal.rotation(),
+                1.0,
+                config.control,
+                config.gain,
             )
             if self.phase == "move in":
                 # Along the line at a capped speed, across it at full gain: a pod drifting
@@ -160,6 +176,9 @@ class ServoExpert:
                 step = min(config.speed * config.control.max_translation, 0.002 + 0.5 * abs(along))
                 motion = across + axis * float(np.clip(along, -step, step))
                 action[:3] = np.clip(motion / config.control.max_translation, -1.0, 1.0)
+            turn = float(np.linalg.norm(action[3:6]))
+            if turn > config.turn_speed:
+                action[3:6] *= config.turn_speed / turn
             distance = float(np.linalg.norm(np.array(X_WO.xyz) - np.array(target.xyz)))
             angle = float(np.linalg.norm(rotation_vector(R_goal @ X_WO.rotation().T)))
             self.counter += 1

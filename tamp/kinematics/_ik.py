@@ -54,6 +54,8 @@ class IkConfig:
     for SNOPT's own (1000). Most of these solves fail, and without the limit a failure took up
     to 0.7 s; the successes nearly all take under 20 ms
     (benchmarks/results/history/ik-iteration-limit/)."""
+    limit_margin: float = 0.0
+    """Radians the solution keeps from every arm joint's limits."""
     blocked_depth: float = 0.005
     """Metres the gripper or held object may reach into the environment at a reached target
     before the target counts as blocked. Above what the tolerances can shift them by (1 mm per
@@ -62,6 +64,8 @@ class IkConfig:
     def __post_init__(self) -> None:
         if self.restarts < 0:
             raise ValueError(f"restarts {self.restarts}: must not be negative")
+        if self.limit_margin < 0:
+            raise ValueError(f"limit_margin {self.limit_margin}: must not be negative")
         if self.distance_iterations is not None and self.distance_iterations < 1:
             raise ValueError(f"distance_iterations {self.distance_iterations}: at least 1")
 
@@ -214,6 +218,12 @@ class Kinematics:
             ik.AddMinimumDistanceLowerBoundConstraint(min_distance, 0.01)
         program = ik.get_mutable_prog()
         others = [i for i in range(len(current)) if i not in self._arm]
+        if config.limit_margin > 0:
+            program.AddBoundingBoxConstraint(
+                self.lower + config.limit_margin,
+                self.upper - config.limit_margin,
+                variables[self._arm],
+            )
         if others:  # everything but the arm stays where it is
             program.AddBoundingBoxConstraint(current[others], current[others], variables[others])
         program.SetInitialGuess(variables, guess)

@@ -98,6 +98,10 @@ class Scene:
     """Fixtures the gripper may touch when picking an object (a drawer holding it: its state in
     the kinematic model is the initial one, closed)."""
     ik: IkConfig = field(default_factory=IkConfig)
+    pre_action_margin: float = 0.15
+    """Radians a learned action's start configuration keeps from every joint limit: the skill
+    moves the arm from there, and a wrist started at its limit cannot turn the object to line
+    it up."""
     motion: MotionConfig = field(default_factory=lambda: MotionConfig(time_limit=2.0))
     """Motion planning inside streams: a failed call costs its time limit, so it is short."""
     approach: float = 0.1
@@ -282,6 +286,7 @@ class RobotStreams:
         grasp, holder, holder pose) when holding, (holder, holder pose) otherwise."""
         spec = self.scene.pre_actions[action]
         scene = self.scene
+        config = replace(scene.ik, limit_margin=scene.pre_action_margin)
 
         def holding(
             obj: str, grasp: Grasp, holder: str, X_WH: Pose, rng: np.random.Generator
@@ -289,7 +294,7 @@ class RobotStreams:
             attachment = Attachment(obj, grasp.X_GO)
             for X_WO in self._targets(spec, self._frame(spec, holder, X_WH), rng):
                 result = scene.kinematics.solve(
-                    X_WO @ grasp.X_GO.inverse(), rng, attachment=attachment, config=scene.ik
+                    X_WO @ grasp.X_GO.inverse(), rng, attachment=attachment, config=config
                 )
                 yield (result.q,) if result.solved else None
 
@@ -299,7 +304,7 @@ class RobotStreams:
             backed = Pose((0.0, 0.0, -spec.standoff))
             for X_WT in self._targets(spec, self._frame(spec, holder, X_WH), rng):
                 X_WG = X_WT @ backed
-                result = scene.kinematics.solve(X_WG, rng, ignore=(holder,), config=scene.ik)
+                result = scene.kinematics.solve(X_WG, rng, ignore=(holder,), config=config)
                 yield (result.q,) if result.solved else None
 
         return holding if spec.holding else empty

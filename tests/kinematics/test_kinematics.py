@@ -92,7 +92,23 @@ def test_a_plain_solution_already_clear_skips_the_constrained_solve(
     assert config.distance_iterations is not None and beside.solved
 
 
-@pytest.mark.parametrize("options", [{"restarts": -1}, {"distance_iterations": 0}])
+def test_a_limit_margin_keeps_every_joint_off_its_limits(kinematics: Kinematics) -> None:
+    # Turned so that the first solution found has the last joint at its limit.
+    target = Pose.from_rpy((0.15, 0.0, 0.3), (math.pi, 0.0, -2.5))
+
+    def margin(q: tuple[float, ...]) -> float:
+        return float(np.minimum(np.array(q) - kinematics.lower, kinematics.upper - q).min())
+
+    plain = kinematics.solve(target, np.random.default_rng(0))
+    assert plain.solved and margin(plain.q) < 0.01
+    kept = kinematics.solve(target, np.random.default_rng(0), config=IkConfig(limit_margin=0.3))
+    assert kept.solved and margin(kept.q) >= 0.3 - 1e-6
+    assert kinematics.forward(kept.q).distance_to(target) < 2e-3
+
+
+@pytest.mark.parametrize(
+    "options", [{"restarts": -1}, {"distance_iterations": 0}, {"limit_margin": -0.1}]
+)
 def test_bad_ik_options_are_refused(options: dict[str, int]) -> None:
     with pytest.raises(ValueError, match=next(iter(options))):
         IkConfig(**options)  # type: ignore[arg-type]

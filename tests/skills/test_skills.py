@@ -120,6 +120,31 @@ def test_the_step_limit_is_honoured(
     assert "step limit of 7" in result.reason
 
 
+def test_the_servo_expert_turns_no_faster_than_its_cap(
+    world: PyBulletWorld, square: TaskInstance, insert: PlanAction
+) -> None:
+    from skills.experts.servo import ExpertConfig, ServoExpert
+
+    section = Section.of(square, insert, square.section_steps)
+    spec = square.definition.pre_actions["insert"]
+    observation = observe(world, ObservationSpec(("o", "h")), section.bound)
+    turns = []
+    for turn_speed in (1.0, 0.2):
+        expert = ServoExpert(spec, ExpertConfig(noise=0.0, turn_speed=turn_speed))
+        expert.reset(section, np.random.default_rng(0))
+        # The nut lies on the table, far from lined up over the peg: a large turn is due.
+        turns.append(float(np.linalg.norm(expert.act(observation, world)[3:6])))
+    assert turns[0] > 0.2 and turns[1] == pytest.approx(0.2)
+
+
+@pytest.mark.parametrize("options", [{"gain": 0.0}, {"turn_speed": 1.5}, {"speed": -0.1}])
+def test_bad_expert_options_are_refused(options: dict[str, float]) -> None:
+    from skills.experts.servo import ExpertConfig
+
+    with pytest.raises(ValueError, match=next(iter(options))):
+        ExpertConfig(**options)  # type: ignore[arg-type]
+
+
 def test_the_registry_says_what_is_missing(square: TaskInstance) -> None:
     registry = SkillRegistry()
     with pytest.raises(SkillError, match="no skill is registered for learned action 'insert'"):
