@@ -28,12 +28,13 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
 }
 # (task, method) -> (file under history/, row of its task; None: a `tamp eval --json` file).
 # Policies before 7e07a3c observed object poses in G only (`ObservationSpec.relative` false):
-# the RL-from-scratch runs are of that time.
+# Three Piece's RL-from-scratch run is of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square", "bc"): ("rl-square-relative/defaults.json", "bc"),
-    ("square", "scratch"): ("rl-square-baselines/scratch.json", "scratch"),
+    ("square", "scratch"): ("rl-scratch-relative/square.json", "scratch"),
     ("square", "spire"): ("rl-square-relative/defaults.json", "init"),
     ("coffee", "bc"): ("rl-coffee-relative/close-kl0.2-warmup2000.json", "bc"),
+    ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
     ("coffee", "spire"): (
         "rl-coffee-relative/close-kl0.2-warmup2000.json",
         "init-warmup2000-kl_alpha0.2-close",
@@ -42,6 +43,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("rl-three_piece-relative/both-finetuned.json", None),
     ("tool_hang", "bc"): ("rl-tool_hang-relative/insert-defaults.json", "bc"),
+    ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
     ("tool_hang", "spire"): ("rl-tool_hang-relative/both-finetuned.json", None),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
@@ -133,9 +135,9 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action. The paper's success: the mean over "
-        "its 5 seeds; its steps: those of its best seed (tasks.md). The RL-from-scratch runs "
-        "learned policies that observed object poses in G only (before 7e07a3c); BC and the "
-        "finetuned policies also observe the held object in the holder's frame. Coffee "
+        "its 5 seeds; its steps: those of its best seed (tasks.md). All policies observe "
+        "the held object in the holder's frame as well as object poses in G, except Three "
+        "Piece's RL from scratch, which observed poses in G only (before 7e07a3c). Coffee "
         "Preparation has no RL run.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
