@@ -42,9 +42,9 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("three_piece", "bc"): ("rl-three_piece-relative/place-on-defaults.json", "bc"),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("rl-three_piece-relative/both-finetuned.json", None),
-    ("tool_hang", "bc"): ("rl-tool_hang-relative/insert-defaults.json", "bc"),
+    ("tool_hang", "bc"): ("rl-tool_hang-gentle-expert/hang-defaults.json", "bc"),
     ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
-    ("tool_hang", "spire"): ("rl-tool_hang-relative/both-finetuned.json", None),
+    ("tool_hang", "spire"): ("rl-tool_hang-gentle-expert/both-finetuned.json", None),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
@@ -143,7 +143,8 @@ def main() -> int:
         + "\n\nSources:\n\n"
         + "\n".join(sources)
         + "\n\n## The KL ablation\n\nThree Piece's runs began from the BC policies that "
-        "observed poses in G only (76 %); Tool Hang's from the relative-pose BC.\n\n"
+        "observed poses in G only (76 %); Tool Hang's from the relative-pose BC trained on the "
+        "old servo expert's demos (42 %), not the BC of the table above.\n\n"
         + "\n".join(ablation)
         + "\n"
     )
