@@ -55,7 +55,8 @@ class IkConfig:
     to 0.7 s; the successes nearly all take under 20 ms
     (benchmarks/results/history/ik-iteration-limit/)."""
     limit_margin: float = 0.0
-    """Radians the solution keeps from every arm joint's limits."""
+    """Radians the solution keeps from every arm joint's limits (more than half a joint's range
+    leaves nothing to solve in, and every solve fails)."""
     blocked_depth: float = 0.005
     """Metres the gripper or held object may reach into the environment at a reached target
     before the target counts as blocked. Above what the tolerances can shift them by (1 mm per

@@ -8,6 +8,7 @@ import pytest
 
 from skills import ControlConfig, ObservationSpec, Section, SectionStatus, SkillRegistry
 from skills.control import apply_action, rotation_vector
+from skills.experts import ExpertConfig, ServoExpert
 from skills.experts.scripted import scripted_skills
 from skills.observation import observe, rotation_6d
 from tamp.errors import SkillError
@@ -123,8 +124,6 @@ def test_the_step_limit_is_honoured(
 def test_the_servo_expert_turns_no_faster_than_its_cap(
     world: PyBulletWorld, square: TaskInstance, insert: PlanAction
 ) -> None:
-    from skills.experts.servo import ExpertConfig, ServoExpert
-
     section = Section.of(square, insert, square.section_steps)
     spec = square.definition.pre_actions["insert"]
     observation = observe(world, ObservationSpec(("o", "h")), section.bound)
@@ -139,8 +138,6 @@ def test_the_servo_expert_turns_no_faster_than_its_cap(
 
 @pytest.mark.parametrize("options", [{"gain": 0.0}, {"turn_speed": 1.5}, {"speed": -0.1}])
 def test_bad_expert_options_are_refused(options: dict[str, float]) -> None:
-    from skills.experts.servo import ExpertConfig
-
     with pytest.raises(ValueError, match=next(iter(options))):
         ExpertConfig(**options)  # type: ignore[arg-type]
 
@@ -227,8 +224,6 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
 
 
 def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
-    from skills.experts.servo import ServoExpert
-
     expert = ServoExpert(TASKS["three_piece"].pre_actions["place-on"])
     # Held a little past a half turn from the nominal outcome: turn a little, not back 190°.
     X_WO = Pose.from_rpy(rpy=(0.0, 0.0, np.pi + 0.2))
