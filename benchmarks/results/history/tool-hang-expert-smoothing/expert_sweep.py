@@ -14,7 +14,12 @@ from learning.bc.data import read_sections
 from learning.datasets.collect import CollectConfig, collect
 from skills.experts import ExpertConfig
 
-turn, episodes, seed, gain = (float(sys.argv[1]), int(sys.argv[2]), int(sys.argv[3]), float(sys.argv[4]))
+turn, episodes, seed, gain = (
+    float(sys.argv[1]),
+    int(sys.argv[2]),
+    int(sys.argv[3]),
+    float(sys.argv[4]),
+)
 out = Path(f"sweep-{os.environ.get('TAG', '')}turn{turn:g}-gain{gain:g}-{seed}.hdf5")
 out.unlink(missing_ok=True)
 experts = ExpertConfig(turn_speed=turn, gain=gain)

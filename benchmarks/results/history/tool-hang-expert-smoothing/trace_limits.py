@@ -19,8 +19,16 @@ def traced(self, observation, world):  # type: ignore[no-untyped-def]
     if self.counter in (5, 20, 40, 60) and self.phase == "line up":
         q = np.array(world.arm_positions())
         lower, upper = world.arm_limits()
-        print("counter", self.counter, "q", np.round(q, 3), "margin lo", np.round(q - lower, 3),
-              "hi", np.round(upper - q, 3))
+        print(
+            "counter",
+            self.counter,
+            "q",
+            np.round(q, 3),
+            "margin lo",
+            np.round(q - lower, 3),
+            "hi",
+            np.round(upper - q, 3),
+        )
         print("   finger contacts", world.finger_contacts())
     return action
 
