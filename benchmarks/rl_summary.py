@@ -52,10 +52,17 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
     "three_piece": [
-        # from the BC policies that observed poses in G only (before 7e07a3c)
-        ("BC", "rl-three_piece-bc-all/place-on-kl0.json", "bc"),
-        ("place-on finetuned, KL 0.05", "rl-three_piece-bc-all/place-on-defaults.json", "init"),
-        ("place-on finetuned, no KL", "rl-three_piece-bc-all/place-on-kl0.json", "init-kl0"),
+        ("BC", "rl-gentle-expert/three_piece-place-on-defaults.json", "bc"),
+        (
+            "place-on finetuned, KL 0.05",
+            "rl-gentle-expert/three_piece-place-on-defaults.json",
+            "init-repeats4-place-on",
+        ),
+        (
+            "place-on finetuned, no KL",
+            "rl-gentle-expert/three_piece-place-on-kl0.json",
+            "init-kl0-repeats4-place-on",
+        ),
     ],
     "tool_hang": [
         ("BC", "rl-tool_hang-relative/hang-kl0.json", "bc"),
@@ -145,9 +152,9 @@ def main() -> int:
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
-        + "\n\n## The KL ablation\n\nThree Piece's runs began from the BC policies that "
-        "observed poses in G only (76 %); Tool Hang's from the relative-pose BC trained on the "
-        "old servo expert's demos (42 %), not the BC of the table above.\n\n"
+        + "\n\n## The KL ablation\n\nThree Piece's runs began from the BC of the table above; "
+        "Tool Hang's from the relative-pose BC trained on the old servo expert's demos (42 %). "
+        "The no-KL run's own evaluation of Three Piece's BC read 88 %.\n\n"
         + "\n".join(ablation)
         + "\n"
     )
