@@ -33,12 +33,9 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square", "bc"): ("rl-square-relative/defaults.json", "bc"),
     ("square", "scratch"): ("rl-scratch-relative/square.json", "scratch"),
     ("square", "spire"): ("rl-square-relative/defaults.json", "init"),
-    ("coffee", "bc"): ("rl-coffee-relative/close-kl0.2-warmup2000.json", "bc"),
+    ("coffee", "bc"): ("rl-gentle-expert/coffee-close-defaults.json", "bc"),
     ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
-    ("coffee", "spire"): (
-        "rl-coffee-relative/close-kl0.2-warmup2000.json",
-        "init-warmup2000-kl_alpha0.2-close",
-    ),
+    ("coffee", "spire"): ("rl-gentle-expert/coffee-close-defaults.json", "init-close"),
     ("three_piece", "bc"): ("rl-gentle-expert/three_piece-place-on-defaults.json", "bc"),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): (
@@ -147,8 +144,12 @@ def main() -> int:
         "from seed 1000, one trained policy per action. The paper's success: the mean over "
         "its 5 seeds; its steps: those of its best seed (tasks.md). All policies observe "
         "the held object in the holder's frame as well as object poses in G, except Three "
-        "Piece's RL from scratch, which observed poses in G only (before 7e07a3c). Coffee "
-        "Preparation has no RL run.\n\n"
+        "Piece's RL from scratch, which observed poses in G only (before 7e07a3c). SPIRE is "
+        "the defaults (`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the "
+        "learned actions its source names, the others keeping their BC policies; other "
+        "variants (the demos in every batch among them) are in the history folders. "
+        "Square's BC and RL were made on the old servo expert's demos, the other tasks' BC and "
+        "SPIRE on today's (3387882 and after). Coffee Preparation has no RL run.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
