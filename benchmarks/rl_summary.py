@@ -62,13 +62,13 @@ ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
         ),
     ],
     "tool_hang": [
-        ("BC", "rl-tool_hang-relative/hang-kl0.json", "bc"),
+        ("BC", "rl-tool_hang-gentle-expert/hang-defaults.json", "bc"),
         (
             "hang finetuned, KL 0.05",
-            "rl-tool_hang-relative/hang-defaults.json",
+            "rl-tool_hang-gentle-expert/hang-defaults.json",
             "init-repeats4-hang",
         ),
-        ("hang finetuned, no KL", "rl-tool_hang-relative/hang-kl0.json", "init-kl0-repeats4-hang"),
+        ("hang finetuned, no KL", "rl-gentle-expert/tool_hang-hang-kl0.json", None),
     ],
 }
 PAPER_ABLATION = {"three_piece": (84.0, 17.6), "tool_hang": (74.4, 0.0)}
@@ -153,11 +153,9 @@ def main() -> int:
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
-        + "\n\n## The KL ablation\n\nThree Piece's runs began from the BC of the table above; "
-        "Tool Hang's from the relative-pose BC trained on the old servo expert's demos (42 %). "
-        "The no-KL run's own evaluation of Three Piece's BC read 88 %.\n\n"
-        + "\n".join(ablation)
-        + "\n"
+        + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of the table above, the other "
+        "learned action keeping its BC policy. The no-KL run's own evaluation of Three Piece's BC read "
+        "88 %.\n\n" + "\n".join(ablation) + "\n"
     )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
