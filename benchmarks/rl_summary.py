@@ -153,9 +153,11 @@ def main() -> int:
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
-        + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of the table above, the other "
-        "learned action keeping its BC policy. The no-KL run's own evaluation of Three Piece's BC read "
-        "88 %.\n\n" + "\n".join(ablation) + "\n"
+        + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of the table "
+        "above, the other learned action keeping its BC policy. The no-KL run's own "
+        "evaluation of Three Piece's BC read 88 %.\n\n"
+        + "\n".join(ablation)
+        + "\n"
     )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
