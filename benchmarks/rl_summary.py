@@ -155,9 +155,7 @@ def main() -> int:
         + "\n".join(sources)
         + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of the table "
         "above, the other learned action keeping its BC policy. The no-KL run's own "
-        "evaluation of Three Piece's BC read 88 %.\n\n"
-        + "\n".join(ablation)
-        + "\n"
+        "evaluation of Three Piece's BC read 88 %.\n\n" + "\n".join(ablation) + "\n"
     )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
