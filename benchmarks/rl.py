@@ -5,6 +5,7 @@
                             [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
                             [--repeats 4] [--with-demos] [--std 0.2,0.05] [--critic-warmup U]
                             [--agent kl_std_floor=0.3,discount=0.95]
+                            [--select-every 4000] [--select-episodes 20]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
@@ -15,7 +16,8 @@ seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
 `--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
 exploration deviation and critic warm-up, and `--agent` any other numeric `AgentConfig` field of
-theirs. Each variant, named after every setting that changes its training, trains in its own
+theirs. `--select-every` validates each action's policy every that many frames (and at the
+start) on seeds 2000.. and deploys the best (`RLConfig.select_every`). Each variant, named after every setting that changes its training, trains in its own
 folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
 Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
 benchmarks/results/rl.json and a Markdown table beside it; benchmarks/rl_summary.py gathers the
@@ -58,8 +60,11 @@ def evaluate(task: str, skills: Path, episodes: int, workers: int) -> dict[str, 
     return payload
 
 
-def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, args: Any) -> float:
-    """Train every learned action of `task` in `mode`; the training seconds."""
+def finetune(
+    task: str, bc: Path, out: Path, mode: str, alpha: float | None, args: Any
+) -> tuple[float, dict[str, Any]]:
+    """Train every learned action of `task` in `mode`; the training seconds, and per action
+    its validations and the frame of the policy deployed (with `--select-every`)."""
     from learning.rl import AgentConfig, RLConfig, train_rl
     from worlds.tasks import TASKS
 
@@ -77,6 +82,7 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
         agent = replace(agent, **overrides(args.agent))
     with_demos = args.with_demos and mode != "scratch"
     start = time.perf_counter()
+    selections: dict[str, Any] = {}
     for action in TASKS[task].learned:
         if args.actions and action not in args.actions.split(","):
             out.mkdir(parents=True, exist_ok=True)  # evaluated on the whole task: it keeps BC
@@ -94,9 +100,13 @@ def finetune(task: str, bc: Path, out: Path, mode: str, alpha: float | None, arg
             demos=demo_files(task) if with_demos else (),
             max_demos=demos_of(bc) if with_demos else None,
             fill="scripted" if mode == "scratch" else str(bc),
+            select_every=args.select_every,
+            select_episodes=args.select_episodes,
         )
-        train_rl(config)
-    return time.perf_counter() - start
+        result = train_rl(config)
+        if args.select_every:
+            selections[action] = {"validations": result.validations, "selected": result.selected}
+    return time.perf_counter() - start, selections
 
 
 def demo_files(task: str) -> tuple[Path, ...]:
@@ -150,6 +160,8 @@ def variant(mode: str, alpha: float | None, args: Any) -> str:
             name += "-" + args.agent.replace("=", "").replace(",", "-")
     if args.repeats != 1:
         name += f"-repeats{args.repeats}"
+    if args.select_every:
+        name += f"-select{args.select_every}x{args.select_episodes}"
     if args.actions:
         name += "-" + args.actions.replace(",", "+")
     return name
@@ -179,6 +191,13 @@ def main() -> int:
         "--with-demos", action="store_true", help="the BC policy's demos in every batch"
     )
     parser.add_argument("--repeats", type=int, default=1, help="plays of each section start")
+    parser.add_argument(
+        "--select-every",
+        type=int,
+        default=0,
+        help="frames between validations (0: deploy the last)",
+    )
+    parser.add_argument("--select-episodes", type=int, default=20, help="rollouts per validation")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
     results: dict[str, Any] = {
@@ -191,6 +210,8 @@ def main() -> int:
         "std": args.std,
         "agent": args.agent,
         "actions": args.actions or "all",
+        "select_every": args.select_every,
+        "select_episodes": args.select_episodes,
         "tasks": {},
     }
     for task in (t for t in args.tasks.split(",") if t):
@@ -206,9 +227,11 @@ def main() -> int:
         for mode, alpha in runs:
             name = variant(mode, alpha, args)
             out = DATA / task / f"rl-{args.bc}-{name}"
-            seconds = finetune(task, bc, out, mode, alpha, args)
+            seconds, selections = finetune(task, bc, out, mode, alpha, args)
             rows[name] = evaluate(task, out, args.episodes, args.workers)
             rows[name]["training_seconds"] = round(seconds, 1)
+            if selections:
+                rows[name]["selection"] = selections
             write(args.out, results)  # after every run: a long benchmark stopped keeps the rest
         write(args.out, results)
     lines = ["| task | method | success | mean steps |", "|---|---|---|---|"]

@@ -176,6 +176,13 @@ def _parser() -> argparse.ArgumentParser:
     rl.add_argument("--checkpoint-every", type=int, default=2000, help="frames")
     rl.add_argument("--eval-every", type=int, default=0, help="frames between evaluations")
     rl.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
+    rl.add_argument(
+        "--select-every",
+        type=int,
+        default=0,
+        help="frames between validations on seeds 2000..; the best is deployed (0: the last)",
+    )
+    rl.add_argument("--select-episodes", type=int, default=20, help="rollouts per validation")
     rl.add_argument("--seed", type=int, default=0)
     rl.add_argument("--json", action="store_true", help="print the summary as JSON")
 
@@ -532,6 +539,8 @@ def _train_rl(args: argparse.Namespace) -> int:
             checkpoint_every=args.checkpoint_every,
             eval_every=args.eval_every,
             eval_episodes=args.eval_episodes,
+            select_every=args.select_every,
+            select_episodes=args.select_episodes,
             seed=args.seed,
         )
     except ValueError as error:

@@ -1,7 +1,9 @@
 """RL finetuning of one learned action (SPIRE), fed by the multi-worker TAMP scheduler.
 
     <out>/<action>.pt              the deployable policy (`TrainedPolicy`: the actor's mean, no
-                                   exploration noise), rewritten at each checkpoint
+                                   exploration noise), rewritten at each checkpoint; with
+                                   `select_every`, the best validated one
+    <out>/<action>/last.pt         with `select_every`: the latest, rewritten at each checkpoint
     <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters
     <out>/<action>/log.csv         one row per section played
     <out>/<action>/curves.png      success rate, steps, deviation from BC, actor loss, reward
@@ -14,6 +16,7 @@ ones already played).
 
 from __future__ import annotations
 
+import math
 import os
 import time
 from collections import deque
@@ -50,6 +53,7 @@ COLUMNS = (
     "q",
     "std",
     "eval_success",
+    "validation_success",
     "seconds",
 )
 
@@ -100,6 +104,16 @@ class RLConfig:
     `eval_episodes`)."""
     eval_episodes: int = 0
     eval_seed: int = 1000
+    select_every: int = 0
+    """Frames between validations of the deployable policy on `select_episodes` whole-task
+    rollouts, the starting policy's (BC's, warm started) among them. The one whose section
+    succeeds most often is deployed, on a tie the one whose successes take fewer steps, not
+    the last: RL runs that differ in their seed only ended 72 to 90 % on Coffee's close.
+    0: the last is deployed."""
+    select_episodes: int = 20
+    select_seed: int = 2000
+    """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
+    rollouts that choose the policy are not the ones that then measure it."""
     window: int = 20
     """Sections the logged success rate is taken over."""
     seed: int = 0
@@ -119,6 +133,11 @@ class RLConfig:
             raise ValueError(f"demo_fraction {self.demo_fraction}: in [0, 1)")
         if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
             raise ValueError("seed_frames, eval_every, eval_episodes and history: not negative")
+        if self.select_every < 0 or (self.select_every and self.select_episodes < 1):
+            raise ValueError(
+                f"select_every {self.select_every}: not negative, and with it select_episodes"
+                f" ({self.select_episodes}) at least 1"
+            )
 
 
 @dataclass(frozen=True)
@@ -134,6 +153,26 @@ class RLResult:
     seconds: float
     scheduler: dict[str, Any]
     """The scheduler's counts: accepted, rejected, crashed, replaced, discarded."""
+    validations: list[dict[str, Any]] = field(default_factory=list)
+    """With `RLConfig.select_every`: frame, success and steps (None without a success) of each
+    validation."""
+    selected: int | None = None
+    """With `RLConfig.select_every`: the frame whose policy `policy` is."""
+
+
+@dataclass
+class Selection:
+    """The best validated policy so far (`RLConfig.select_every`)."""
+
+    frame: int
+    success: float
+    steps: float
+    """Mean steps of the successful sections (inf without one)."""
+    policy: dict[str, Any]
+    """`TrainedPolicy.state()`."""
+
+    def beaten_by(self, success: float, steps: float) -> bool:
+        return (success, -steps) >= (self.success, -self.steps)
 
 
 @dataclass
@@ -152,6 +191,8 @@ class TrainingState:
     demos: ReplayBuffer | None = None
     """The demonstrations' sections (`RLConfig.demos`): read again from their files on a
     resume, not saved."""
+    validations: list[dict[str, Any]] = field(default_factory=list)
+    best: Selection | None = None
 
     @classmethod
     def fresh(cls, agent: Agent, config: RLConfig) -> TrainingState:
@@ -176,6 +217,8 @@ class TrainingState:
                 "frame": self.frame,
                 "episodes": self.episodes,
                 "successes": list(self.successes),
+                "validations": self.validations,
+                "best": None if self.best is None else vars(self.best),
             },
             partial,
         )
@@ -191,6 +234,8 @@ class TrainingState:
         self.frame, self.episodes = int(saved["frame"]), int(saved["episodes"])
         self.successes.clear()
         self.successes.extend(bool(s) for s in saved["successes"])
+        self.validations = list(saved.get("validations", []))
+        self.best = Selection(**saved["best"]) if saved.get("best") else None
 
 
 def train_rl(
@@ -257,11 +302,17 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         agent, buffer, successes = state.agent, state.buffer, state.successes
         resumed_from = frame
         log = CsvLog(folder / "log.csv", COLUMNS, resume_step=frame if saved else None)
-        policy_path = config.out / f"{action}.pt"
+        deployed = config.out / f"{action}.pt"
+        latest = folder / "last.pt" if config.select_every else deployed
         next_checkpoint = frame + config.checkpoint_every
         next_eval = frame + config.eval_every if config.eval_every else config.frames
+        next_validation = frame + config.select_every
         evaluations: list[dict[str, float]] = []
         metrics: dict[str, float] = {}
+        if config.select_every and saved is None:  # the starting policy is a candidate
+            success = _validate(config, action, fill, state, deployed)
+            log.write({"frame": 0, "episode": 0, "validation_success": success})
+            state.save(checkpoint)
         while frame < config.frames:
             episode, frame, metrics = _play_section(env, state, config, frame, metrics)
             if episode is None:
@@ -279,14 +330,17 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
                 **{k: v for k, v in metrics.items() if k in COLUMNS},
             }
             last = frame >= config.frames
-            if frame >= next_checkpoint or last:
+            validate = config.select_every > 0 and (frame >= next_validation or last)
+            if validate:
+                next_validation = frame + config.select_every
+                row["validation_success"] = _validate(config, action, fill, state, deployed)
+            if frame >= next_checkpoint or last or validate:  # the best is saved with it
                 next_checkpoint = frame + config.checkpoint_every
-                agent.deployable().save(policy_path)
+                agent.deployable().save(latest)
                 state.save(checkpoint)
             if config.eval_episodes and (frame >= next_eval or last):
                 next_eval = frame + config.eval_every if config.eval_every else config.frames
-                agent.deployable().save(policy_path)
-                row["eval_success"] = _evaluate(config, action, fill)
+                row["eval_success"] = _evaluate(config, action, fill, agent.deployable())[0]
                 evaluations.append(dict(row))
             row["seconds"] = round(time.perf_counter() - start, 2)
             log.write(row)
@@ -304,10 +358,19 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         log,
         folder / "curves.png",
         f"RL {config.agent.mode} {config.task} {action}",
-        ("success_rate", "steps", "deviation", "actor_loss", "reward", "eval_success"),
+        (
+            "success_rate",
+            "steps",
+            "deviation",
+            "actor_loss",
+            "reward",
+            "eval_success",
+            "validation_success",
+        ),
     )
+    best = state.best
     return RLResult(
-        agent.deployable(),
+        agent.deployable() if best is None else TrainedPolicy.from_state(best.policy),
         frame,
         resumed_from,
         state.episodes,
@@ -315,6 +378,8 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         evaluations,
         time.perf_counter() - start,
         counts,
+        state.validations,
+        None if best is None else best.frame,
     )
 
 
@@ -393,9 +458,17 @@ def _features(agent: Agent, recent: list[Observation]) -> np.ndarray[Any, Any]:
     return agent.policy.inputs(recent)[0][0].numpy()
 
 
-def _evaluate(config: RLConfig, action: str, fill: str) -> float:
-    """The learned action's section success over whole-task episodes, the other actions run
-    as in training (their BC policies, or scripted)."""
+def _evaluate(
+    config: RLConfig,
+    action: str,
+    fill: str,
+    policy: TrainedPolicy,
+    episodes: int | None = None,
+    seed: int | None = None,
+) -> tuple[float, float]:
+    """Success rate and mean steps of `policy`'s section over whole-task episodes (by default
+    `eval_episodes` from `eval_seed`), the other actions run as in training (their BC
+    policies, or scripted); the steps are inf without a success."""
     import shutil
     import tempfile
 
@@ -406,18 +479,38 @@ def _evaluate(config: RLConfig, action: str, fill: str) -> float:
             for other in TASKS[config.task].learned:
                 if other != action and (Path(fill) / f"{other}.pt").is_file():
                     shutil.copy(Path(fill) / f"{other}.pt", folder)
-        shutil.copy(config.out / f"{action}.pt", folder)
+        policy.save(Path(folder) / f"{action}.pt")
         result = evaluate(
             EvalConfig(
                 task=config.task,
                 skills=folder,
-                episodes=config.eval_episodes,
-                seed=config.eval_seed,
+                episodes=config.eval_episodes if episodes is None else episodes,
+                seed=config.eval_seed if seed is None else seed,
                 fill_scripted=True,
             )
         )
     section = result.sections.get(action)
-    return section.success_rate if section else 0.0
+    if section is None or section.mean_steps is None:
+        return 0.0, math.inf
+    return section.success_rate, section.mean_steps
+
+
+def _validate(
+    config: RLConfig, action: str, fill: str, state: TrainingState, deployed: Path
+) -> float:
+    """Validate the agent's deployable policy (`RLConfig.select_every`) and deploy it to
+    `deployed` if it is the best so far; its success rate."""
+    policy = state.agent.deployable()
+    success, steps = _evaluate(
+        config, action, fill, policy, config.select_episodes, config.select_seed
+    )
+    state.validations.append(
+        {"frame": state.frame, "success": success, "steps": None if math.isinf(steps) else steps}
+    )
+    if state.best is None or state.best.beaten_by(success, steps):
+        state.best = Selection(state.frame, success, steps, policy.state())
+        policy.save(deployed)
+    return success
 
 
 def result_summary(result: RLResult) -> dict[str, Any]:
@@ -429,6 +522,8 @@ def result_summary(result: RLResult) -> dict[str, Any]:
         "episodes": result.episodes,
         "success_rate": round(result.success_rate, 3),
         "evaluations": result.evaluations,
+        "validations": result.validations,
+        "selected": result.selected,
         "scheduler": result.scheduler,
         "seconds": round(result.seconds, 1),
     }

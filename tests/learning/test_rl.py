@@ -369,3 +369,60 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     assert longer.resumed_from == result.frames and longer.frames >= 40
     assert longer.episodes > result.episodes
     assert len((folder / "log.csv").read_text().splitlines()) == longer.episodes + 1
+
+
+def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # Validation scores scripted by call; the validated policies are the agent's own.
+    scores = iter([(0.5, 10.0), (1.0, 30.0), (1.0, 20.0), (0.0, np.inf), (0.8, 5.0), (0.9, 5.0)])
+    seen: list[tuple[int, TrainedPolicy]] = []
+
+    def validate(config: RLConfig, action: str, fill: str, policy: TrainedPolicy, *rest: Any):
+        assert rest == (3, 2000)  # select_episodes, select_seed: not the test seeds
+        seen.append((len(seen), policy))
+        return next(scores)
+
+    monkeypatch.setattr("learning.rl.train._evaluate", validate)
+    bc = tmp_path / "bc"
+    _bc().save(bc / "insert.pt")
+    config = RLConfig(
+        task="square",
+        action="insert",
+        bc=bc,
+        out=tmp_path / "rl",
+        agent=AgentConfig(mode="init", critic_hidden=32, batch_size=16),
+        frames=24,
+        seed_frames=4,
+        workers=1,
+        step_limit=8,
+        checkpoint_every=100,
+        select_every=8,
+        select_episodes=3,
+        fill="scripted",
+    )
+    result = train_rl(config)
+    frames = [v["frame"] for v in result.validations]
+    assert frames[0] == 0 and len(frames) == 4 and frames[-1] == result.frames
+    assert [v["steps"] for v in result.validations] == [10.0, 30.0, 20.0, None]
+    assert result.selected == frames[2]  # success ties go to the fewer steps
+    deployed = TrainedPolicy.load(tmp_path / "rl" / "insert.pt")
+    for chosen in (deployed, result.policy):
+        for a, b in zip(
+            chosen.network.state_dict().values(),
+            seen[2][1].network.state_dict().values(),
+            strict=True,
+        ):
+            assert torch.equal(a, b)
+    last = TrainedPolicy.load(tmp_path / "rl" / "insert" / "last.pt")
+    assert not torch.equal(last.network.mean.weight, deployed.network.mean.weight)
+
+    longer = train_rl(dataclasses.replace(config, frames=40))  # validated twice more, worse
+    assert len(longer.validations) == 6 and longer.selected == frames[2]
+    again = TrainedPolicy.load(tmp_path / "rl" / "insert.pt")
+    assert torch.equal(again.network.mean.weight, deployed.network.mean.weight)
+
+
+def test_select_every_needs_validation_episodes() -> None:
+    with pytest.raises(ValueError, match="select_episodes"):
+        RLConfig(bc=Path("bc"), select_every=100, select_episodes=0)
