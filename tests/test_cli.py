@@ -312,6 +312,10 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
             (*RL, "--bc", "b", "--demo-fraction", "1"),
             "demo_fraction 1.0: in [0, 1)",
         ),
+        (
+            (*RL, "--bc", "b", "--select-every", "4000", "--select-episodes", "0"),
+            "with it select_episodes (0) at least 1",
+        ),
         (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
     ],
 )

@@ -376,11 +376,13 @@ def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
 ) -> None:
     # Validation scores scripted by call; the validated policies are the agent's own.
     scores = iter([(0.5, 10.0), (1.0, 30.0), (1.0, 20.0), (0.0, np.inf), (0.8, 5.0), (0.9, 5.0)])
-    seen: list[tuple[int, TrainedPolicy]] = []
+    seen: list[TrainedPolicy] = []
 
-    def validate(config: RLConfig, action: str, fill: str, policy: TrainedPolicy, *rest: Any):
+    def validate(
+        config: RLConfig, action: str, fill: str, policy: TrainedPolicy, *rest: Any
+    ) -> tuple[float, float]:
         assert rest == (3, 2000)  # select_episodes, select_seed: not the test seeds
-        seen.append((len(seen), policy))
+        seen.append(policy)
         return next(scores)
 
     monkeypatch.setattr("learning.rl.train._evaluate", validate)
@@ -410,7 +412,7 @@ def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
     for chosen in (deployed, result.policy):
         for a, b in zip(
             chosen.network.state_dict().values(),
-            seen[2][1].network.state_dict().values(),
+            seen[2].network.state_dict().values(),
             strict=True,
         ):
             assert torch.equal(a, b)
