@@ -108,8 +108,9 @@ class RLConfig:
     """Frames between validations of the deployable policy on `select_episodes` whole-task
     rollouts, the starting policy's (BC's, warm started) among them. The one whose section
     succeeds most often is deployed, on a tie the one whose successes take fewer steps, not
-    the last: RL runs that differ in their seed only ended 72 to 90 % on Coffee's close.
-    0: the last is deployed."""
+    the last: the last is whatever the last update left (one Coffee close run's training
+    success ended at 90 % and its deployed policy scored 72 %). Validating leaves the
+    training bit-identical. 0: the last is deployed."""
     select_episodes: int = 20
     select_seed: int = 2000
     """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
