@@ -79,7 +79,10 @@ def finetune(
     if args.critic_warmup is not None and mode != "scratch":
         agent = replace(agent, critic_warmup=args.critic_warmup)
     if mode != "scratch":
-        agent = replace(agent, **overrides(args.agent))
+        try:
+            agent = replace(agent, **overrides(args.agent))
+        except ValueError as error:
+            raise SystemExit(f"--agent {args.agent!r}: {error}") from None
     with_demos = args.with_demos and mode != "scratch"
     start = time.perf_counter()
     selections: dict[str, Any] = {}
@@ -126,7 +129,8 @@ def demos_of(bc: Path) -> int | None:
 
 
 def overrides(text: str) -> dict[str, Any]:
-    """`--agent`'s ``field=value,...`` as `AgentConfig` keyword arguments (numeric fields)."""
+    """`--agent`'s ``field=value,...`` as `AgentConfig` keyword arguments (numeric fields, and
+    ``noise``)."""
     from dataclasses import fields
 
     from learning.rl import AgentConfig
@@ -135,8 +139,11 @@ def overrides(text: str) -> dict[str, Any]:
     values: dict[str, Any] = {}
     for item in (i for i in text.split(",") if i):
         name, _, value = item.partition("=")
+        if name == "noise":
+            values[name] = value
+            continue
         if name not in known or known[name] not in ("int", "float"):
-            raise SystemExit(f"--agent {item!r}: not a numeric AgentConfig field")
+            raise SystemExit(f"--agent {item!r}: not a numeric AgentConfig field (nor noise)")
         try:
             values[name] = int(value) if known[name] == "int" else float(value)
         except ValueError:

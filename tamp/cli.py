@@ -161,6 +161,12 @@ def _parser() -> argparse.ArgumentParser:
     rl.add_argument(
         "--critic-warmup", type=int, default=None, help="critic-only updates before the actor's"
     )
+    rl.add_argument(
+        "--noise",
+        choices=("schedule", "bc"),
+        default="schedule",
+        help="explore with the scheduled deviation and deploy the mean, or act as BC does",
+    )
     rl.add_argument("--workers", type=int, default=2, help="TAMP workers")
     rl.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     rl.add_argument(
@@ -519,6 +525,7 @@ def _train_rl(args: argparse.Namespace) -> int:
         options["kl_alpha"] = args.kl_alpha
     if args.critic_warmup is not None:
         options["critic_warmup"] = args.critic_warmup
+    options["noise"] = args.noise
     try:
         config = RLConfig(
             task=args.task,

@@ -39,6 +39,7 @@ from skills.control import ACTION_DIM
 from skills.observation import ObservationSpec
 
 MODES = ("init", "residual", "scratch")
+NOISES = ("schedule", "bc")
 
 
 @dataclass(frozen=True)
@@ -76,6 +77,12 @@ class AgentConfig:
     """The exploration standard deviation (action units) falls linearly from `std_start` to
     `std_end` over these frames (DrQ-v2's 1.0 to 0.1 from scratch; around a BC policy 0.2
     already halved Square's success before any update)."""
+    noise: str = "schedule"
+    """How the actor explores and how the finetuned policy then acts. ``schedule``: around the
+    actor's mean with the scheduled deviation below, deployed as its mean (DrQ-v2's). ``bc``:
+    with the BC policy's own deviation in each state, in training and deployed, as BC acts.
+    Coffee's BC close acting with its mean closed 35 of 49 lids, drawing as BC does 46: a
+    finetuned mean starts from the weaker policy."""
     std_clip: float = 0.3
     """Exploration noise is clipped to this in the losses (DrQ-v2's stddev_clip)."""
     kl_std_floor: float = 0.3
@@ -87,6 +94,10 @@ class AgentConfig:
     def __post_init__(self) -> None:
         if self.mode not in MODES:
             raise ValueError(f"mode {self.mode!r}: expected one of {', '.join(MODES)}")
+        if self.noise not in NOISES:
+            raise ValueError(f"noise {self.noise!r}: expected one of {', '.join(NOISES)}")
+        if self.mode == "scratch" and self.noise == "bc":
+            raise ValueError("RL from scratch has no BC deviation to explore with: noise 'bc'")
         if self.mode == "scratch" and self.kl_alpha > 0:
             raise ValueError("RL from scratch has no BC policy to stay near: kl_alpha must be 0")
         if self.kl_alpha < 0 or not 0 < self.discount <= 1 or self.nstep < 1:
@@ -202,11 +213,20 @@ class Agent:
     ) -> NDArray[np.float32]:
         """The action for features `x`: the mean plus exploration noise drawn with `rng` (the
         mean alone without it), clipped to the action box."""
+        features = torch.from_numpy(x)[None]
         with torch.no_grad():
-            mean = self.mean(torch.from_numpy(x)[None])[0].numpy().astype(np.float64)
+            mean = self.mean(features)[0].numpy().astype(np.float64)
+            std = self.exploration_std(features, frame)
         if rng is not None:
-            mean = mean + self.config.std(frame) * rng.standard_normal(ACTION_DIM)
+            scale = std[0].numpy() if isinstance(std, torch.Tensor) else std
+            mean = mean + scale * rng.standard_normal(ACTION_DIM)
         return np.clip(mean, -1.0, 1.0).astype(np.float32)
+
+    def exploration_std(self, x: torch.Tensor, frame: int) -> torch.Tensor | float:
+        """The exploration deviation (action units) at features `x` (`AgentConfig.noise`)."""
+        if self.config.noise == "bc":
+            return self.reference_gaussian(x)[1]
+        return self.config.std(frame)
 
     def deployable(self) -> TrainedPolicy:
         """The policy as a skill: the actor's mean, without exploration noise (DrQ-v2's
@@ -215,18 +235,20 @@ class Agent:
         policy = copy.copy(self.policy)
         policy.network = copy.deepcopy(self._deployed_network())
         policy.residual = copy.deepcopy(self.actor) if self.config.mode == "residual" else None
-        policy.action_std = 0.0
+        policy.action_std = None if self.config.noise == "bc" else 0.0
         return policy
 
     # --- learning -------------------------------------------------------------------------
 
-    def _noisy(self, mean: torch.Tensor, std: float, generator: torch.Generator) -> torch.Tensor:
+    def _noisy(
+        self, mean: torch.Tensor, std: torch.Tensor | float, generator: torch.Generator
+    ) -> torch.Tensor:
         noise = torch.randn(mean.shape, generator=generator) * std
         # A plain clamp, not DrQ-v2's straight-through one: that let the critic push an
         # unsquashed mean on beyond the box (to |mu| ~ 13 in 150 updates without the KL).
         return (mean + noise.clamp(-self.config.std_clip, self.config.std_clip)).clamp(-1.0, 1.0)
 
-    def kl(self, x: torch.Tensor, mean: torch.Tensor, std: float) -> torch.Tensor:
+    def kl(self, x: torch.Tensor, mean: torch.Tensor, std: torch.Tensor | float) -> torch.Tensor:
         """KL(N(mean, std^2) || pi_BC(. | x)) per state (zero without a BC policy)."""
         if self.base is None:
             return torch.zeros(len(x))
@@ -235,7 +257,9 @@ class Agent:
         terms = torch.log(scale / std) + (std**2 + (mean - reference) ** 2) / (2 * scale**2) - 0.5
         return terms.sum(-1)
 
-    def target(self, batch: Batch, std: float, generator: torch.Generator) -> torch.Tensor:
+    def target(
+        self, batch: Batch, std: torch.Tensor | float, generator: torch.Generator
+    ) -> torch.Tensor:
         """The critics' n-step target: the batch's returns plus the discounted target value of
         the actor's noisy action where the n steps end."""
         x_next = torch.from_numpy(batch.next_features)
@@ -252,8 +276,9 @@ class Agent:
         config = self.config
         x = torch.from_numpy(batch.features)
         a = torch.from_numpy(batch.actions)
-        std = config.std(frame)
-        target = self.target(batch, std, generator)
+        std = self.exploration_std(x, frame)
+        following = self.exploration_std(torch.from_numpy(batch.next_features), frame)
+        target = self.target(batch, following, generator)
         q1, q2 = self.critic(x, a)
         critic_loss = (q1 - target).pow(2).mean() + (q2 - target).pow(2).mean()
         self.critic_optimiser.zero_grad()
@@ -287,7 +312,7 @@ class Agent:
             "q": q.mean().item(),
             "kl": kl.mean().item(),
             "deviation": deviation,
-            "std": std,
+            "std": std.mean().item() if isinstance(std, torch.Tensor) else std,
         }
 
     # --- checkpoints ----------------------------------------------------------------------

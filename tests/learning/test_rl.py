@@ -156,6 +156,18 @@ def test_the_buffer_drops_whole_old_episodes_and_round_trips() -> None:
 # --- warm starts and the anchor -----------------------------------------------------------------
 
 
+def _observation() -> dict[str, np.ndarray]:
+    return {
+        "eef_pos": np.zeros(3, np.float32),
+        "eef_quat": np.array([0, 1, 0, 0], np.float32),
+        "gripper": np.array([0.02], np.float32),
+        "o_pos": np.array([0, 0, 0.05], np.float32),
+        "o_quat": np.array([1, 0, 0, 0], np.float32),
+        "h_pos": np.array([0.1, 0, -0.1], np.float32),
+        "h_quat": np.array([1, 0, 0, 0], np.float32),
+    }
+
+
 @pytest.mark.parametrize("mode", ["residual", "init"])
 def test_the_warm_started_policy_starts_at_the_bc_action(mode: str) -> None:
     agent = _agent(mode)
@@ -165,20 +177,31 @@ def test_the_warm_started_policy_starts_at_the_bc_action(mode: str) -> None:
         assert torch.equal(agent.mean(x), bc_mean)
     if mode == "residual":
         assert torch.count_nonzero(agent.actor(x)[0]) == 0  # the residual is exactly zero
-    observation = {
-        "eef_pos": np.zeros(3, np.float32),
-        "eef_quat": np.array([0, 1, 0, 0], np.float32),
-        "gripper": np.array([0.02], np.float32),
-        "o_pos": np.array([0, 0, 0.05], np.float32),
-        "o_quat": np.array([1, 0, 0, 0], np.float32),
-        "h_pos": np.array([0.1, 0, -0.1], np.float32),
-        "h_quat": np.array([1, 0, 0, 0], np.float32),
-    }
+    observation = _observation()
     deployed = agent.deployable()
     assert np.allclose(deployed.act([observation]), _bc().act([observation]), atol=1e-6)
     assert deployed.action_std == 0.0
     rng = np.random.default_rng(0)
     assert np.array_equal(deployed.act([observation], rng), deployed.act([observation], rng))
+
+
+@pytest.mark.parametrize("mode", ["residual", "init"])
+def test_with_bc_noise_the_policy_starts_drawing_as_bc_draws(mode: str) -> None:
+    agent = _agent(mode, noise="bc")
+    x = torch.from_numpy(np.random.default_rng(2).normal(size=(16, FEATURES)).astype(np.float32))
+    std = agent.exploration_std(x, frame=0)
+    assert isinstance(std, torch.Tensor)
+    assert torch.equal(std, agent.reference_gaussian(x)[1]) and std.shape == (16, 7)
+    deployed, bc = agent.deployable(), _bc()
+    assert deployed.action_std is None  # drawn from the Gaussian, as BC is deployed
+    observation = _observation()
+    drawn = deployed.act([observation], np.random.default_rng(5))
+    assert np.allclose(drawn, bc.act([observation], np.random.default_rng(5)), atol=1e-6)
+    assert not np.allclose(drawn, bc.act([observation]), atol=1e-3)  # a draw, not the mean
+    with pytest.raises(ValueError, match="no BC deviation"):
+        AgentConfig(mode="scratch", kl_alpha=0.0, noise="bc")
+    with pytest.raises(ValueError, match="noise 'loud'"):
+        AgentConfig(noise="loud")
 
 
 def test_the_residual_policy_saves_and_reloads_with_its_residual(tmp_path: Path) -> None:
