@@ -358,23 +358,27 @@ def test_the_reward_is_one_exactly_when_the_effects_hold(
 # --- the whole loop over TAMP workers ------------------------------------------------------------
 
 
+def _square_insert(tmp_path: Path, **changes: Any) -> RLConfig:
+    """24 frames of Square's insert from an untrained BC policy, one worker, 8-step sections."""
+    _bc().save(tmp_path / "bc" / "insert.pt")
+    defaults: dict[str, Any] = {"frames": 24, "workers": 1, "step_limit": 8, "fill": "scripted"}
+    return RLConfig(
+        task="square",
+        action="insert",
+        bc=tmp_path / "bc",
+        out=tmp_path / "rl",
+        **(defaults | changes),
+    )
+
+
 def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes(
     tmp_path: Path,
 ) -> None:
-    bc = tmp_path / "bc"
-    _bc().save(bc / "insert.pt")
-    config = RLConfig(
-        task="square",
-        action="insert",
-        bc=bc,
-        out=tmp_path / "rl",
+    config = _square_insert(
+        tmp_path,
         agent=AgentConfig(mode="residual", critic_hidden=32, batch_size=16),
-        frames=24,
         seed_frames=8,
-        workers=1,
-        step_limit=8,
         checkpoint_every=8,
-        fill="scripted",
         demos=(_demo_file(tmp_path / "demos.hdf5"),),  # half of each batch
         max_demos=2,
     )
@@ -409,22 +413,13 @@ def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
         return next(scores)
 
     monkeypatch.setattr("learning.rl.train._evaluate", validate)
-    bc = tmp_path / "bc"
-    _bc().save(bc / "insert.pt")
-    config = RLConfig(
-        task="square",
-        action="insert",
-        bc=bc,
-        out=tmp_path / "rl",
+    config = _square_insert(
+        tmp_path,
         agent=AgentConfig(mode="init", critic_hidden=32, batch_size=16),
-        frames=24,
         seed_frames=4,
-        workers=1,
-        step_limit=8,
         checkpoint_every=100,
         select_every=8,
         select_episodes=3,
-        fill="scripted",
     )
     result = train_rl(config)
     frames = [v["frame"] for v in result.validations]
