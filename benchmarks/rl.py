@@ -16,9 +16,10 @@ seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
 `--with-demos` mixes the demos the BC policy was trained on into every batch of the warm-started
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
 exploration deviation and critic warm-up, and `--agent` any other numeric `AgentConfig` field of
-theirs. `--select-every` validates each action's policy every that many frames (and at the
-start) on seeds 2000.. and deploys the best (`RLConfig.select_every`). Each variant, named after every setting that changes its training, trains in its own
-folder, benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
+theirs (and `noise`). `--select-every` validates each action's policy every that many frames
+(and at the start) on seeds 2000.. and deploys the best (`RLConfig.select_every`). Each
+variant, named after every setting that changes its training, trains in its own folder,
+benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
 Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
 benchmarks/results/rl.json and a Markdown table beside it; benchmarks/rl_summary.py gathers the
 runs kept under benchmarks/results/history into the paper's table.

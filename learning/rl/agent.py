@@ -1,5 +1,5 @@
 """The actor-critic of RL finetuning, in the DrQ-v2 style: a deterministic actor explored with a
-scheduled Gaussian standard deviation, twin critics with a slowly tracking target, n-step
+scheduled Gaussian standard deviation (or the BC policy's own, `AgentConfig.noise`), twin critics with a slowly tracking target, n-step
 returns; anchored to a BC policy (SPIRE) by warm starting and a KL penalty.
 
 The actor acts in the BC policy's space: it reads the BC policy's input features (normalised
@@ -216,10 +216,10 @@ class Agent:
         features = torch.from_numpy(x)[None]
         with torch.no_grad():
             mean = self.mean(features)[0].numpy().astype(np.float64)
-            std = self.exploration_std(features, frame)
-        if rng is not None:
-            scale = std[0].numpy() if isinstance(std, torch.Tensor) else std
-            mean = mean + scale * rng.standard_normal(ACTION_DIM)
+            if rng is not None:
+                std = self.exploration_std(features, frame)
+                scale = std[0].numpy() if isinstance(std, torch.Tensor) else std
+                mean = mean + scale * rng.standard_normal(ACTION_DIM)
         return np.clip(mean, -1.0, 1.0).astype(np.float32)
 
     def exploration_std(self, x: torch.Tensor, frame: int) -> torch.Tensor | float:
@@ -230,7 +230,8 @@ class Agent:
 
     def deployable(self) -> TrainedPolicy:
         """The policy as a skill: the actor's mean, without exploration noise (DrQ-v2's
-        evaluation mode). Drawn with the exploration deviation, the finetuned Square policy
+        evaluation mode), or with ``noise = "bc"`` drawing with BC's deviation as BC does.
+        Drawn with the exploration deviation, the finetuned Square policy
         took 20.7 steps; its mean, 18.7."""
         policy = copy.copy(self.policy)
         policy.network = copy.deepcopy(self._deployed_network())

@@ -1,8 +1,8 @@
 """RL finetuning of one learned action (SPIRE), fed by the multi-worker TAMP scheduler.
 
-    <out>/<action>.pt              the deployable policy (`TrainedPolicy`: the actor's mean, no
-                                   exploration noise), rewritten at each checkpoint; with
-                                   `select_every`, the best validated one
+    <out>/<action>.pt              the deployable policy (`TrainedPolicy`: the actor's mean, or
+                                   drawn as BC under `noise = "bc"`), rewritten at each
+                                   checkpoint; with `select_every`, the best validated one
     <out>/<action>/last.pt         with `select_every`: the latest, rewritten at each checkpoint
     <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters
     <out>/<action>/log.csv         one row per section played
