@@ -6,12 +6,13 @@
                        [--json] [--strict]
     tamp tasks
     tamp show TASK [--variant default|broad] [--seed N] [--out scene.png]
-    tamp run TASK [--seed N] [--variant V] [--skills scripted|DIR] [--gif F] [--json]
-    tamp collect TASK --episodes N --out FILE.hdf5 [--source scripted|keyboard]
+    tamp run TASK [--seed N] [--variant V] [--skills scripted|DIR] [--gif F] [--counted] [--json]
+    tamp collect TASK --episodes N --out FILE.hdf5 [--source scripted|keyboard] [--counted]
     tamp train bc TASK --data F.hdf5 [F2 ...] --action NAME --out DIR [--steps N] [--eval-episodes E]
     tamp train rl TASK --action NAME --bc DIR --out DIR [--residual] [--kl-alpha A] [--workers K]
                   [--frames N] [--scratch] [--eval-episodes E]
-    tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted] [--json]
+    tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted]
+                   [--counted] [--json]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
     tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
     tamp bench scheduler [--workers 1,2,4] [--tasks square] [--sections N] [--backend local|ray]
@@ -27,13 +28,17 @@ import json
 import sys
 import time
 from collections.abc import Callable, Sequence
+from dataclasses import replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from tamp.errors import BackendUnavailableError, PddlError, PlannerError
 from tamp.language import load_task
 from tamp.search import HEURISTICS, PlannerConfig, format_cost, plan
 from tamp.streams import ALGORITHMS, SolveConfig, jsonable, load_task_directory, solve
+
+if TYPE_CHECKING:
+    from tamp.execution import RunConfig
 
 EXIT_SOLVED = 0
 EXIT_NO_PLAN = 1
@@ -100,6 +105,11 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument("--gif", type=Path, default=None, help="write an animation of the rollout")
     run.add_argument("--max-plans", type=int, default=10, help="the first plan and the replans")
     run.add_argument("--max-seconds", type=float, default=600.0, help="wall-clock limit")
+    run.add_argument(
+        "--counted",
+        action="store_true",
+        help="count planning budgets in work, not seconds: an episode plays the same under any load",
+    )
     run.add_argument("--json", action="store_true")
 
     collect = commands.add_parser(
@@ -113,6 +123,11 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument("--seed", type=int, default=0, help="the first episode's seed")
     collect.add_argument(
         "--max-seconds", type=float, default=600.0, help="wall-clock limit of each episode"
+    )
+    collect.add_argument(
+        "--counted",
+        action="store_true",
+        help="count planning budgets in work, not seconds: an episode plays the same under any load",
     )
 
     train = commands.add_parser("train", help="train the skill of one learned action")
@@ -206,6 +221,11 @@ def _parser() -> argparse.ArgumentParser:
         action="store_true",
         help="learned actions without a trained policy run their scripted expert",
     )
+    evaluation.add_argument(
+        "--counted",
+        action="store_true",
+        help="count planning budgets in work, not seconds: an episode plays the same under any load",
+    )
     evaluation.add_argument("--json", action="store_true", help="print every episode as JSON")
     evaluation.add_argument("--out", type=Path, default=None, help="also write the JSON here")
 
@@ -298,8 +318,6 @@ def _bench(args: argparse.Namespace) -> int:
 
 
 def _bench_motion(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[Any, list[str]]:
-    from dataclasses import replace
-
     from tamp.bench import MotionBenchConfig, motion_benchmark
     from tamp.motion import MotionConfig
 
@@ -389,7 +407,7 @@ def _run(args: argparse.Namespace) -> int:
         variant=args.variant,
         skills=args.skills,
         gif=args.gif,
-        run=RunConfig(max_plans=args.max_plans, max_seconds=args.max_seconds),
+        run=_budgets(RunConfig(max_plans=args.max_plans, max_seconds=args.max_seconds), args),
     )
     try:
         instance, report = run_task(config)
@@ -431,6 +449,11 @@ def _run(args: argparse.Namespace) -> int:
     return EXIT_SOLVED if result["success"] else EXIT_NO_PLAN
 
 
+def _budgets(config: RunConfig, args: argparse.Namespace) -> RunConfig:
+    """`config` with its planning budgets counted (`RunConfig.counted`) if `--counted` is given."""
+    return config.counted() if args.counted else config
+
+
 def _first_section(names: Sequence[str]) -> list[str]:
     """The learned actions in a row from a plan's first one (what the plan hands off)."""
     from tamp.execution import CLASSICAL
@@ -460,7 +483,7 @@ def _collect(args: argparse.Namespace) -> int:
         source=args.source,
         variant=args.variant,
         seed=args.seed,
-        run=RunConfig(max_seconds=args.max_seconds),
+        run=_budgets(RunConfig(max_seconds=args.max_seconds), args),
     )
     summary = collect(config, progress=lambda line: print(line, file=sys.stderr))
     print(json.dumps(summary, indent=2))
@@ -639,6 +662,7 @@ def _eval(args: argparse.Namespace) -> int:
             variant=args.variant,
             fill_scripted=args.fill_scripted,
         )
+        config = replace(config, run=_budgets(config.run, args))
         result = evaluate(
             config,
             progress=lambda run: print(

@@ -12,7 +12,9 @@ import numpy as np
 
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
+from tamp.kinematics._streams import STREAM_MOTION
 from tamp.language import load_domain, load_streams
+from tamp.motion import MotionConfig
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
@@ -56,6 +58,25 @@ class RunConfig:
     declare are left out): those steps are never run as planned, since the replan after the
     learned action plans them again from where it ended. None for every stream the task
     declares (grasps, IK, placements, motions); empty to compute every step of every plan."""
+    motion: MotionConfig | None = None
+    """Motion planning inside the streams; None for the scene's default (`Scene.motion`)."""
+
+    def counted(self, motion_checks: int = 20_000, round_attempts: int = 4) -> RunConfig:
+        """These options with every planning budget counted in work instead of seconds: each
+        motion query ends after `motion_checks` validity checks (`MotionConfig.max_checks`),
+        each round of adaptive sampling after `round_attempts` binding attempts
+        (`SolveConfig.round_attempts`). A seeded episode then plays the same on any machine
+        under any load, so two evaluations of one policy differ only when the policy does.
+        `max_seconds` and `solve.max_time` stay as safety stops. The defaults match the timed
+        budgets: 20,000 checks take 0.6 s of free motion and 3.4 s holding an object
+        (`benchmarks/results/motion.json`: 36k and 5.8k checks a second) against the streams'
+        2 s, and the timed rounds of first plans made 1 to 11 attempts, most 2 to 6."""
+        motion = self.motion or STREAM_MOTION
+        return replace(
+            self,
+            motion=replace(motion, max_checks=motion_checks),
+            solve=replace(self.solve, round_attempts=round_attempts),
+        )
 
 
 @dataclass(frozen=True)
@@ -119,7 +140,7 @@ def run_episode(
     start = time.perf_counter()
     report = RunReport()
     definition = instance.definition
-    scene = instance.scene()
+    scene = instance.scene(motion=config.motion)
     domain = load_domain(definition.folder / "domain.pddl")
     streams = load_streams(str(definition.folder / "stream.pddl"), domain)
     declared = frozenset(s.name for s in streams.streams)

@@ -82,6 +82,10 @@ class PreActionSpec:
             raise ValueError(f"standoff {self.standoff}: at least 0, and 0 when holding")
 
 
+STREAM_MOTION = MotionConfig(time_limit=2.0)
+"""Motion planning inside streams: a failed call costs its whole budget, so it is short."""
+
+
 @dataclass
 class Scene:
     """The world handle the bindings share: the spec, the Drake model, its checker and IK."""
@@ -102,8 +106,8 @@ class Scene:
     """Radians a learned action's start configuration keeps from every joint limit: the skill
     moves the arm from there, and a wrist started at its limit cannot turn the object to line
     it up."""
-    motion: MotionConfig = field(default_factory=lambda: MotionConfig(time_limit=2.0))
-    """Motion planning inside streams: a failed call costs its time limit, so it is short."""
+    motion: MotionConfig = STREAM_MOTION
+    """Motion planning inside streams."""
     approach: float = 0.1
     """Metres the gripper backs off from a grasp along its approach axis."""
     holding_clearance: float = 0.005

@@ -11,6 +11,7 @@ from typing import Protocol
 
 import numpy as np
 
+from tamp.motion._budget import Budget
 from tamp.motion._space import Array, MotionProblem
 
 
@@ -21,13 +22,13 @@ class Backend(Protocol):
         start: Array,
         goal: Array,
         *,
-        seconds: float,
+        budget: Budget,
         max_step: float | None,
         resolution: float,
         rng: np.random.Generator,
     ) -> list[Array] | None:
         """A path from `start` to `goal` whose segments are free at `resolution`, or None
-        when none was found within `seconds`."""
+        when none was found before `budget` was spent."""
         ...
 
 

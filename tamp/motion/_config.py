@@ -21,7 +21,11 @@ PLANNERS = (
 )
 """Planner names: OMPL's (through the ``ompl`` wheel) and ``plain-rrt-connect``, this package's
 own RRT-Connect in NumPy over the same injected functions (the comparison baseline, and the
-backend to use for bit-reproducible runs)."""
+baseline). Every backend returns the same path for the same generator when the budget is
+counted in checks (`MotionConfig.max_checks`)."""
+
+_THREADED = ("prm", "prm-star")
+"""OMPL planners that check their termination condition from a thread of their own."""
 
 
 @dataclass(frozen=True)
@@ -29,7 +33,11 @@ class MotionConfig:
     planner: str = "rrt-connect"
     """One of `PLANNERS`."""
     time_limit: float = 5.0
-    """Seconds for the whole query, planning and post-processing."""
+    """Seconds for the whole query, planning and post-processing (unless `max_checks` is set)."""
+    max_checks: int | None = None
+    """Validity checks for the whole query in place of `time_limit`'s seconds: the budget then
+    runs out at the same point of the same query however loaded the machine is, so a seeded
+    query returns the same path (or the same failure) on every run. None to count seconds."""
     range: float | None = 0.5
     """The planner's longest extension, in metres of sweep (None for the planner's default)."""
     resolution: float = 0.02
@@ -69,6 +77,13 @@ class MotionConfig:
         if self.planner not in PLANNERS:
             raise ValueError(
                 f"unknown motion planner {self.planner!r}; known: {', '.join(PLANNERS)}"
+            )
+        if self.max_checks is not None and self.max_checks < 1:
+            raise ValueError(f"max_checks must be at least 1, got {self.max_checks}")
+        if self.max_checks is not None and self.planner in _THREADED:
+            raise ValueError(
+                f"max_checks cannot stop {self.planner}: OMPL asks its termination from a second"
+                " thread, which cannot call Python while solve() holds the GIL"
             )
         if self.time_limit <= 0:
             raise ValueError(f"time_limit must be positive, got {self.time_limit}")

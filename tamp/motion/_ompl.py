@@ -19,6 +19,7 @@ from ompl import geometric as og
 from ompl import util as ou
 
 from tamp.motion._backends import Backend
+from tamp.motion._budget import Budget
 from tamp.motion._space import Array, MotionProblem
 
 _PLANNERS: dict[str, Callable[[Any], Any]] = {
@@ -55,11 +56,15 @@ def ompl_backend(name: str) -> Backend:
         start: Array,
         goal: Array,
         *,
-        seconds: float,
+        budget: Budget,
         max_step: float | None,
         resolution: float,
         rng: np.random.Generator,
     ) -> list[Array] | None:
+        # Seeded before anything is built: the planner and its samplers and neighbour structures
+        # draw their seeds from the process-wide generator when they are made.
+        with _quiet():
+            ou.RNG.setSeed(int(rng.integers(1, 2**31 - 1)))
         space = problem.space
         weights = np.array(space.weights)
         n = space.dimension
@@ -100,9 +105,15 @@ def ompl_backend(name: str) -> Backend:
         if max_step is not None and hasattr(planner, "setRange"):
             planner.setRange(max_step)
         setup.setPlanner(planner)
+        # A budget in checks is asked at every iteration, so it stops at the same one each run;
+        # one in seconds stays in C++ (PRM asks it from a second thread, which cannot call
+        # Python while solve() holds the GIL).
+        if budget.counted:
+            condition = ob.PlannerTerminationCondition(budget.spent)
+        else:
+            condition = max(budget.seconds_left(), 1e-3)
         with _quiet():
-            ou.RNG.setSeed(int(rng.integers(1, 2**31 - 1)))
-            status = setup.solve(max(seconds, 1e-3))
+            status = setup.solve(condition)
         if (
             status.getStatus() != ob.PlannerStatus.EXACT_SOLUTION
             or not setup.haveExactSolutionPath()

@@ -4,7 +4,8 @@ The pipeline: check the query (bounds, start and goal free; a start in collision
 for a free configuration nearby, if there is one), try the straight segment, else run
 the configured planner; shortcut the raw path; re-validate the whole path at the fine
 resolution. A path that fails re-validation is never returned: the planner is run again at the
-fine resolution with the time that is left.
+fine resolution with the budget that is left. The budget is `MotionConfig.time_limit` seconds,
+or `MotionConfig.max_checks` validity checks, which end a query at the same point on every run.
 """
 
 from __future__ import annotations
@@ -18,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from tamp.motion._backends import backend
+from tamp.motion._budget import Budget
 from tamp.motion._config import MotionConfig
 from tamp.motion._smoothing import shortcut
 from tamp.motion._space import Array, Conf, MotionProblem, Point, path_sweep
@@ -26,7 +28,7 @@ from tamp.motion._space import Array, Conf, MotionProblem, Point, path_sweep
 class MotionStatus(enum.Enum):
     SOLVED = "solved"
     NO_MOTION = "no motion"
-    """No verified path: the start or goal is invalid, or none was found in the time limit
+    """No verified path: the start or goal is invalid, or none was found within the budget
     (`MotionResult.reason` says which)."""
 
 
@@ -69,7 +71,7 @@ def plan_motion(
 ) -> MotionResult:
     config = config or MotionConfig()
     begin = time.perf_counter()
-    deadline = begin + config.time_limit
+    budget = Budget.of(problem, config.time_limit, config.max_checks)
     checks_before = problem.checks
     q_start, q_goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
 
@@ -116,22 +118,21 @@ def plan_motion(
         return result(MotionStatus.SOLVED, path, raw=path_sweep(problem.space, path), direct=True)
     plan = backend(config.planner)
     for resolution in dict.fromkeys((config.resolution, config.verify_resolution)):
-        seconds = deadline - time.perf_counter()
-        if seconds <= 0:
+        if budget.spent():
             break
         checks = problem.checks
         raw = plan(
             problem,
             q_start,
             q_goal,
-            seconds=seconds,
+            budget=budget,
             max_step=config.range,
             resolution=resolution,
             rng=rng,
         )
         if raw is None:
             continue
-        budget = max(
+        smoothing = max(
             _MIN_SHORTCUT_CHECKS, round(config.smoothing_ratio * (problem.checks - checks))
         )
         raw_length = path_sweep(problem.space, raw)
@@ -141,8 +142,7 @@ def plan_motion(
             rng,
             attempts=config.shortcuts,
             resolution=resolution,
-            deadline=deadline,
-            check_limit=problem.checks + budget,
+            budget=budget.at_most(smoothing),
         )
         # Nested in the planning steps: the segments checked at `resolution` on the way are
         # checked again only in between.
@@ -150,8 +150,14 @@ def plan_motion(
             return result(MotionStatus.SOLVED, path, raw=raw_length)
     return result(
         MotionStatus.NO_MOTION,
-        reason=f"no verified path within {config.time_limit:g} s ({config.planner})",
+        reason=f"no verified path within {_budget_text(config)} ({config.planner})",
     )
+
+
+def _budget_text(config: MotionConfig) -> str:
+    if config.max_checks is not None:
+        return f"{config.max_checks} checks"
+    return f"{config.time_limit:g} s"
 
 
 def _escape(

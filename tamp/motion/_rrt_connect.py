@@ -6,10 +6,9 @@ Nearest neighbours are a brute-force weighted distance over the tree's array.
 
 from __future__ import annotations
 
-import time
-
 import numpy as np
 
+from tamp.motion._budget import Budget
 from tamp.motion._space import Array, MotionProblem
 
 
@@ -65,17 +64,16 @@ def rrt_connect(
     start: Array,
     goal: Array,
     *,
-    seconds: float,
+    budget: Budget,
     max_step: float | None,
     resolution: float,
     rng: np.random.Generator,
 ) -> list[Array] | None:
-    deadline = time.perf_counter() + seconds
     weights = np.array(problem.space.weights)
     step = max_step if max_step is not None else 0.5
     trees = (_Tree(start), _Tree(goal))
     start_tree = trees[0]
-    while time.perf_counter() < deadline:
+    while not budget.spent():
         grow, other = trees
         sample = problem.space.sample(rng)
         new, _ = _extend(problem, grow, sample, step, resolution, weights)

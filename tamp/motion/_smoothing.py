@@ -5,10 +5,10 @@ that were checked."""
 from __future__ import annotations
 
 import itertools
-import time
 
 import numpy as np
 
+from tamp.motion._budget import Budget
 from tamp.motion._space import Array, MotionProblem
 
 
@@ -19,23 +19,20 @@ def shortcut(
     *,
     attempts: int,
     resolution: float,
-    deadline: float,
-    check_limit: int | None = None,
+    budget: Budget,
 ) -> list[Array]:
     """Random shortcuts: join two random points of the path (anywhere on its segments) by a
-    straight segment when it is free; until `deadline` or until the problem's check count
-    reaches `check_limit` (a budget that, unlike time, gives the same path on every run)."""
+    straight segment when it is free; until `budget` is spent."""
     space = problem.space
     # Skipping waypoints first: a nearly straight raw path collapses at once.
     path = drop_waypoints(
         problem,
         [np.asarray(q, dtype=float) for q in path],
         resolution=resolution,
-        deadline=deadline,
-        check_limit=check_limit,
+        budget=budget,
     )
     for _ in range(attempts):
-        if len(path) < 3 or _spent(problem, deadline, check_limit):
+        if len(path) < 3 or budget.spent():
             break
         lengths = np.array([space.sweep(a, b) for a, b in itertools.pairwise(path)])
         total = float(lengths.sum())
@@ -54,14 +51,7 @@ def shortcut(
         pieces = ((a, b), (path[i], a), (b, path[j + 1]))  # the one likeliest to fail first
         if all(problem.segment_valid(p, q, resolution) for p, q in pieces):
             path = [*path[: i + 1], a, b, *path[j + 1 :]]
-    return drop_waypoints(
-        problem, path, resolution=resolution, deadline=deadline, check_limit=check_limit
-    )
-
-
-def _spent(problem: MotionProblem, deadline: float, check_limit: int | None) -> bool:
-    over = check_limit is not None and problem.checks >= check_limit
-    return over or time.perf_counter() > deadline
+    return drop_waypoints(problem, path, resolution=resolution, budget=budget)
 
 
 def _point(path: list[Array], cumulative: Array, lengths: Array, index: int, at: float) -> Array:
@@ -74,8 +64,7 @@ def drop_waypoints(
     path: list[Array],
     *,
     resolution: float,
-    deadline: float,
-    check_limit: int | None = None,
+    budget: Budget,
 ) -> list[Array]:
     """From each kept waypoint, skip to the furthest later one a free segment reaches."""
     path = [q for k, q in enumerate(path) if k == 0 or not np.allclose(q, path[k - 1])]
@@ -85,7 +74,7 @@ def drop_waypoints(
     index = 0
     while index < len(path) - 1:
         following = index + 1
-        if not _spent(problem, deadline, check_limit):
+        if not budget.spent():
             for candidate in range(len(path) - 1, index + 1, -1):
                 if problem.segment_valid(path[index], path[candidate], resolution):
                     following = candidate

@@ -6,7 +6,7 @@ See `reference/stream-planning.md` for the ideas; in short:
   made more expensive;
 - adaptive keeps a queue of skeletons and their partial bindings, and alternates optimistic
   search with sampling of the queue, `search_sample_ratio` seconds of sampling per second of
-  search, so that no skeleton starves and none hogs the time; while a round of sampling gets
+  search (or `round_attempts` binding attempts per round), so that no skeleton starves and none hogs the time; while a round of sampling gets
   some binding further than any before it, the next round samples again instead of searching.
 """
 
@@ -205,11 +205,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
         sample_start = time.perf_counter()
         processed = 0
         progressed = False
-        while (
-            queue
-            and (processed == 0 or time.perf_counter() < sample_until)
-            and not deadline.expired()
-        ):
+        while queue and _round_on(config, processed, sample_until) and not deadline.expired():
             attempts, _, _, binding = heapq.heappop(queue)
             skeleton = binding.skeleton
             if skeleton.optimistic_cost >= search.cost_bound:
@@ -259,6 +255,13 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
                 return _Outcome(SolveStatus.SOLVED, outcome[0], outcome[1])
         context.trace.add_time("sample", time.perf_counter() - sample_start)
     return _timed_out(context, config)
+
+
+def _round_on(config: SolveConfig, processed: int, until: float) -> bool:
+    """Whether a round of sampling that has made `processed` attempts goes on."""
+    if config.round_attempts is not None:
+        return processed < config.round_attempts
+    return processed == 0 or time.perf_counter() < until
 
 
 def _infeasible(optimistic: Optimistic, limit: int, config: SolveConfig) -> str:

@@ -23,6 +23,11 @@ class SolveConfig:
     search_sample_ratio: float = 1.0
     """Seconds of sampling queued skeletons per second of optimistic search (adaptive), for
     rounds in which no binding got further than before (after one that did, it samples on)."""
+    round_attempts: int | None = None
+    """Binding attempts per round of sampling in place of `search_sample_ratio`'s seconds
+    (adaptive): the rounds then end at the same points on every run, so a seeded solve whose
+    streams are deterministic (motion budgets in checks, `MotionConfig.max_checks`) gives the
+    same plan however loaded the machine is; `max_time` stays a safety stop. None to time them."""
     stall_attempts_per_stream: int = 20
     """Adaptive sets a skeleton aside after this many attempts per stream plan entry without any
     of its bindings getting further than before."""
@@ -60,5 +65,7 @@ class SolveConfig:
             raise ValueError("max_time must be positive")
         if self.search_sample_ratio < 0:
             raise ValueError("search_sample_ratio must be at least 0")
+        if self.round_attempts is not None and self.round_attempts < 1:
+            raise ValueError("round_attempts must be at least 1")
         if self.max_skeletons is not None and self.max_skeletons < 1:
             raise ValueError("max_skeletons must be at least 1")

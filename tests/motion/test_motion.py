@@ -182,6 +182,10 @@ def test_bad_options_are_rejected() -> None:
         MotionConfig(planner="a-star")
     with pytest.raises(ValueError, match="time_limit"):
         MotionConfig(time_limit=0)
+    with pytest.raises(ValueError, match="max_checks"):
+        MotionConfig(max_checks=0)
+    with pytest.raises(ValueError, match="second thread"):
+        MotionConfig(planner="prm", max_checks=1000)
     with pytest.raises(ValueError, match="weights"):
         JointSpace((0.0,), (1.0,), (0.0,))
 
@@ -202,6 +206,30 @@ def test_the_same_seed_gives_the_same_path(planner: str) -> None:
         for _ in range(2)
     ]
     assert paths[0] == paths[1]
+
+
+@pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])
+def test_a_budget_in_checks_ends_a_query_at_the_same_point_whatever_ran_before(
+    planner: str,
+) -> None:
+    def enclosed(q: np.ndarray) -> bool:  # a closed box around the goal: never solved
+        return not (0.05 >= max(abs(q[0] - 0.8), abs(q[1] - 0.8)) >= 0.03)
+
+    def query(problem: MotionProblem, seed: int, checks: int = 400) -> tuple[object, ...]:
+        config = MotionConfig(planner=planner, max_checks=checks, try_direct=False)
+        result = plan_motion(problem, (0.1, 0.5), (0.8, 0.8), np.random.default_rng(seed), config)
+        return result.status, result.path, result.checks, result.reason
+
+    first = query(MotionProblem(SPACE, enclosed), 7)
+    query(MotionProblem(SPACE, enclosed), 3)  # other draws in between (OMPL's generator is global)
+    assert query(MotionProblem(SPACE, enclosed), 7) == first
+    status, _, checks, reason = first
+    assert status is MotionStatus.NO_MOTION and "within 400 checks" in str(reason)
+    # The budget is asked between extensions: one extension and its connect may overshoot it.
+    assert 400 <= int(str(checks)) < 400 + 1000
+
+    solved = [query(wall(0.02), seed, checks=20_000) for seed in (7, 3, 7)]
+    assert solved[0][0] is MotionStatus.SOLVED and solved[0] == solved[2]
 
 
 def test_retiming_respects_the_limits_and_passes_through_the_waypoints() -> None:

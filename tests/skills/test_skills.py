@@ -3,6 +3,9 @@ Algorithm-1 loop around them (a failed section leads to a replan from what reall
 
 from __future__ import annotations
 
+import time
+from dataclasses import replace
+
 import numpy as np
 import pytest
 
@@ -13,6 +16,7 @@ from skills.experts.scripted import scripted_skills
 from skills.observation import observe, rotation_6d
 from tamp.errors import SkillError
 from tamp.execution import Outcome, RunConfig, nominal_outcomes, run_episode
+from tamp.kinematics._streams import STREAM_MOTION
 from tamp.streams import PlanAction
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
@@ -221,6 +225,26 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
     assert report.outcome is Outcome.SUCCESS, report.reason
     assert [h.action for h in report.handoffs] == ["insert"]
     assert all(h.success and 0 < h.steps <= instance.section_steps for h in report.handoffs)
+
+
+def test_a_counted_episode_plays_the_same_on_a_slow_machine(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    from skills.episode import EpisodeConfig, report_json, run_task
+
+    config = EpisodeConfig(task="tool_hang", seed=0, run=RunConfig().counted())
+
+    def played() -> dict[str, object]:
+        instance, report = run_task(config)
+        row = report_json(instance, report)
+        return {k: row[k] for k in ("outcome", "plans", "handoffs", "failures")}
+
+    quiet = played()
+    # Three times slower, as every timed budget sees it.
+    start, clock = time.perf_counter(), time.perf_counter
+    monkeypatch.setattr(time, "perf_counter", lambda: start + 3 * (clock() - start))
+    assert played() == quiet
+    assert RunConfig().counted().motion == replace(STREAM_MOTION, max_checks=20_000)
 
 
 def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:

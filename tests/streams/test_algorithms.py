@@ -7,10 +7,12 @@ import threading
 import time
 from collections.abc import Iterator
 from dataclasses import replace
+from types import SimpleNamespace
 from typing import Any
 
 import pytest
 
+import tamp.streams._algorithms as algorithms
 from tamp.language import parse_domain, parse_problem
 from tamp.language._task import Task
 from tamp.streams import (
@@ -313,11 +315,31 @@ def test_anytime_improvement_keeps_the_best_plan() -> None:
     assert "best plan found" in anytime.reason
 
 
+def test_counted_rounds_do_not_depend_on_the_clock(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A loaded machine, as the planner sees it: every reading of the clock is a second later.
+    Timed rounds would then make one attempt each; counted ones make the same calls."""
+    problem = load_task_directory(EXAMPLES / "continuous_2d")
+    config = SolveConfig(max_time=30, seed=1, round_attempts=2)
+
+    def calls() -> list[tuple[str, tuple[str, ...], tuple[tuple[str, ...], ...]]]:
+        result = solve(problem, config)
+        assert result.solved
+        return [(c.stream, c.inputs, c.outputs) for c in result.trace.calls]
+
+    quiet = calls()
+    assert len(quiet) > 2  # more than one round
+    clock = itertools.count(start=time.perf_counter())
+    monkeypatch.setattr(algorithms, "time", SimpleNamespace(perf_counter=lambda: next(clock)))
+    assert calls() == quiet
+
+
 def test_config_rejects_bad_options() -> None:
     with pytest.raises(ValueError, match="unknown algorithm"):
         SolveConfig(algorithm="binding")
     with pytest.raises(ValueError):
         SolveConfig(max_time=0)
+    with pytest.raises(ValueError, match="round_attempts"):
+        SolveConfig(round_attempts=0)
     assert math.isinf(SolveConfig().success_cost)
 
 

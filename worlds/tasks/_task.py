@@ -23,6 +23,7 @@ from tamp.kinematics._grasps import Grasp
 from tamp.kinematics._placements import sample_placements
 from tamp.kinematics._streams import UNKNOWN_CONF, PreActionSpec, RobotStreams, Scene
 from tamp.language import Task, load_domain, load_streams, parse_problem
+from tamp.motion import MotionConfig
 from tamp.streams import Binding, StreamProblem, from_fn, from_gen_fn
 from tamp.streams._bindings import Kind
 from worlds.pose import Pose
@@ -199,13 +200,16 @@ class TaskInstance:
             f"  (:goal {self.definition.goal}))\n"
         )
 
-    def scene(self, ik: IkConfig | None = None) -> Scene:
+    def scene(self, ik: IkConfig | None = None, motion: MotionConfig | None = None) -> Scene:
+        """The kinematic scene its streams plan in; `motion` None for `Scene.motion`'s default."""
+        options: dict[str, object] = {} if motion is None else {"motion": motion}
         scene = Scene.build(
             self.spec,
             pre_actions=self.definition.pre_actions,
             grasp_parts=self.definition.grasp_parts,
             pick_ignores=self.definition.pick_ignores,
             ik=ik or IkConfig(),
+            **options,
         )
         scene.set_poses(self.poses)
         return scene
