@@ -250,6 +250,24 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
     assert len(frames) > 10 and frames[0].shape[:2] == (240, 320)
 
 
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("run", "square"),
+        ("collect", "square", "--episodes", "1", "--out", "d.hdf5"),
+        ("eval", "square"),
+    ],
+)
+def test_counted_budgets_are_one_flag_on_every_episode_command(args: tuple[str, ...]) -> None:
+    from tamp.cli import _budgets, _parser
+    from tamp.execution import RunConfig
+
+    assert (
+        _budgets(RunConfig(), _parser().parse_args([*args, "--counted"])) == RunConfig().counted()
+    )
+    assert _budgets(RunConfig(), _parser().parse_args(list(args))) == RunConfig()
+
+
 def test_run_lists_each_plans_handoffs_under_it() -> None:
     from tamp.cli import _first_section
 
