@@ -6,7 +6,8 @@ ones (`RunConfig.counted`), the scripted experts on every task.
 Every episode runs four times in one process, side by side: timed and counted on a quiet
 machine, then both again while `--load` processes spin on the cores. An episode repeats when
 its fingerprint (outcome, every plan's actions, every handoff's arguments, success and control
-steps, every failure) is the same in both passes. Goal: every counted episode repeats; the
+steps, every failure, every trajectory's duration and largest tracking error, which differ
+with the path) is the same in both passes. Goal: every counted episode repeats; the
 timed ones are the comparison. Also reported: the planning seconds of both budgets in the
 quiet pass, so what counting costs is measured beside what it buys.
 Results: benchmarks/results/repeatability.json.
@@ -39,12 +40,18 @@ def episode(task: str, seed: int, budget: str) -> dict[str, Any]:
 
     run = RunConfig().counted() if budget == "counted" else RunConfig()
     instance, report = run_task(EpisodeConfig(task=task, seed=seed, run=run))
-    return report_json(instance, report)
+    # Each trajectory's duration and tracking error: a different path gives different floats.
+    trajectories = [
+        [step.action, *((t.duration, t.max_joint_error) for t in step.tracking)]
+        for step in report.steps
+    ]
+    return report_json(instance, report) | {"trajectories": trajectories}
 
 
 def fingerprint(row: dict[str, Any]) -> str:
     """What the episode did, without its timings."""
-    kept = {key: row[key] for key in ("outcome", "reason", "plans", "handoffs", "failures")}
+    keys = ("outcome", "reason", "plans", "handoffs", "failures", "trajectories")
+    kept = {key: row[key] for key in keys}
     return json.dumps(kept, sort_keys=True)
 
 
