@@ -12,7 +12,7 @@
     tamp train rl TASK --action NAME --bc DIR --out DIR [--residual] [--kl-alpha A] [--workers K]
                   [--frames N] [--scratch] [--eval-episodes E]
     tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted]
-                   [--counted] [--json]
+                   [--timed] [--json]
     tamp bench motion [--queries N] [--planners A,B] [--tasks T,U] [--json] [--out F]
     tamp bench execution [--seeds N] [--variant V] [--workers W] [--tasks T,U] [--json] [--out F]
     tamp bench scheduler [--workers 1,2,4] [--tasks square] [--sections N] [--backend local|ray]
@@ -222,9 +222,9 @@ def _parser() -> argparse.ArgumentParser:
         help="learned actions without a trained policy run their scripted expert",
     )
     evaluation.add_argument(
-        "--counted",
+        "--timed",
         action="store_true",
-        help="count planning budgets in work, not seconds: an episode plays the same under any load",
+        help="planning budgets in seconds, as tamp run's (default: counted in work, repeatable)",
     )
     evaluation.add_argument("--json", action="store_true", help="print every episode as JSON")
     evaluation.add_argument("--out", type=Path, default=None, help="also write the JSON here")
@@ -661,8 +661,8 @@ def _eval(args: argparse.Namespace) -> int:
             seed=args.seed,
             variant=args.variant,
             fill_scripted=args.fill_scripted,
+            counted=not args.timed,
         )
-        config = replace(config, run=_budgets(config.run, args))
         result = evaluate(
             config,
             progress=lambda run: print(

@@ -251,14 +251,9 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
 
 
 @pytest.mark.parametrize(
-    "args",
-    [
-        ("run", "square"),
-        ("collect", "square", "--episodes", "1", "--out", "d.hdf5"),
-        ("eval", "square"),
-    ],
+    "args", [("run", "square"), ("collect", "square", "--episodes", "1", "--out", "d.hdf5")]
 )
-def test_counted_budgets_are_one_flag_on_every_episode_command(args: tuple[str, ...]) -> None:
+def test_counted_budgets_are_one_flag_on_run_and_collect(args: tuple[str, ...]) -> None:
     from tamp.cli import _budgets, _parser
     from tamp.execution import RunConfig
 

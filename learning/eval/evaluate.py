@@ -35,6 +35,10 @@ class EvalConfig:
     run: RunConfig = field(default_factory=lambda: RunConfig(retry_learned=False))
     """Episode limits; by default a failed section ends its episode (the paper scores one
     attempt per section)."""
+    counted: bool = True
+    """Planning budgets counted in work, not seconds (`RunConfig.counted`): an episode plays the
+    same however loaded the machine is, so two evaluations of one policy on the same seeds
+    agree, whatever else runs beside them. False for `run`'s own budgets, as timed."""
 
     def __post_init__(self) -> None:
         if self.episodes < 1 or self.workers < 1:
@@ -133,7 +137,7 @@ def evaluate(
             variant=config.variant,
             skills=config.skills,
             fill_scripted=config.fill_scripted,
-            run=config.run,
+            run=config.run.counted() if config.counted else config.run,
         )
         for k in range(config.episodes)
     ]

@@ -2,8 +2,14 @@
 
 from __future__ import annotations
 
+import importlib
+
+import pytest
+
 from learning.eval import EvalConfig, evaluate, markdown_table
 from learning.eval.evaluate import summarize
+from skills.episode import EpisodeConfig
+from tamp.execution import RunConfig
 
 
 def test_two_workers_give_the_numbers_one_gives() -> None:
@@ -17,6 +23,23 @@ def test_two_workers_give_the_numbers_one_gives() -> None:
         assert {k: v for k, v in a.items() if k not in strip} == {
             k: v for k, v in b.items() if k not in strip
         }
+
+
+def test_evaluation_counts_planning_budgets_unless_told_to_time_them(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    module = importlib.import_module("learning.eval.evaluate")  # the name `evaluate` is shadowed
+    seen: list[RunConfig] = []
+
+    def episode(config: EpisodeConfig) -> dict[str, object]:
+        seen.append(config.run)
+        return _run(config.seed, True, [("insert", True, 10)])
+
+    monkeypatch.setattr(module, "_episode", episode)
+    evaluate(EvalConfig(task="square", episodes=1))
+    evaluate(EvalConfig(task="square", episodes=1, counted=False))
+    timed = RunConfig(retry_learned=False)
+    assert seen == [timed.counted(), timed]
 
 
 def _run(seed: int, success: bool, steps: list[tuple[str, bool, int]]) -> dict[str, object]:
