@@ -72,6 +72,27 @@ ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
     ],
 }
 PAPER_ABLATION = {"three_piece": (84.0, 17.6), "tool_hang": (74.4, 0.0)}
+# The same policies evaluated again with counted planning budgets (`tamp eval`'s default since
+# db3490f): task -> (label, `tamp eval --json` file under history/), BC first.
+COUNTED: dict[str, list[tuple[str, str]]] = {
+    "coffee": [
+        ("BC", "counted-budgets/coffee-bc-counted-1000.json"),
+        ("SPIRE (close finetuned, defaults)", "counted-budgets/coffee-spire-defaults.json"),
+        (
+            "close finetuned, demos, 40k frames, selection",
+            "counted-budgets/coffee-close-demos-40k-counted-1000.json",
+        ),
+    ],
+    "three_piece": [
+        ("BC", "counted-budgets/three_piece-bc.json"),
+        ("SPIRE (place-on finetuned, defaults)", "counted-budgets/three_piece-spire.json"),
+    ],
+    "tool_hang": [
+        ("BC", "counted-budgets/tool_hang-bc.json"),
+        ("SPIRE (both finetuned, defaults)", "counted-budgets/tool_hang-both.json"),
+        ("hang finetuned, defaults", "counted-budgets/tool_hang-hang-only.json"),
+    ],
+}
 
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
@@ -156,6 +177,18 @@ def main() -> int:
         + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of the table "
         "above, the other learned action keeping its BC policy. The no-KL run's own "
         "evaluation of Three Piece's BC read 88 %.\n\n" + "\n".join(ablation) + "\n"
+    )
+    counted = ["| task | policies | success | steps | source |", "|---|---|---|---|---|"]
+    for task, rows in COUNTED.items():
+        for label, name in rows:
+            success, steps = ours(read(task, name, None))
+            counted.append(f"| {task} | {label} | {success} | {steps} | `history/{name}` |")
+    text += (
+        "\n## With counted planning budgets\n\nThe same policies evaluated again, 50 rollouts "
+        "from seed 1000, with the planning budgets counted in work (`tamp eval`'s default "
+        "since db3490f; the runs above timed them). Rows of one task share every plan and "
+        "start up to the first action whose policy differs, so they differ only from where "
+        "their policies do. Square's policies were not kept.\n\n" + "\n".join(counted) + "\n"
     )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
