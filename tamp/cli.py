@@ -185,6 +185,11 @@ def _parser() -> argparse.ArgumentParser:
     rl.add_argument("--workers", type=int, default=2, help="TAMP workers")
     rl.add_argument("--repeats", type=int, default=1, help="plays of each section start")
     rl.add_argument(
+        "--counted",
+        action="store_true",
+        help="the TAMP workers count planning budgets in work: one worker repeats under any load",
+    )
+    rl.add_argument(
         "--demos", type=Path, nargs="*", default=(), help="demo files mixed into every batch"
     )
     rl.add_argument("--max-demos", type=int, default=None, help="the first N sections of --demos")
@@ -560,6 +565,7 @@ def _train_rl(args: argparse.Namespace) -> int:
             seed_frames=args.seed_frames,
             workers=args.workers,
             repeats=args.repeats,
+            counted=args.counted,
             demos=tuple(args.demos),
             max_demos=args.max_demos,
             demo_fraction=args.demo_fraction,

@@ -21,7 +21,7 @@ import os
 import time
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -87,6 +87,9 @@ class RLConfig:
     repeats: int = 1
     """Plays of each section start TAMP delivers (`SchedulerConfig.repeats`): with short
     sections planning dominates, and each repeat is a section at the price of its steps."""
+    counted: bool = False
+    """The TAMP workers count their planning budgets in work (`RunConfig.counted`): with one
+    worker, a run then delivers the same section starts however loaded the machine is."""
     backend: str = "local"
     strategy: str = "permissive"
     fill: str = ""
@@ -292,6 +295,8 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         step_limit=config.step_limit,
         repeats=config.repeats,
     )
+    if config.counted:
+        scheduler = replace(scheduler, run=scheduler.run.counted())
     with TampScheduler(scheduler) as env:
         state = TrainingState.fresh(_agent(config, reference, action, env), config)
         if demos:

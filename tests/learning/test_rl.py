@@ -398,6 +398,21 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     assert len((folder / "log.csv").read_text().splitlines()) == longer.episodes + 1
 
 
+def test_a_counted_run_repeats_frame_by_frame(tmp_path: Path) -> None:
+    logs = []
+    for run in ("first", "again"):
+        config = _square_insert(
+            tmp_path / run,
+            agent=AgentConfig(mode="init", critic_hidden=32, batch_size=16),
+            seed_frames=4,
+            counted=True,
+        )
+        train_rl(config)
+        rows = (tmp_path / run / "rl" / "insert" / "log.csv").read_text().splitlines()
+        logs.append([row.rsplit(",", 1)[0] for row in rows])  # all but the seconds
+    assert len(logs[0]) > 3 and logs[0] == logs[1]
+
+
 def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
