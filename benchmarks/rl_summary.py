@@ -91,6 +91,10 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
         ("BC", "counted-budgets/tool_hang-bc.json"),
         ("SPIRE (both finetuned, defaults)", "counted-budgets/tool_hang-both.json"),
         ("hang finetuned, defaults", "counted-budgets/tool_hang-hang-only.json"),
+        (
+            "hang finetuned, demos, 30k frames, selection",
+            "rl-select/tool_hang-hang-demos-30k-select-counted.json",
+        ),
     ],
 }
 
