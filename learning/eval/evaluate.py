@@ -38,7 +38,7 @@ class EvalConfig:
     counted: bool = True
     """Planning budgets counted in work, not seconds (`RunConfig.counted`): an episode plays the
     same however loaded the machine is, so two evaluations of one policy on the same seeds
-    agree, whatever else runs beside them. False for `run`'s own budgets, as timed."""
+    agree, whatever else runs beside them. False to keep `run`'s budgets as they are."""
 
     def __post_init__(self) -> None:
         if self.episodes < 1 or self.workers < 1:

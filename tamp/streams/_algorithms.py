@@ -6,8 +6,9 @@ See `reference/stream-planning.md` for the ideas; in short:
   made more expensive;
 - adaptive keeps a queue of skeletons and their partial bindings, and alternates optimistic
   search with sampling of the queue, `search_sample_ratio` seconds of sampling per second of
-  search (or `round_attempts` binding attempts per round), so that no skeleton starves and none hogs the time; while a round of sampling gets
-  some binding further than any before it, the next round samples again instead of searching.
+  search (or `round_attempts` binding attempts per round), so that no skeleton starves and
+  none hogs the time; while a round of sampling gets some binding further than any before it,
+  the next round samples again instead of searching.
 """
 
 from __future__ import annotations
