@@ -5,7 +5,7 @@
                             [--kl-alphas ""] [--episodes 50] [--workers 2] [--actions place-on]
                             [--repeats 4] [--with-demos] [--std 0.2,0.05] [--critic-warmup U]
                             [--agent kl_std_floor=0.3,discount=0.95]
-                            [--select-every 4000] [--select-episodes 20]
+                            [--select-every 4000] [--select-episodes 20] [--counted]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
@@ -17,7 +17,9 @@ seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
 modes (`RLConfig.demos`; RL from scratch stays without); `--std` and `--critic-warmup` set their
 exploration deviation and critic warm-up, and `--agent` any other numeric `AgentConfig` field of
 theirs (and `noise`). `--select-every` validates each action's policy every that many frames
-(and at the start) on seeds 2000.. and deploys the best (`RLConfig.select_every`). Each
+(and at the start) on seeds 2000.. and deploys the best (`RLConfig.select_every`).
+`--counted` has the TAMP workers count their planning budgets (`RLConfig.counted`; the
+evaluations count theirs always, as `tamp eval` does). Each
 variant, named after every setting that changes its training, trains in its own folder,
 benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
 Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
@@ -106,6 +108,7 @@ def finetune(
             fill="scripted" if mode == "scratch" else str(bc),
             select_every=args.select_every,
             select_episodes=args.select_episodes,
+            counted=args.counted,
         )
         result = train_rl(config)
         if args.select_every:
@@ -170,6 +173,8 @@ def variant(mode: str, alpha: float | None, args: Any) -> str:
         name += f"-repeats{args.repeats}"
     if args.select_every:
         name += f"-select{args.select_every}x{args.select_episodes}"
+    if args.counted:
+        name += "-counted"
     if args.actions:
         name += "-" + args.actions.replace(",", "+")
     return name
@@ -206,6 +211,9 @@ def main() -> int:
         help="frames between validations (0: deploy the last)",
     )
     parser.add_argument("--select-episodes", type=int, default=20, help="rollouts per validation")
+    parser.add_argument(
+        "--counted", action="store_true", help="the TAMP workers count their planning budgets"
+    )
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
     results: dict[str, Any] = {
@@ -220,6 +228,7 @@ def main() -> int:
         "actions": args.actions or "all",
         "select_every": args.select_every,
         "select_episodes": args.select_episodes,
+        "counted": args.counted,
         "tasks": {},
     }
     for task in (t for t in args.tasks.split(",") if t):
