@@ -45,6 +45,11 @@ EXIT_NO_PLAN = 1
 EXIT_BAD_INPUT = 2
 
 
+_COUNTED_HELP = (
+    "count planning budgets in work, not seconds: an episode plays the same under any load"
+)
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="tamp", description="Task and motion planning.")
     commands = parser.add_subparsers(dest="command", required=True)
@@ -108,7 +113,7 @@ def _parser() -> argparse.ArgumentParser:
     run.add_argument(
         "--counted",
         action="store_true",
-        help="count planning budgets in work, not seconds: an episode plays the same under any load",
+        help=_COUNTED_HELP,
     )
     run.add_argument("--json", action="store_true")
 
@@ -127,7 +132,7 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument(
         "--counted",
         action="store_true",
-        help="count planning budgets in work, not seconds: an episode plays the same under any load",
+        help=_COUNTED_HELP,
     )
 
     train = commands.add_parser("train", help="train the skill of one learned action")
