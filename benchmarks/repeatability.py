@@ -139,9 +139,8 @@ def main() -> None:
             f"  planning median {row['median_planning_seconds_quiet']:.2f} s quiet,"
             f" {row['median_planning_seconds_loaded']:.2f} s loaded"
         )
-    print(
-        f"counted / timed planning seconds, median per episode: {result['median_planning_ratio_counted_to_timed']}"
-    )
+    ratio_text = result["median_planning_ratio_counted_to_timed"]
+    print(f"counted / timed planning seconds, median per episode: {ratio_text}")
 
 
 if __name__ == "__main__":
