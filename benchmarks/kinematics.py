@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import platform
 import statistics
 import time
@@ -79,11 +80,14 @@ def main() -> None:
         grasp_count = placement_count = 0
         start = time.perf_counter()
         for body in instance.spec.objects:
-            for _, _ in zip(
-                sample_grasps(body, rng, kind="top", part=definition.grasp_parts.get(body.name)),
-                range(500),
-                strict=False,
-            ):
+            grasps = sample_grasps(
+                body,
+                rng,
+                kind="top",
+                part=definition.grasp_parts.get(body.name),
+                lever=definition.grasp_levers.get(body.name, math.inf),
+            )
+            for _, _ in zip(grasps, range(500), strict=False):
                 grasp_count += 1
         grasp_seconds = time.perf_counter() - start
         start = time.perf_counter()

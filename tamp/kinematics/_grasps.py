@@ -9,6 +9,9 @@ opening it needs. The gripper approaches along G's z. Samplers by part shape:
 - cylinders: top grasps at any angle about the axis, side grasps from any direction; lying on
   their side, top grasps across the diameter anywhere along them;
 - meshes: antipodal grasps, two surface points whose normals oppose, found by ray casting.
+
+A friction grip far from an object's centre of mass lets a long object pivot about the fingers'
+closing axis under its own weight; a `lever` keeps the grasps near it.
 """
 
 from __future__ import annotations
@@ -21,7 +24,7 @@ from typing import cast
 import numpy as np
 from numpy.typing import NDArray
 
-from worlds.mass import highest_point, lowest_point
+from worlds.mass import highest_point, lowest_point, mass_properties
 from worlds.pose import Pose
 from worlds.robot import FINGERTIP_REACH, MAX_FINGER_WIDTH
 from worlds.spec import Body, Box, Cylinder, Mesh, Part
@@ -68,8 +71,20 @@ def _frame(z_axis: np.ndarray, y_axis: np.ndarray, origin: np.ndarray) -> Pose:
     return Pose.from_matrix(matrix)
 
 
-def _box_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Grasp]:
+def _slide(rng: np.random.Generator, limit: float, centre: float, lever: float) -> float:
+    """A position in [-limit, limit] within `lever` of `centre` (the nearest end to `centre` if
+    none is that close)."""
+    low, high = max(-limit, centre - lever), min(limit, centre + lever)
+    if low > high:
+        return float(np.clip(centre, -limit, limit))
+    return float(rng.uniform(low, high))
+
+
+def _box_grasps(
+    part: Part, rng: np.random.Generator, kind: str, p_BC: NDArray[np.float64], lever: float
+) -> Iterator[Grasp]:
     assert isinstance(part.shape, Box)
+    p_PC = part.pose.inverse().transform(p_BC)
     hx, hy, hz = part.shape.half_extents
     half = np.array([hx, hy, hz])
     options = []
@@ -115,7 +130,7 @@ def _box_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Gra
     while True:
         label, z, y, origin, width, slide_axis, slide = options[int(rng.integers(len(options)))]
         point = origin.copy()
-        point[slide_axis] += rng.uniform(-slide, slide)
+        point[slide_axis] += _slide(rng, slide, float(p_PC[slide_axis]), lever)
         flip = 1.0 if rng.random() < 0.5 else -1.0  # the gripper is symmetric: both ways round
         X_PG = _frame(z, flip * y, point)
         yield Grasp(
@@ -124,19 +139,25 @@ def _box_grasps(part: Part, rng: np.random.Generator, kind: str) -> Iterator[Gra
 
 
 def _cylinder_grasps(
-    part: Part, rng: np.random.Generator, kind: str, up: NDArray[np.float64]
+    part: Part,
+    rng: np.random.Generator,
+    kind: str,
+    up: NDArray[np.float64],
+    p_BC: NDArray[np.float64],
+    lever: float,
 ) -> Iterator[Grasp]:
     assert isinstance(part.shape, Cylinder)
     r, h = part.shape.radius, part.shape.half_height
     if abs(float(part.pose.rotation()[:, 2] @ up)) < math.cos(math.pi / 4):
-        yield from _lying_cylinder_grasps(part, rng, up)
+        yield from _lying_cylinder_grasps(part, rng, up, p_BC, lever)
         return
+    p_PC = part.pose.inverse().transform(p_BC)
     while True:
         angle = rng.uniform(-math.pi, math.pi)
         radial = np.array([math.cos(angle), math.sin(angle), 0.0])
         tangent = np.array([-math.sin(angle), math.cos(angle), 0.0])
         if kind != "top" and 2 * r < _FIT and rng.random() < 0.5:
-            height = rng.uniform(-max(0.0, h - 0.01), max(0.0, h - 0.01))
+            height = _slide(rng, max(0.0, h - 0.01), float(p_PC[2]), lever)
             X_PG = _frame(
                 -radial, tangent, radial * (r - min(_DEPTH, r)) + np.array([0, 0, height])
             )
@@ -151,7 +172,11 @@ def _cylinder_grasps(
 
 
 def _lying_cylinder_grasps(
-    part: Part, rng: np.random.Generator, up: NDArray[np.float64]
+    part: Part,
+    rng: np.random.Generator,
+    up: NDArray[np.float64],
+    p_BC: NDArray[np.float64],
+    lever: float,
 ) -> Iterator[Grasp]:
     """Top grasps of a cylinder on its side: straight down along `up`, the fingers across its
     diameter, anywhere along it (from its end, the only top a standing cylinder has, the hand
@@ -163,8 +188,9 @@ def _lying_cylinder_grasps(
     axis = part.pose.rotation()[:, 2]
     across = np.cross(axis, up)
     centre = np.array(part.pose.xyz)
+    centre_of_mass = float((np.asarray(p_BC) - centre) @ axis)
     while True:
-        along = rng.uniform(-max(0.0, h - 0.01), max(0.0, h - 0.01))
+        along = _slide(rng, max(0.0, h - 0.01), centre_of_mass, lever)
         flip = 1.0 if rng.random() < 0.5 else -1.0
         origin = centre + axis * along + up * (r - min(_DEPTH, r))
         yield Grasp(_frame(-up, flip * across, origin).inverse(), 2 * r, "top")
@@ -188,7 +214,9 @@ def _ray_hits(origin: np.ndarray, direction: np.ndarray, triangles: np.ndarray) 
     return hits
 
 
-def _antipodal_grasps(part: Part, rng: np.random.Generator) -> Iterator[Grasp]:
+def _antipodal_grasps(
+    part: Part, rng: np.random.Generator, p_BC: NDArray[np.float64], lever: float
+) -> Iterator[Grasp]:
     import trimesh
 
     assert isinstance(part.shape, Mesh)
@@ -207,6 +235,8 @@ def _antipodal_grasps(part: Part, rng: np.random.Generator) -> Iterator[Grasp]:
             continue
         other = start - normal * width
         center = (start + other) / 2
+        if np.linalg.norm(part.pose.transform(center) - p_BC) > lever:
+            continue
         y = -normal
         # Approach from above where possible: the z axis orthogonal to the closing direction.
         z = np.array([0.0, 0.0, -1.0]) - y * y[2]
@@ -257,19 +287,23 @@ def sample_grasps(
     part: str | None = None,
     R_WO: NDArray[np.float64] | None = None,
     up: NDArray[np.float64] | None = None,
+    lever: float = math.inf,
 ) -> Iterator[Grasp]:
     """Grasps of `body` (of its part named `part`, if given), forever or until none exist.
     `kind` "top" keeps to top grasps (and handles). Given the object's orientation `R_WO`,
     "top" is the side that is up in the world: a box that fell on its side is grasped from
     above, not along the table. `up`: the world's vertical in the body's frame (its z by
-    default; `R_WO` gives it), which a cylinder lying on its side is grasped along."""
+    default; `R_WO` gives it), which a cylinder lying on its side is grasped along. `lever`:
+    metres a grasp may be from the body's centre of mass along the part (an antipodal one: in
+    any direction); where no grasp is that close, the part's nearest end to it."""
     if R_WO is not None:
         X_RO = resting_frame(R_WO).inverse()
         up_R = X_RO.rotation() @ (np.asarray(R_WO).T @ np.array([0.0, 0.0, 1.0]))
         if not np.allclose(X_RO.rotation(), np.eye(3)):
             turned = tuple(_upright(replace(p, pose=X_RO @ p.pose)) for p in body.base.parts)
             resting = replace(body, links=(replace(body.base, parts=turned), *body.links[1:]))
-            for in_resting in sample_grasps(resting, rng, kind=kind, part=part, up=up_R):
+            turned_grasps = sample_grasps(resting, rng, kind=kind, part=part, up=up_R, lever=lever)
+            for in_resting in turned_grasps:
                 yield replace(in_resting, X_GO=in_resting.X_GO @ X_RO)  # X_GR @ X_RO
             return
     parts = [p for p in body.base.parts if part is None or p.name == part]
@@ -277,14 +311,16 @@ def sample_grasps(
         raise ValueError(f"{body.name} has no part named {part!r}")
     floor = lowest_point(body.base.parts)
     vertical = np.array([0.0, 0.0, 1.0]) if up is None else np.asarray(up, dtype=float)
+    # The centre of mass only matters within a finite lever (and a mesh's costs a trimesh load).
+    p_BC = np.array(mass_properties(body.base).center) if math.isfinite(lever) else np.zeros(3)
     generators = []
     for candidate in parts:
         if isinstance(candidate.shape, Box):
-            grasps = _box_grasps(candidate, rng, kind)
+            grasps = _box_grasps(candidate, rng, kind, p_BC, lever)
         elif isinstance(candidate.shape, Cylinder):
-            grasps = _cylinder_grasps(candidate, rng, kind, vertical)
+            grasps = _cylinder_grasps(candidate, rng, kind, vertical, p_BC, lever)
         else:
-            grasps = _antipodal_grasps(candidate, rng)
+            grasps = _antipodal_grasps(candidate, rng, p_BC, lever)
         top = highest_point((candidate,))
         if top - floor - _FLOOR_CLEARANCE >= _MIN_CONTACT:  # else too thin to pinch off the table
             generators.append((grasps, top))

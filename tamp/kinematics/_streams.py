@@ -98,6 +98,9 @@ class Scene:
     """Per learned action name."""
     grasp_parts: Mapping[str, str] = field(default_factory=dict)
     """Objects grasped by a named part only (the nut by its handle)."""
+    grasp_levers: Mapping[str, float] = field(default_factory=dict)
+    """Objects grasped near their centre of mass: metres a grasp may be from it along the part
+    (`sample_grasps`'s `lever`); the others anywhere on it."""
     pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     """Fixtures the gripper may touch when picking an object (a drawer holding it: its state in
     the kinematic model is the initial one, closed)."""
@@ -137,7 +140,8 @@ class RobotStreams:
         # From above where the object lies now (placements keep its orientation).
         R_WO = self.scene.world.pose(obj).rotation()
         part = self.scene.grasp_parts.get(obj)
-        for grasp in sample_grasps(body, rng, kind="top", part=part, R_WO=R_WO):
+        lever = self.scene.grasp_levers.get(obj, math.inf)
+        for grasp in sample_grasps(body, rng, kind="top", part=part, R_WO=R_WO, lever=lever):
             yield (grasp,)
 
     def inverse_kinematics(

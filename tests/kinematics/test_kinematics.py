@@ -270,6 +270,41 @@ def test_placements_rest_on_their_surface() -> None:
         assert pose.xyz[2] == pytest.approx(1e-4)
 
 
+def test_a_lever_keeps_grasps_near_the_centre_of_mass() -> None:
+    """Tool Hang's frame, held by its bar near the end, pivoted between the fingers and fell."""
+    ell = parse_world(
+        "name: w\nobjects:\n  ell:\n    mass: 0.1\n    region: {x: [0, 0], y: [0, 0]}\n"
+        "    parts:\n"
+        "      - {name: bar, box: [0.09, 0.004, 0.004], at: {xyz: [0.09, 0, 0.004]}}\n"
+        "      - {name: arm, box: [0.004, 0.05, 0.004], at: {xyz: [0.18, 0.05, 0.004]}}\n"
+    ).body("ell")
+    centre = 0.09 * (0.18 * 0.18 + 0.1 * 0.36) / (0.18 * 0.18 + 0.1 * 0.18)  # x, by volume
+
+    def along(lever: float, seed: int = 0) -> list[float]:
+        grasps = sample_grasps(
+            ell, np.random.default_rng(seed), kind="top", part="bar", lever=lever
+        )
+        return [g.X_GO.inverse().xyz[0] for g, _ in zip(grasps, range(200), strict=False)]
+
+    anywhere, near = along(math.inf), along(0.03)
+    assert min(anywhere) < 0.03 and max(anywhere) > 0.15  # the whole bar but its last 1 cm
+    assert all(abs(x - centre) <= 0.03 + 1e-9 for x in near)
+    assert max(near) - min(near) > 0.05  # spread over the window, not at one spot
+    # Without a finite lever the draws are those of before it existed: seeded plans stay put.
+    assert along(math.inf, 3) == along(1e9, 3)
+    # A window off the part ends at the part's nearest end to the centre of mass: a handle
+    # sticking out of a heavy hub is held by its root.
+    hub = parse_world(
+        "name: w\nobjects:\n  hub:\n    mass: 0.1\n    region: {x: [0, 0], y: [0, 0]}\n"
+        "    parts:\n"
+        "      - {name: body, box: [0.03, 0.03, 0.01], at: {xyz: [0, 0, 0.01]}}\n"
+        "      - {name: handle, box: [0.05, 0.01, 0.01], at: {xyz: [0.08, 0, 0.01]}}\n"
+    ).body("hub")
+    grasps = sample_grasps(hub, np.random.default_rng(1), kind="top", part="handle", lever=0.01)
+    xs = {round(g.X_GO.inverse().xyz[0], 9) for g, _ in zip(grasps, range(20), strict=False)}
+    assert xs == {0.04}  # the handle's slide runs 4-12 cm out; the centre of mass 2.9 cm
+
+
 def test_top_grasps_keep_the_fingertips_off_the_table() -> None:
     thin = parse_world(
         "name: w\nobjects:\n  plate:\n    mass: 0.05\n    region: {x: [0, 0], y: [0, 0]}\n"

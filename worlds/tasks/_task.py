@@ -50,6 +50,8 @@ class TaskDefinition:
     """Task facts for the initial state, e.g. ``(Peg peg)``."""
     pre_actions: Mapping[str, PreActionSpec] = field(default_factory=dict)
     grasp_parts: Mapping[str, str] = field(default_factory=dict)
+    grasp_levers: Mapping[str, float] = field(default_factory=dict)
+    """Objects grasped near their centre of mass (`Scene.grasp_levers`)."""
     pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     achievements: Mapping[str, Success] = field(default_factory=dict)
     """Facts the learned actions achieve, each with its test on the physics state (read back by
@@ -207,6 +209,7 @@ class TaskInstance:
             self.spec,
             pre_actions=self.definition.pre_actions,
             grasp_parts=self.definition.grasp_parts,
+            grasp_levers=self.definition.grasp_levers,
             pick_ignores=self.definition.pick_ignores,
             ik=ik or IkConfig(),
             **options,

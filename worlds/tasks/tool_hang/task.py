@@ -41,6 +41,13 @@ ARM_START, ARM_END = np.array([0.18, 0.0, 0.00375]), np.array([0.18, 0.095, 0.00
 
 RING_INNER, FRAME_THICKNESS = 0.0105, 0.0075
 
+FRAME_LEVER = 0.03
+"""Metres a grasp of the frame's bar may be from the frame's centre of mass (12.3 cm up the
+bar): held nearer the bar's end, the frame pivots between the fingers on the way to the stand.
+Of 30 scripted episodes it turned 20 degrees or more, or fell, in 4, all from grasps 1.4-4.7 cm
+up the bar; a frame that fell can lie upside down, which no pre-insert configuration can take
+(`history/grasp-lever/`). Within 3 cm of the centre the most it turned was 8 degrees."""
+
 
 SEATED = 0.01
 """Metres the frame's end may stand above the socket's floor once inserted: 3 of the socket's 4
@@ -113,6 +120,7 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"frame": "bar", "tool": "handle"},
+    grasp_levers={"frame": FRAME_LEVER},
     achievements={
         "(Inserted frame stand insert-policy)": frame_inserted,
         "(Hung tool frame hang-policy)": success,
