@@ -222,6 +222,22 @@ def test_a_held_object_can_go_back_where_the_episode_started_it() -> None:
     assert problem.values["p0-frame"] == instance.poses["frame"]
 
 
+def test_tool_hang_grasps_its_frame_and_tool_near_their_centres_of_mass() -> None:
+    """Held near the bar's end, the frame pivoted between the fingers and fell upside down."""
+    from tamp.kinematics._streams import RobotStreams
+    from worlds.mass import mass_properties
+    from worlds.tasks.tool_hang.task import FRAME_LEVER, TOOL_LEVER
+
+    instance = sample_task(TASKS["tool_hang"], 0)
+    streams = RobotStreams(instance.scene())
+    for name, lever in (("frame", FRAME_LEVER), ("tool", TOOL_LEVER)):
+        centre = mass_properties(instance.spec.body(name).base).center[0]
+        grasps = streams.sample_grasp(name, np.random.default_rng(0))
+        along = [g.X_GO.inverse().xyz[0] for (g,), _ in zip(grasps, range(100), strict=False)]
+        assert all(abs(x - centre) <= lever + 1e-9 for x in along), name
+        assert max(along) - min(along) > lever, name  # spread over the window
+
+
 def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
     from worlds.tasks.tool_hang.task import SOCKET, frame_inserted
 

@@ -48,6 +48,12 @@ Of 30 scripted episodes it turned 20 degrees or more, or fell, in 4, all from gr
 up the bar; a frame that fell can lie upside down, which no pre-insert configuration can take
 (`history/grasp-lever/`). Within 3 cm of the centre the most it turned was 8 degrees."""
 
+TOOL_LEVER = 0.035
+"""Metres a grasp of the tool's handle may be from the tool's centre of mass (8.5 cm out from
+the ring's centre). With grasps anywhere on the handle, BC's hang failed 5 of the 19 episodes
+that held the tool more than 12 cm out (one of them after the tool turned 31 degrees in the
+hand), and 2 of the 29 that held it nearer (`history/grasp-lever/`)."""
+
 
 SEATED = 0.01
 """Metres the frame's end may stand above the socket's floor once inserted: 3 of the socket's 4
@@ -120,7 +126,7 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"frame": "bar", "tool": "handle"},
-    grasp_levers={"frame": FRAME_LEVER},
+    grasp_levers={"frame": FRAME_LEVER, "tool": TOOL_LEVER},
     achievements={
         "(Inserted frame stand insert-policy)": frame_inserted,
         "(Hung tool frame hang-policy)": success,
