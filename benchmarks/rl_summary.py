@@ -98,6 +98,25 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
     ],
 }
 
+# Tool Hang's frame and tool held near their centres of mass (96e9d77), counted: (label, seeds,
+# `tamp eval --json` file under history/); the policies are the rows above with the same names.
+LEVERS: list[tuple[str, str, str]] = [
+    ("BC", "1000-1049", "grasp-lever/bc-levers-1000.json"),
+    ("SPIRE (both finetuned, defaults)", "1000-1049", "grasp-lever/spire-levers-1000.json"),
+    ("hang finetuned, defaults", "1000-1049", "grasp-lever/hang-only-levers-1000.json"),
+    (
+        "hang finetuned, demos, 30k frames, selection",
+        "1000-1049",
+        "grasp-lever/hang30k-levers-1000.json",
+    ),
+    ("BC", "1050-1149", "grasp-lever/bc-levers-1050.json"),
+    (
+        "hang finetuned, demos, 30k frames, selection",
+        "1050-1149",
+        "grasp-lever/hang30k-levers-1050.json",
+    ),
+]
+
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
     """The evaluation standing for `method` on `task`, with its source; None if none is kept."""
@@ -193,6 +212,17 @@ def main() -> int:
         "since db3490f; the runs above timed them). Rows of one task share every plan and "
         "start up to the first action whose policy differs, so they differ only from where "
         "their policies do. Square's policies were not kept.\n\n" + "\n".join(counted) + "\n"
+    )
+    levers = ["| policies | seeds | success | steps | source |", "|---|---|---|---|---|"]
+    for label, seeds, name in LEVERS:
+        success, steps = ours(read("tool_hang", name, None))
+        levers.append(f"| {label} | {seeds} | {success} | {steps} | `history/{name}` |")
+    text += (
+        "\n## Tool Hang, its frame and tool held near their centres of mass\n\nFrom 96e9d77 "
+        "Tool Hang grasps its frame within 3 cm of its centre of mass and its tool within "
+        "3.5 cm (`history/grasp-lever/`). The same policies as above, counted. The tool's "
+        "window was chosen from BC's episodes on seeds 1000-1049; 1050-1149 were held "
+        "out.\n\n" + "\n".join(levers) + "\n"
     )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)

@@ -290,7 +290,7 @@ def test_a_lever_keeps_grasps_near_the_centre_of_mass() -> None:
     assert min(anywhere) < 0.03 and max(anywhere) > 0.15  # the whole bar but its last 1 cm
     assert all(abs(x - centre) <= 0.03 + 1e-9 for x in near)
     assert max(near) - min(near) > 0.05  # spread over the window, not at one spot
-    # Without a finite lever the draws are those of before it existed: seeded plans stay put.
+    # No lever is the whole part: a lever longer than the part draws the same grasps.
     assert along(math.inf, 3) == along(1e9, 3)
     # A window off the part ends at the part's nearest end to the centre of mass: a handle
     # sticking out of a heavy hub is held by its root.
