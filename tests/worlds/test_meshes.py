@@ -3,6 +3,7 @@ antipodal grasps."""
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -86,3 +87,20 @@ def test_antipodal_grasps_fit_the_fingers(spec) -> None:  # type: ignore[no-unty
         assert grasp.kind == "antipodal" and 0.002 <= grasp.width <= MAX_FINGER_WIDTH
         centre = grasp.X_GO.inverse().xyz
         assert -0.05 < centre[0] < 0.06 and abs(centre[1]) < 0.05 and 0 < centre[2] < 0.1
+
+
+def test_antipodal_grasps_keep_within_a_lever_of_the_centre_of_mass(spec) -> None:  # type: ignore[no-untyped-def]
+
+    mug = spec.body("mug")
+    centre = np.array(mass_properties(mug.base).center)
+
+    def distances(lever: float) -> list[float]:
+        grasps = sample_grasps(mug, np.random.default_rng(2), lever=lever)
+        return [
+            float(np.linalg.norm(np.array(g.X_GO.inverse().xyz) - centre))
+            for g, _ in zip(grasps, range(20), strict=False)
+        ]
+
+    assert max(distances(math.inf)) > 0.04  # the mug's walls, all round
+    near = distances(0.025)
+    assert len(near) == 20 and max(near) <= 0.025 + 1e-9
