@@ -110,6 +110,7 @@ LEVERS: list[tuple[str, str, str]] = [
         "grasp-lever/hang30k-levers-1000.json",
     ),
     ("BC", "1050-1149", "grasp-lever/bc-levers-1050.json"),
+    ("hang finetuned, defaults", "1050-1149", "grasp-lever/hang-only-levers-1050.json"),
     (
         "hang finetuned, demos, 30k frames, selection",
         "1050-1149",
