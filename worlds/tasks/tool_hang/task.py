@@ -50,9 +50,9 @@ up the bar; a frame that fell can lie upside down, which no pre-insert configura
 
 TOOL_LEVER = 0.035
 """Metres a grasp of the tool's handle may be from the tool's centre of mass (8.5 cm out from
-the ring's centre). With grasps anywhere on the handle, BC's hang failed 5 of the 19 episodes
+the ring's centre). With grasps anywhere on the handle, BC failed 5 of the 19 episodes
 that held the tool more than 12 cm out (one of them after the tool turned 31 degrees in the
-hand), and 2 of the 29 that held it nearer (`history/grasp-lever/`)."""
+hand), and 2 of the 30 that held it nearer (`history/grasp-lever/`)."""
 
 
 SEATED = 0.01
