@@ -278,7 +278,8 @@ def test_a_lever_keeps_grasps_near_the_centre_of_mass() -> None:
         "      - {name: bar, box: [0.09, 0.004, 0.004], at: {xyz: [0.09, 0, 0.004]}}\n"
         "      - {name: arm, box: [0.004, 0.05, 0.004], at: {xyz: [0.18, 0.05, 0.004]}}\n"
     ).body("ell")
-    centre = 0.09 * (0.18 * 0.18 + 0.1 * 0.36) / (0.18 * 0.18 + 0.1 * 0.18)  # x, by volume
+    # x, by volume (one cross-section): the 18 cm bar centred at 9 cm, the 10 cm arm at 18
+    centre = (0.18 * 0.09 + 0.10 * 0.18) / (0.18 + 0.10)
 
     def along(lever: float, seed: int = 0) -> list[float]:
         grasps = sample_grasps(

@@ -90,7 +90,6 @@ def test_antipodal_grasps_fit_the_fingers(spec) -> None:  # type: ignore[no-unty
 
 
 def test_antipodal_grasps_keep_within_a_lever_of_the_centre_of_mass(spec) -> None:  # type: ignore[no-untyped-def]
-
     mug = spec.body("mug")
     centre = np.array(mass_properties(mug.base).center)
 
