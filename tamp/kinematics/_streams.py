@@ -11,6 +11,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field, replace
+from itertools import chain, islice
 
 import numpy as np
 
@@ -101,6 +102,10 @@ class Scene:
     grasp_levers: Mapping[str, float] = field(default_factory=dict)
     """Objects grasped near their centre of mass: metres a grasp may be from it along the part
     (`sample_grasps`'s `lever`); the others anywhere on it."""
+    lever_patience: int = 8
+    """Grasps drawn within an object's lever before the rest of its part is drawn as well: on
+    Tool Hang broad, the window of the frame's bar lay where every pick's IK failed (40 of 40),
+    and the episode found no plan."""
     pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
     """Fixtures the gripper may touch when picking an object (a drawer holding it: its state in
     the kinematic model is the initial one, closed)."""
@@ -141,7 +146,11 @@ class RobotStreams:
         R_WO = self.scene.world.pose(obj).rotation()
         part = self.scene.grasp_parts.get(obj)
         lever = self.scene.grasp_levers.get(obj, math.inf)
-        for grasp in sample_grasps(body, rng, kind="top", part=part, R_WO=R_WO, lever=lever):
+        grasps = sample_grasps(body, rng, kind="top", part=part, R_WO=R_WO, lever=lever)
+        if math.isfinite(lever):
+            anywhere = sample_grasps(body, rng, kind="top", part=part, R_WO=R_WO)
+            grasps = chain(islice(grasps, self.scene.lever_patience), anywhere)
+        for grasp in grasps:
             yield (grasp,)
 
     def inverse_kinematics(

@@ -233,9 +233,27 @@ def test_tool_hang_grasps_its_frame_and_tool_near_their_centres_of_mass() -> Non
     for name, lever in (("frame", FRAME_LEVER), ("tool", TOOL_LEVER)):
         centre = mass_properties(instance.spec.body(name).base).center[0]
         grasps = streams.sample_grasp(name, np.random.default_rng(0))
-        along = [g.X_GO.inverse().xyz[0] for (g,), _ in zip(grasps, range(100), strict=False)]
+        window = streams.scene.lever_patience  # then the whole part (the next test)
+        along = [g.X_GO.inverse().xyz[0] for (g,), _ in zip(grasps, range(window), strict=False)]
         assert all(abs(x - centre) <= lever + 1e-9 for x in along), name
-        assert max(along) - min(along) > lever, name  # spread over the window
+        assert max(along) - min(along) > lever / 2, name  # spread over the window
+
+
+def test_a_grasp_window_that_yields_no_plan_gives_way_to_the_whole_part() -> None:
+    """On Tool Hang broad the window of the frame's bar can lie where no pick reaches: after
+    `lever_patience` grasps within it, the rest of the bar is drawn too."""
+    from tamp.kinematics._streams import RobotStreams
+    from worlds.mass import mass_properties
+    from worlds.tasks.tool_hang.task import FRAME_LEVER
+
+    instance = sample_task(TASKS["tool_hang"], 0)
+    scene = instance.scene()
+    centre = mass_properties(instance.spec.body("frame").base).center[0]
+    grasps = RobotStreams(scene).sample_grasp("frame", np.random.default_rng(0))
+    along = [g.X_GO.inverse().xyz[0] for (g,), _ in zip(grasps, range(60), strict=False)]
+    patience = scene.lever_patience
+    assert all(abs(x - centre) <= FRAME_LEVER + 1e-9 for x in along[:patience])
+    assert any(abs(x - centre) > FRAME_LEVER for x in along[patience:])
 
 
 def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
