@@ -7,44 +7,28 @@ handoffs (action, success, steps).
 
 from __future__ import annotations
 
-import math
 import sys
 from dataclasses import replace
 
-import tamp.execution._actions as actions
+from holding_log import holding_motions
+
 from skills.episode import EpisodeConfig, run_task
 from tamp.execution import RunConfig
 
-holds = []
-plain = actions._move_holding
+
+def main() -> None:
+    run = replace(RunConfig(), retry_learned=False).counted()
+    with holding_motions() as holds:
+        for seed in map(int, sys.argv[1:]):
+            config = EpisodeConfig(
+                task="tool_hang", seed=seed, variant="broad", skills="scripted", run=run
+            )
+            _, report = run_task(config)
+            rows = [(h["obj"], h["grasp_in_obj"][0], h["turn"], h["reason"]) for h in holds]
+            holds.clear()
+            handoffs = [(h.action, h.success, h.steps) for h in report.handoffs]
+            print(seed, report.outcome.value, rows, handoffs, flush=True)
 
 
-def logged(world, values, config, tracking):
-    reason = plain(world, values, config, tracking)
-    _, _, _, obj, grasp = values
-    X_GO = world.grasp_pose().inverse() @ world.pose(obj)
-    holds.append(
-        (
-            obj,
-            round(grasp.X_GO.inverse().xyz[0], 4),
-            round(math.degrees(X_GO.angle_to(grasp.X_GO)), 1),
-            reason,
-        )
-    )
-    return reason
-
-
-actions._RUNNERS["move_holding"] = logged
-run = replace(RunConfig(), retry_learned=False).counted()
-for seed in map(int, sys.argv[1:]):
-    holds.clear()
-    _, report = run_task(
-        EpisodeConfig(task="tool_hang", seed=seed, variant="broad", skills="scripted", run=run)
-    )
-    print(
-        seed,
-        report.outcome.value,
-        holds,
-        [(h.action, h.success, h.steps) for h in report.handoffs],
-        flush=True,
-    )
+if __name__ == "__main__":
+    main()

@@ -8,7 +8,6 @@ Arguments: the seed, the plans to run first, the replan's seconds.
 
 from __future__ import annotations
 
-import collections
 import sys
 from dataclasses import replace
 
@@ -17,6 +16,7 @@ import numpy as np
 from skills.episode import EpisodeConfig, load_registry
 from tamp.execution import RunConfig, plan_seed, run_episode
 from tamp.streams import solve
+from tamp.viz import stream_summaries
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS, sample_task
 
@@ -41,12 +41,8 @@ def main() -> None:
     solve_config = replace(RunConfig().solve, seed=plan_seed(0, seed, plans), max_time=seconds)
     result = solve(instance.stream_problem(instance.scene(), state), solve_config)
     print(f"replan: {result.status.value} ({result.reason})")
-    calls, failed = collections.Counter(), collections.Counter()
-    for call in result.trace.calls:
-        calls[call.stream] += 1
-        failed[call.stream] += call.failed
-    for stream in calls:
-        print(f"  {stream}: {calls[stream]} calls, {failed[stream]} failed")
+    for row in stream_summaries(result.trace):
+        print(f"  {row.stream}: {row.calls} calls, {row.failed} failed")
 
 
 if __name__ == "__main__":
