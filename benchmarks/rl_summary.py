@@ -99,22 +99,37 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
 }
 
 # Tool Hang's frame and tool held near their centres of mass (96e9d77), counted: (label, seeds,
-# `tamp eval --json` file under history/); the policies are the rows above with the same names.
-LEVERS: list[tuple[str, str, str]] = [
-    ("BC", "1000-1049", "grasp-lever/bc-levers-1000.json"),
-    ("SPIRE (both finetuned, defaults)", "1000-1049", "grasp-lever/spire-levers-1000.json"),
-    ("hang finetuned, defaults", "1000-1049", "grasp-lever/hang-only-levers-1000.json"),
+# file under history/, its row as in `CELLS`); the policies are the rows above with the same
+# names, but for the hang trained from the levers' starts.
+LEVERS: list[tuple[str, str, str, str | None]] = [
+    ("BC", "1000-1049", "grasp-lever/bc-levers-1000.json", None),
+    ("SPIRE (both finetuned, defaults)", "1000-1049", "grasp-lever/spire-levers-1000.json", None),
+    ("hang finetuned, defaults", "1000-1049", "grasp-lever/hang-only-levers-1000.json", None),
     (
         "hang finetuned, demos, 30k frames, selection",
         "1000-1049",
         "grasp-lever/hang30k-levers-1000.json",
+        None,
     ),
-    ("BC", "1050-1149", "grasp-lever/bc-levers-1050.json"),
-    ("hang finetuned, defaults", "1050-1149", "grasp-lever/hang-only-levers-1050.json"),
+    (
+        "hang finetuned from the levers' starts, demos, 20k frames, selection",
+        "1000-1049",
+        "grasp-lever/hang-levers-20k.json",
+        "init-demos-repeats4-select5000x20-counted-hang",
+    ),
+    ("BC", "1050-1149", "grasp-lever/bc-levers-1050.json", None),
+    ("hang finetuned, defaults", "1050-1149", "grasp-lever/hang-only-levers-1050.json", None),
     (
         "hang finetuned, demos, 30k frames, selection",
         "1050-1149",
         "grasp-lever/hang30k-levers-1050.json",
+        None,
+    ),
+    (
+        "hang finetuned from the levers' starts, demos, 20k frames, selection",
+        "1050-1149",
+        "grasp-lever/hang-levers-20k-1050.json",
+        None,
     ),
 ]
 
@@ -215,8 +230,8 @@ def main() -> int:
         "their policies do. Square's policies were not kept.\n\n" + "\n".join(counted) + "\n"
     )
     levers = ["| policies | seeds | success | steps | source |", "|---|---|---|---|---|"]
-    for label, seeds, name in LEVERS:
-        success, steps = ours(read("tool_hang", name, None))
+    for label, seeds, name, row in LEVERS:
+        success, steps = ours(read("tool_hang", name, row))
         levers.append(f"| {label} | {seeds} | {success} | {steps} | `history/{name}` |")
     text += (
         "\n## Tool Hang, its frame and tool held near their centres of mass\n\nFrom 96e9d77 "
