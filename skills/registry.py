@@ -17,21 +17,28 @@ import numpy as np
 from skills.control import ControlConfig, let_go, retreat
 from skills.observation import ObservationSpec
 from skills.section import Section
-from skills.skill import ClassicalSkill, LearnedSkill, Policy, Recorder
+from skills.skill import ClassicalSkill, LearnedSkill, Policy, Recorder, SectionResult
 from tamp.errors import SkillError
 from tamp.execution import CLASSICAL, ExecutionConfig, Handoff, LearnedHandler
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TaskInstance
-from worlds.tasks._success import pinched
+from worlds.tasks._success import pinched, touching
 
 
 class SkillRegistry:
-    def __init__(self, execution: ExecutionConfig | None = None, retreat: float = 0.05) -> None:
+    def __init__(
+        self,
+        execution: ExecutionConfig | None = None,
+        retreat: float = 0.05,
+        clearance: float = 0.05,
+    ) -> None:
         """`retreat`: metres the hand rises after a learned section that failed, or backs off
-        from a fixture it still holds after one that succeeded (0: neither)."""
+        after one that succeeded from a fixture it still holds or from anything within
+        `clearance` metres of it (0: neither; `leave`)."""
         config = execution or ExecutionConfig()
         self.retreat = retreat
+        self.clearance = clearance
         self._classical = {name: ClassicalSkill(name, config) for name in CLASSICAL}
         self._learned: dict[str, LearnedSkill] = {}
 
@@ -77,20 +84,47 @@ class SkillRegistry:
         for name in instance.definition.learned:
             self.learned(name)  # fail before the episode starts, not at its first handoff
 
-        def handle(world: PyBulletWorld, action: PlanAction) -> Handoff:
+        def handle(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
             skill = self.learned(action.name)
             section = Section.of(instance, action, instance.section_steps)
             result = skill.run(world, section, rng, recorder)
-            if self.retreat > 0 and result.success:
-                # A handle or lid edge still in the fingers: the effects hold, but no motion
-                # can start from a hand closed on a fixture (the drawer's knob).
-                if any(pinched(world, body.name) for body in world.spec.fixtures):
-                    let_go(world, self.retreat, skill.control)
-            elif self.retreat > 0:
-                # A section cut short leaves the hand against something; the replan cannot
-                # start a motion in collision. What the hand holds, it keeps.
-                holding = any(pinched(world, body.name) for body in world.spec.objects)
-                retreat(world, self.retreat, 1.0 if holding else -1.0, skill.control)
+            self.leave(world, section, result, skill.control, last=last)
             return Handoff(action.name, action.args, result.success, result.steps, result.reason)
 
         return handle
+
+    def leave(
+        self,
+        world: PyBulletWorld,
+        section: Section,
+        result: SectionResult,
+        control: ControlConfig,
+        *,
+        last: bool = True,
+    ) -> None:
+        """Free the hand after a section, for the motion the replan will start from here.
+
+        After a success, the fingers let go of a fixture they still hold and, when the section
+        released an object and no learned action follows (`last`), back away from anything
+        within `clearance`; after a failure the hand rises, keeping what it holds."""
+        if self.retreat <= 0 or section.instance.definition.success(world):
+            return  # nothing follows the task's end (and backing off a hung tool unhung it)
+        if not result.success:
+            # A section cut short leaves the hand against something; the replan cannot
+            # start a motion in collision.
+            holding = any(pinched(world, body.name) for body in world.spec.objects)
+            retreat(world, self.retreat, 1.0 if holding else -1.0, control)
+            return
+        # A handle or lid edge still in the fingers: the effects hold, but no motion can start
+        # from a hand closed on a fixture (the drawer's knob). A hand left beside what it let
+        # go of backs away too: the next motion, planned from there with the fingers wide
+        # open, started in collision or grazed it, and knocked Tool Hang's frame out of its
+        # socket (`history/leave-released/`). Not before a learned action that goes on from
+        # the hand's place (Coffee's close after its insert).
+        bodies = (*world.spec.objects, *world.spec.fixtures)
+        if any(pinched(world, body.name) for body in world.spec.fixtures) or (
+            last
+            and section.releases
+            and any(touching(world, "robot", body.name, self.clearance) for body in bodies)
+        ):
+            let_go(world, self.retreat, control)

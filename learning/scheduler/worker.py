@@ -97,12 +97,12 @@ class _Worker:
             fill = self.registry.handler(instance, rng)
             handoffs = itertools.count()
 
-            def handle(world: PyBulletWorld, action: PlanAction) -> Handoff:
+            def handle(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
                 index = next(handoffs)
                 if action.name != self.action:
-                    handoff = fill(world, action)
+                    handoff = fill(world, action, last=last)
                 else:
-                    handoff = self._section(world, instance, action, index, k, rng)
+                    handoff = self._section(world, instance, action, index, k, rng, last)
                 if handoff.success:  # the replan that follows is slow too
                     time.sleep(self.config.planning_delay)
                 return handoff
@@ -118,6 +118,7 @@ class _Worker:
         index: int,
         k: int,
         rng: np.random.Generator,
+        last: bool,
     ) -> Handoff:
         steps = self.config.step_limit or instance.section_steps
         section = Section.of(instance, action, steps)
@@ -128,6 +129,7 @@ class _Worker:
                 if play:
                     restore()
                 result = self._play(world, section, spec, ready, play, rng)
+        self.registry.leave(world, section, result, self.skill.control, last=last)
         return Handoff(action.name, action.args, result.success, result.steps, result.reason)
 
     def _play(

@@ -4,9 +4,11 @@ the first learned one, hand that one off, then observe and plan again."""
 from __future__ import annotations
 
 import enum
+import itertools
 import time
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
+from typing import Protocol
 
 import numpy as np
 
@@ -105,9 +107,14 @@ class Failure:
         return f"{self.action}: {self.reason}"
 
 
-LearnedHandler = Callable[[PyBulletWorld, PlanAction], Handoff]
-"""Runs a learned action in the world and says how it went (the replan that follows reads what
-really happened either way)."""
+class LearnedHandler(Protocol):
+    """Runs a learned action in the world and says how it went (the replan that follows reads
+    what really happened either way)."""
+
+    def __call__(self, world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
+        """`last`: no learned action follows `action` in its section, so the hand may leave
+        where it ended (another starts from there: Coffee's close after its insert)."""
+        ...
 
 
 @dataclass
@@ -228,10 +235,9 @@ def _execute(
         if action.name not in CLASSICAL:
             # Learned actions in a row are one section (insert then close): all of it runs
             # before the replan that reads what it did, unless a part fails.
-            for following in plan[index:]:
-                if following.name in CLASSICAL:
-                    break
-                handoff = learned(world, following)
+            section = list(itertools.takewhile(lambda a: a.name not in CLASSICAL, plan[index:]))
+            for k, following in enumerate(section):
+                handoff = learned(world, following, last=k == len(section) - 1)
                 report.handoffs.append(handoff)
                 if not handoff.success:
                     reason = handoff.reason or "its effects do not hold"
@@ -253,7 +259,7 @@ def nominal_outcomes(
     domain = load_domain(instance.definition.folder / "domain.pddl")
     controller = (config or ExecutionConfig()).controller
 
-    def handle(world: PyBulletWorld, action: PlanAction) -> Handoff:
+    def handle(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
         apply_nominal_outcome(world, instance, domain, action, controller)
         return Handoff(action.name, action.args, True)
 

@@ -12,14 +12,16 @@ import pytest
 from tamp.execution import (
     ControllerConfig,
     ExecutionConfig,
+    Handoff,
     Outcome,
+    RunConfig,
     StepStatus,
     execute_classical,
     follow,
     nominal_outcomes,
     run_episode,
 )
-from tamp.execution._loop import _lost
+from tamp.execution._loop import RunReport, _execute, _lost
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
@@ -87,6 +89,22 @@ def test_a_learned_action_is_not_executed_as_a_classical_one(
         execute_classical(world, plan[3], ExecutionConfig())
 
 
+def test_learned_actions_in_a_row_are_one_section_told_which_ends_it(
+    world: PyBulletWorld,
+) -> None:
+    """Coffee's close starts where its insert left the hand: only the section's last handoff
+    may move the hand away, and the loop stops there, before the move, for the replan."""
+    calls: list[tuple[str, bool]] = []
+
+    def handle(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
+        calls.append((action.name, last))
+        return Handoff(action.name, action.args, True)
+
+    plan = tuple(PlanAction(name, (), ()) for name in ("insert", "close", "move"))
+    assert _execute(world, plan, handle, RunConfig(), RunReport()) is None
+    assert calls == [("insert", False), ("close", True)]
+
+
 def test_an_episode_runs_algorithm_1_to_the_physical_success(
     world: PyBulletWorld, square: TaskInstance
 ) -> None:
@@ -149,7 +167,7 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
     """A replan from nearly the state of the last one must not draw the same samples: with one
     seed, the move that had just been blocked at its goal was planned to that goal again. Nor
     may two episodes: every Coffee episode put the pod in with the wrist at one angle."""
-    from tamp.execution import Handoff, RunConfig, _loop
+    from tamp.execution import _loop
 
     seeds: list[int] = []
 
@@ -157,7 +175,7 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
         seeds.append(config.seed)
         return solve(problem, config)  # type: ignore[arg-type]
 
-    def failing(world: PyBulletWorld, action: PlanAction) -> Handoff:
+    def failing(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
         return Handoff(action.name, action.args, False, 0, "failed on purpose")
 
     monkeypatch.setattr(_loop, "solve", recording)
@@ -176,7 +194,7 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
     """Three Piece's first plan picks the second piece and carries it to the first after the
     first handoff: those steps start from wherever the skill leaves the arm, so their grasp,
     IK and motions are computed only by the replan that starts there."""
-    from tamp.execution import RunConfig, _loop
+    from tamp.execution import _loop
     from tamp.streams import Deferred, SolveResult
     from worlds.tasks import sample_task
 

@@ -14,6 +14,7 @@ from skills.control import apply_action, rotation_vector
 from skills.experts import ExpertConfig, ServoExpert
 from skills.experts.scripted import scripted_skills
 from skills.observation import observe, rotation_6d
+from skills.skill import SectionResult
 from tamp.errors import SkillError
 from tamp.execution import Outcome, RunConfig, nominal_outcomes, run_episode
 from tamp.kinematics._streams import STREAM_MOTION
@@ -216,6 +217,38 @@ def test_a_policy_that_raises_fails_its_section_only(
     report = run_episode(world, square, registry.handler(square, np.random.default_rng(0)), once)
     assert report.outcome is Outcome.ACTION_FAILED and len(report.plans) == 1
     assert "the network is on fire" in report.reason
+
+
+def test_the_hand_backs_away_from_what_it_let_go_of_unless_a_learned_action_follows(
+    world: PyBulletWorld, square: TaskInstance, insert: PlanAction
+) -> None:
+    """An insert that let go with the fingers still round the nut's handle: the next motion
+    starts from there, so the hand backs off along its approach axis first; when another
+    learned action follows in the section, or the task is done, it stays."""
+    from worlds.tasks._success import touching
+
+    registry = SkillRegistry()
+    section = Section.of(square, insert, 100)
+    done = SectionResult(SectionStatus.SUCCESS, 10)
+    _, grasp, q1, *_ = insert.values
+    world.set_arm(q1)
+    world.set_gripper(0.08)
+    world.set_pose("nut", world.grasp_pose() @ grasp.X_GO)
+    X_WG = world.grasp_pose()
+    control = ControlConfig()
+    registry.leave(world, section, done, control, last=False)
+    assert world.grasp_pose().distance_to(X_WG) < 0.002
+    assert touching(world, "robot", "nut", registry.clearance)
+    registry.leave(world, section, done, control, last=True)
+    backed = np.array(world.grasp_pose().xyz) - np.array(X_WG.xyz)
+    assert backed @ X_WG.rotation()[:, 2] == pytest.approx(-registry.retreat, abs=0.006)
+    # The same state but the task already done (the nut set on its peg): nothing moves.
+    world.set_arm(q1)
+    world.set_pose("nut", insert.values[5])
+    assert square.definition.success(world)
+    X_WG = world.grasp_pose()
+    registry.leave(world, section, done, control, last=True)
+    assert world.grasp_pose().distance_to(X_WG) < 0.002
 
 
 def test_the_scripted_experts_run_a_task_end_to_end() -> None:
