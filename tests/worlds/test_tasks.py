@@ -270,6 +270,32 @@ def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
         assert not frame_inserted(world)  # within tasks.md's 5 cm, yet not in the socket
 
 
+def test_a_tool_hang_frame_leaning_on_its_socket_wall_is_between_the_walls() -> None:
+    """robosuite's test: the bar's line between opposite walls. The tool's weight tilts an
+    inserted bar 9 degrees onto a wall, which puts the bar's face 6.1 mm off the socket's axis;
+    the test of that face point to 6 mm failed 6 of BC's 8 failed hangs on tools hanging
+    still. Shifted 1.5 cm, the bar is outside the socket."""
+    from worlds.tasks.tool_hang.task import SOCKET, bar_between_walls, success
+
+    instance = sample_task(TASKS["tool_hang"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for body, pose in instance.poses.items():
+            world.set_pose(body, pose)
+        _goal_state("tool_hang", world)
+        world.set_arm((0.0, -1.2, 0.0, -2.8, 0.0, 1.6, 0.785))
+        X_WS, X_WT = world.pose("stand"), world.pose("tool")
+        X_FT = world.pose("frame").inverse() @ X_WT
+        # as seed 1065 left it: the bar's face 6.1 mm off the socket's axis, its top leaning
+        # 9 degrees to the stand's -x
+        turn = Pose.from_rpy(rpy=(0.0, math.radians(-9), 0.0)) @ Pose((0.0, 0.0, 0.0), SOCKET.wxyz)
+        leaning = Pose((0.0061, -0.0023, 0.1613)) @ turn
+        for shift, between in ((0.0, True), (0.015, False)):
+            world.set_pose("frame", X_WS @ Pose((shift, 0.0, 0.0)) @ leaning)
+            world.set_pose("tool", world.pose("frame") @ X_FT)
+            assert bar_between_walls(world) is between
+            assert success(world) is between
+
+
 def test_a_tool_hang_frame_pulled_up_in_its_socket_stays_inserted_for_the_replan() -> None:
     """The insert section must seat the frame; a replan after a failed hang, which lifted it
     1.5 cm, must not take it out again (with the tool hanging on it)."""

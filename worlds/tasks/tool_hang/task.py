@@ -87,18 +87,39 @@ def frame_in_socket(world: PyBulletWorld) -> bool:
     return frame_inserted(world, IN_SOCKET, wall=0.008)
 
 
+BAR_AXIS = (np.array([0.0, 0.0, 0.00375]), np.array([1.0, 0.0, 0.0]))
+"""A point on the frame's bar's axis and its direction, in the frame's frame (the origin is on
+the bar's face)."""
+
+_WALL_PAIRS = (("wall_px", "wall_nx"), ("wall_py", "wall_ny"))
+"""The stand's opposite socket walls (parts of its base link, world.yaml)."""
+
+
+def bar_between_walls(world: PyBulletWorld) -> bool:
+    """robosuite's test that the frame is between the stand's walls: the line of its bar passes
+    between the centres of each pair of opposite walls. A bar leaning on one wall passes: the
+    tool's weight on the arm tilts an inserted bar 9 degrees in its socket."""
+    X_SF = world.pose("stand").inverse() @ world.pose("frame")
+    point = X_SF.transform(BAR_AXIS[0])
+    direction = X_SF.rotation() @ BAR_AXIS[1]
+    centres = {p.name: np.array(p.pose.xyz) for p in world.spec.body("stand").base.parts}
+    return all(
+        float(np.cross(centres[a] - point, direction) @ np.cross(centres[b] - point, direction))
+        < 0.0
+        for a, b in _WALL_PAIRS
+    )
+
+
 def success(world: PyBulletWorld) -> bool:
-    """tasks.md: the stand tilted less than 10 degrees; the frame's end within 5 cm of the stand
-    base, between the socket's walls; the tool not touching the gripper, its hole touching the
-    arm, its centre within (r_inner - t/2) of the arm's line, 5-100 % of the way along it."""
+    """tasks.md, as robosuite tests it: the stand tilted less than 10 degrees; the frame's end
+    within 5 cm of the stand base; its bar between the socket's walls (`bar_between_walls`); the
+    tool not touching the gripper, its hole touching the arm, its centre within
+    (r_inner - t/2) of the arm's line, 5-100 % of the way along it."""
     stand, frame, tool = (world.pose(n) for n in ("stand", "frame", "tool"))
     if stand.rotation()[2, 2] < math.cos(math.radians(10)):
         return False
     end = stand.inverse() @ frame
-    if (
-        math.dist(end.xyz, (0.0, 0.0, 0.0)) > 0.05 + 0.162
-        or max(abs(end.xyz[0]), abs(end.xyz[1])) > 0.006
-    ):
+    if math.dist(end.xyz, (0.0, 0.0, 0.0)) > 0.05 + 0.162 or not bar_between_walls(world):
         return False
     if grasped(world, "tool") or not touching(world, "tool", "frame"):
         return False

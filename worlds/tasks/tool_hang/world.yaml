@@ -16,10 +16,10 @@ fixtures:
       - {name: post, box: [0.015, 0.015, 0.075], at: {xyz: [0, 0, 0.085]}, color: [0.4, 0.4, 0.45, 1]}
       # the socket: four walls around a 1.2 cm square hole, 4 cm deep, on the post (deep enough
       # to hold the frame within 7 degrees of upright)
-      - {box: [0.015, 0.0065, 0.02], at: {xyz: [0, 0.0125, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
-      - {box: [0.015, 0.0065, 0.02], at: {xyz: [0, -0.0125, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
-      - {box: [0.0065, 0.006, 0.02], at: {xyz: [0.0125, 0, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
-      - {box: [0.0065, 0.006, 0.02], at: {xyz: [-0.0125, 0, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {name: wall_py, box: [0.015, 0.0065, 0.02], at: {xyz: [0, 0.0125, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {name: wall_ny, box: [0.015, 0.0065, 0.02], at: {xyz: [0, -0.0125, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {name: wall_px, box: [0.0065, 0.006, 0.02], at: {xyz: [0.0125, 0, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
+      - {name: wall_nx, box: [0.0065, 0.006, 0.02], at: {xyz: [-0.0125, 0, 0.18]}, color: [0.4, 0.4, 0.45, 1]}
 objects:
   frame:
     mass: 0.1
