@@ -9,6 +9,7 @@ SKILLS: scripted (default) or a policy folder.
 
 from __future__ import annotations
 
+import itertools
 import sys
 from typing import Any
 
@@ -53,7 +54,9 @@ def _move_log(world: PyBulletWorld, values: tuple[Any, ...]) -> dict[str, Any]:
     def watched(steps: int = 1) -> None:
         step(steps)
         count[0] += 1
-        contacts = p.getContactPoints(world.robot, world.bodies["frame"], physicsClientId=world.client)
+        contacts = p.getContactPoints(
+            world.robot, world.bodies["frame"], physicsClientId=world.client
+        )
         if contacts and "touch" not in log:
             links = sorted({names.get(c[3], str(c[3])) for c in contacts})
             log["touch"] = f"step {count[0]}, {', '.join(links)}"
@@ -80,7 +83,7 @@ for k, log in enumerate(moves[1:], start=1):
     path = [np.array(q) for q in log["path"]]
     nearest = min(
         drake.robot_distances(0.05).get("frame", 0.05)
-        for a, b in zip(path, path[1:], strict=False)
+        for a, b in itertools.pairwise(path)
         for t in np.linspace(0.0, 1.0, 100)
         if drake.set_arm(a + t * (b - a)) is None
     )
