@@ -98,38 +98,88 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
     ],
 }
 
-# Tool Hang's frame and tool held near their centres of mass (96e9d77), counted: (label, seeds,
-# file under history/, its row as in `CELLS`); the policies are the rows above with the same
-# names, but for the hang trained from the levers' starts.
-LEVERS: list[tuple[str, str, str, str | None]] = [
-    ("BC", "1000-1049", "grasp-lever/bc-levers-1000.json", None),
-    ("SPIRE (both finetuned, defaults)", "1000-1049", "grasp-lever/spire-levers-1000.json", None),
-    ("hang finetuned, defaults", "1000-1049", "grasp-lever/hang-only-levers-1000.json", None),
+# Tool Hang evaluated again after a change to its episodes, counted: (title, what changed,
+# rows of (label, seeds, file under history/, its row as in `CELLS`)); the policies are those
+# of the rows above with the same names, but for the hang trained from the levers' starts.
+TOOL_HANG_AGAIN: list[tuple[str, str, list[tuple[str, str, str, str | None]]]] = [
     (
-        "hang finetuned, demos, 30k frames, selection",
-        "1000-1049",
-        "grasp-lever/hang30k-levers-1000.json",
-        None,
+        "Tool Hang, its frame and tool held near their centres of mass",
+        "From 96e9d77 Tool Hang grasps its frame within 3 cm of its centre of mass and its "
+        "tool within 3.5 cm (`history/grasp-lever/`). The tool's window was chosen from BC's "
+        "episodes on seeds 1000-1049; 1050-1149 were held out.",
+        [
+            ("BC", "1000-1049", "grasp-lever/bc-levers-1000.json", None),
+            (
+                "SPIRE (both finetuned, defaults)",
+                "1000-1049",
+                "grasp-lever/spire-levers-1000.json",
+                None,
+            ),
+            (
+                "hang finetuned, defaults",
+                "1000-1049",
+                "grasp-lever/hang-only-levers-1000.json",
+                None,
+            ),
+            (
+                "hang finetuned, demos, 30k frames, selection",
+                "1000-1049",
+                "grasp-lever/hang30k-levers-1000.json",
+                None,
+            ),
+            (
+                "hang finetuned from the levers' starts, demos, 20k frames, selection",
+                "1000-1049",
+                "grasp-lever/hang-levers-20k.json",
+                "init-demos-repeats4-select5000x20-counted-hang",
+            ),
+            ("BC", "1050-1149", "grasp-lever/bc-levers-1050.json", None),
+            (
+                "hang finetuned, defaults",
+                "1050-1149",
+                "grasp-lever/hang-only-levers-1050.json",
+                None,
+            ),
+            (
+                "hang finetuned, demos, 30k frames, selection",
+                "1050-1149",
+                "grasp-lever/hang30k-levers-1050.json",
+                None,
+            ),
+            (
+                "hang finetuned from the levers' starts, demos, 20k frames, selection",
+                "1050-1149",
+                "grasp-lever/hang-levers-20k-1050.json",
+                None,
+            ),
+        ],
     ),
     (
-        "hang finetuned from the levers' starts, demos, 20k frames, selection",
-        "1000-1049",
-        "grasp-lever/hang-levers-20k.json",
-        "init-demos-repeats4-select5000x20-counted-hang",
-    ),
-    ("BC", "1050-1149", "grasp-lever/bc-levers-1050.json", None),
-    ("hang finetuned, defaults", "1050-1149", "grasp-lever/hang-only-levers-1050.json", None),
-    (
-        "hang finetuned, demos, 30k frames, selection",
-        "1050-1149",
-        "grasp-lever/hang30k-levers-1050.json",
-        None,
-    ),
-    (
-        "hang finetuned from the levers' starts, demos, 20k frames, selection",
-        "1050-1149",
-        "grasp-lever/hang-levers-20k-1050.json",
-        None,
+        "Tool Hang, the hand backed away and the frame's bar tested by its line",
+        "From 3595cbe the hand backs away from what a section let go of before the next "
+        "motion, and from fd38906 Tool Hang's success asks robosuite's bar-between-the-walls "
+        "line instead of the bar's face point to 6 mm (`history/leave-released/`). The "
+        "levers stay.",
+        [
+            (label, seeds, f"leave-released/tool_hang-{name}-{seeds[:4]}.json", None)
+            for label, name, seeds in (
+                ("BC", "bc", "1000-1049"),
+                ("SPIRE (both finetuned, defaults)", "spire", "1000-1049"),
+                ("hang finetuned, demos, 30k frames, selection", "hang30k", "1000-1049"),
+                (
+                    "hang finetuned from the levers' starts, demos, 20k frames, selection",
+                    "hang-levers",
+                    "1000-1049",
+                ),
+                ("BC", "bc", "1050-1149"),
+                ("hang finetuned, demos, 30k frames, selection", "hang30k", "1050-1149"),
+                (
+                    "hang finetuned from the levers' starts, demos, 20k frames, selection",
+                    "hang-levers",
+                    "1050-1149",
+                ),
+            )
+        ],
     ),
 ]
 
@@ -229,17 +279,16 @@ def main() -> int:
         "start up to the first action whose policy differs, so they differ only from where "
         "their policies do. Square's policies were not kept.\n\n" + "\n".join(counted) + "\n"
     )
-    levers = ["| policies | seeds | success | steps | source |", "|---|---|---|---|---|"]
-    for label, seeds, name, row in LEVERS:
-        success, steps = ours(read("tool_hang", name, row))
-        levers.append(f"| {label} | {seeds} | {success} | {steps} | `history/{name}` |")
-    text += (
-        "\n## Tool Hang, its frame and tool held near their centres of mass\n\nFrom 96e9d77 "
-        "Tool Hang grasps its frame within 3 cm of its centre of mass and its tool within "
-        "3.5 cm (`history/grasp-lever/`). The same policies as above, counted. The tool's "
-        "window was chosen from BC's episodes on seeds 1000-1049; 1050-1149 were held "
-        "out.\n\n" + "\n".join(levers) + "\n"
-    )
+    for title, changed, rows in TOOL_HANG_AGAIN:
+        table = ["| policies | seeds | success | steps | source |", "|---|---|---|---|---|"]
+        for label, seeds, name, row in rows:
+            success, steps = ours(read("tool_hang", name, row))
+            table.append(f"| {label} | {seeds} | {success} | {steps} | `history/{name}` |")
+        text += (
+            f"\n## {title}\n\n{changed} The same policies as above, counted.\n\n"
+            + "\n".join(table)
+            + "\n"
+        )
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
     print(text)
