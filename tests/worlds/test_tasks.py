@@ -271,9 +271,9 @@ def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
 
 
 def test_a_tool_hang_frame_leaning_on_its_socket_wall_is_between_the_walls() -> None:
-    """robosuite's test: the bar's line between opposite walls. The tool's weight tilts an
-    inserted bar 9 degrees onto a wall, which puts the bar's face 6.1 mm off the socket's axis;
-    the test of that face point to 6 mm failed 6 of BC's 8 failed hangs on tools hanging
+    """robosuite's test: the bar's line between opposite walls. Let go, an inserted bar
+    leans about 9 degrees onto a wall, which puts the bar's face 6.1 mm off the socket's axis;
+    the test of that face point to 6 mm failed 5 of BC's 8 failed hangs on tools hanging
     still. Shifted 1.5 cm, the bar is outside the socket."""
     from worlds.tasks.tool_hang.task import SOCKET, bar_between_walls, success
 

@@ -97,8 +97,8 @@ _WALL_PAIRS = (("wall_px", "wall_nx"), ("wall_py", "wall_ny"))
 
 def bar_between_walls(world: PyBulletWorld) -> bool:
     """robosuite's test that the frame is between the stand's walls: the line of its bar passes
-    between the centres of each pair of opposite walls. A bar leaning on one wall passes: the
-    tool's weight on the arm tilts an inserted bar 9 degrees in its socket."""
+    between the centres of each pair of opposite walls. A bar leaning on one wall passes: let
+    go, an inserted bar leans 7-9 degrees in its socket."""
     X_SF = world.pose("stand").inverse() @ world.pose("frame")
     point = X_SF.transform(BAR_AXIS[0])
     direction = X_SF.rotation() @ BAR_AXIS[1]
