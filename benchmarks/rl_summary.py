@@ -179,6 +179,20 @@ TOOL_HANG_AGAIN: list[tuple[str, str, list[tuple[str, str, str, str | None]]]] =
                     "1050-1149",
                 ),
             )
+        ]
+        + [
+            (
+                "insert finetuned, demos, 10k frames, selection (kept frame 0: BC's mean)",
+                "1000-1049",
+                "leave-released/insert-10k.json",
+                "init-demos-repeats4-select5000x20-counted-insert",
+            ),
+            (
+                "insert finetuned, demos, 10k frames, selection (kept frame 0: BC's mean)",
+                "1050-1149",
+                "leave-released/insert-10k-1050.json",
+                None,
+            ),
         ],
     ),
 ]
