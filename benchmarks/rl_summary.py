@@ -273,7 +273,9 @@ def main() -> int:
         "learned actions its source names, the others keeping their BC policies; other "
         "variants (the demos in every batch among them) are in the history folders. "
         "Square's BC and RL were made on the old servo expert's demos, the other tasks' BC and "
-        "SPIRE on today's (3387882 and after). Coffee Preparation has no RL run.\n\n"
+        "SPIRE on today's (3387882 and after). Coffee Preparation has no RL run. The last "
+        "tables evaluate Tool Hang's policies again after later changes to its episodes; the "
+        "last of them supersedes its row here.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
