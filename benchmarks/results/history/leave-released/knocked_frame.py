@@ -28,9 +28,13 @@ moves: list[dict[str, Any]] = []
 
 def logged(name: str, plain: Any) -> Any:
     def run(world: PyBulletWorld, values: tuple[Any, ...], config: Any, tracking: list) -> str:
+        step = world.step
         if name == "move":
             moves.append(_move_log(world, values))
-        reason = plain(world, values, config, tracking)
+        try:
+            reason = plain(world, values, config, tracking)
+        finally:
+            world.step = step  # type: ignore[method-assign]  # the watch ends with the move
         X_SF = world.pose("stand").inverse() @ world.pose("frame")
         print(
             f"after {name}: frame at {np.round(X_SF.xyz, 3)} in the stand, "
@@ -44,7 +48,8 @@ def logged(name: str, plain: Any) -> Any:
 
 
 def _move_log(world: PyBulletWorld, values: tuple[Any, ...]) -> dict[str, Any]:
-    """Wraps the world's step for this move to catch the first touch of the frame."""
+    """Wraps the world's step for this move to catch the first touch of the frame (`logged`
+    unwraps it when the move ends)."""
     log: dict[str, Any] = {"path": values[1].path, "width": world.gripper_width()}
     log["poses"] = {b.name: world.pose(b.name) for b in world.spec.objects}
     step = world.step
@@ -60,7 +65,6 @@ def _move_log(world: PyBulletWorld, values: tuple[Any, ...]) -> dict[str, Any]:
         if contacts and "touch" not in log:
             links = sorted({names.get(c[3], str(c[3])) for c in contacts})
             log["touch"] = f"step {count[0]}, {', '.join(links)}"
-            world.step = step  # one report is enough
 
     world.step = watched  # type: ignore[method-assign]
     return log
