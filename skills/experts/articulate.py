@@ -105,6 +105,19 @@ class ArticulateExpert:
         if X_WG.angle_to(turned) < X_WG.angle_to(start):
             self.flip = half_turn
 
+    def _approach(self, world: PyBulletWorld, start: Pose) -> NDArray[np.float64]:
+        """The unit direction the hand comes in along to the contact: its own axis, or for
+        fingers that push sideways (`PreActionSpec.base_rotation`) the way the contact will
+        move. Coming down its axis onto an open lid's back, the fingers passed 1.5 cm behind
+        the lid's top edge, and a hand a little forward of its path landed on the edge."""
+        if self.spec.base_rotation is None:
+            return start.rotation()[:, 2]
+        X_WL = world.link_pose(self.link, self.fixture)
+        toward = math.copysign(0.05, self.goal - world.joint(self.fixture, self.joint_name))
+        ahead = X_WL @ joint_motion(self.joint, toward) @ X_WL.inverse() @ start
+        motion = np.array(ahead.xyz, dtype=float) - np.array(start.xyz, dtype=float)
+        return np.asarray(motion / max(float(np.linalg.norm(motion)), 1e-9), dtype=np.float64)
+
     def act(self, observation: Observation, world: PyBulletWorld) -> NDArray[np.float64]:
         config = self.config
         X_WG = world.grasp_pose()
@@ -116,7 +129,7 @@ class ArticulateExpert:
                 self._choose_flip(world, X_WG)
             start = self._start(world)
             here = np.array(X_WG.xyz)
-            backed = np.array(start.xyz) - start.rotation()[:, 2] * 0.05
+            backed = np.array(start.xyz) - self._approach(world, start) * 0.05
             if self.counter == 1:
                 self.held_rotation = X_WG.rotation()
                 far = np.linalg.norm(here - backed) > 0.03

@@ -356,3 +356,35 @@ def test_a_push_is_taken_the_way_round_nearer_the_hand() -> None:
             assert contact.distance_to(start) < 1e-9
             assert np.allclose(contact.rotation()[:, 2], start.rotation()[:, 2])
             assert contact.angle_to(hand) < 1e-6
+
+
+def test_a_sideways_push_comes_in_the_way_the_contact_will_move() -> None:
+    from skills.experts.articulate import ArticulateExpert
+    from worlds.tasks import sample_task
+
+    definition = TASKS["coffee"]
+    instance = sample_task(definition, 0)
+    expert = ArticulateExpert(definition.pre_actions["close"], definition.fluent_joints)
+    lid = next(link for link in instance.spec.body("machine").links if link.name == "lid")
+    assert lid.joint is not None
+    expert.fixture, expert.link, expert.joint = "machine", "lid", lid.joint
+    expert.joint_name, expert.goal = "lid_joint", 0.0
+    with PyBulletWorld(instance.spec) as world:
+        world.set_joint("machine", "lid_joint", 2.2)  # open to its stop
+        start = expert._start(world)
+        approach = expert._approach(world, start)
+        # The contact's first step as the lid closes, against the hinge's axis.
+        X_WL = world.link_pose("lid", "machine")
+        world.set_joint("machine", "lid_joint", 2.19)
+        moved = world.link_pose("lid", "machine") @ X_WL.inverse() @ start
+        step = np.subtract(moved.xyz, start.xyz)
+        assert np.arccos(approach @ step / np.linalg.norm(step)) < 0.03  # a chord of 0.05 rad
+        # Coming in along it, the hand waits well behind the lid's top edge; coming down its
+        # own axis it passed 1.5 cm from it.
+        world.set_joint("machine", "lid_joint", 2.2)
+        X_MW = world.pose("machine").inverse()
+        edge = (X_MW @ world.link_pose("lid", "machine") @ Pose((0.1, 0.0, 0.01))).xyz
+        backed = (X_MW @ Pose(tuple(np.array(start.xyz) - 0.05 * approach))).xyz
+        down = (X_MW @ Pose(tuple(np.array(start.xyz) - 0.05 * start.rotation()[:, 2]))).xyz
+        assert edge[0] - backed[0] > 0.035
+        assert edge[0] - down[0] < 0.02
