@@ -123,7 +123,7 @@ class ArticulateExpert:
         X_WG = world.grasp_pose()
         self.counter += 1
         if self.phase == "reach":
-            # Over the fixture, down to a point backed off along the gripper's axis, then in:
+            # Over the fixture, down to a point backed off along the way in (`_approach`), then in:
             # from after an insertion the straight way to a lid's back goes through the lid.
             if self.counter == 1:
                 self._choose_flip(world, X_WG)
