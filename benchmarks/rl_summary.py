@@ -98,15 +98,17 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
     ],
 }
 
-# Tool Hang evaluated again after a change to its episodes, counted: (title, what changed,
-# rows of (label, seeds, file under history/, its row as in `CELLS`)); the policies are those
-# of the rows above with the same names, but for the hang trained from the levers' starts.
-TOOL_HANG_AGAIN: list[tuple[str, str, list[tuple[str, str, str, str | None]]]] = [
+# A task evaluated again after a change to its episodes or its demos, counted: (task, title,
+# what changed, rows of (label, seeds, file under history/, its row as in `CELLS`)). Tool
+# Hang's policies are those of the rows above with the same names, but for the hang trained
+# from the levers' starts; Coffee's were trained again on the new demos.
+AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
+        "tool_hang",
         "Tool Hang, its frame and tool held near their centres of mass",
         "From 96e9d77 Tool Hang grasps its frame within 3 cm of its centre of mass and its "
         "tool within 3.5 cm (`history/grasp-lever/`). The tool's window was chosen from BC's "
-        "episodes on seeds 1000-1049; 1050-1149 were held out.",
+        "episodes on seeds 1000-1049; 1050-1149 were held out. The same policies as above.",
         [
             ("BC", "1000-1049", "grasp-lever/bc-levers-1000.json", None),
             (
@@ -155,11 +157,12 @@ TOOL_HANG_AGAIN: list[tuple[str, str, list[tuple[str, str, str, str | None]]]] =
         ],
     ),
     (
+        "tool_hang",
         "Tool Hang, the hand backed away and the frame's bar tested by its line",
         "From 3595cbe the hand backs away from what a section let go of before the next "
         "motion, and from fd38906 Tool Hang's success asks robosuite's bar-between-the-walls "
         "line instead of the bar's face point to 6 mm (`history/leave-released/`). The "
-        "levers stay.",
+        "levers stay. The same policies as above.",
         [
             (label, seeds, f"leave-released/tool_hang-{name}-{seeds[:4]}.json", None)
             for label, name, seeds in (
@@ -191,6 +194,35 @@ TOOL_HANG_AGAIN: list[tuple[str, str, list[tuple[str, str, str, str | None]]]] =
                 "insert finetuned, demos, 10k frames, selection (kept frame 0: BC's mean)",
                 "1050-1149",
                 "leave-released/insert-10k-1050.json",
+                None,
+            ),
+        ],
+    ),
+    (
+        "coffee",
+        "Coffee on the demos of the expert that comes in behind the lid",
+        "From fe55ef7 the scripted close waits behind the open lid instead of above it "
+        "(`history/coffee-close-approach/`: its own close 146/146 against 134/146 on seeds "
+        "1000-1149). BC was trained again on 200 new demos (`bc-coffee.json`) and its close "
+        "finetuned from it with the defaults (`history/rl-coffee-approach/`).",
+        [
+            ("BC", "1000-1049", "rl-coffee-approach/coffee-close-defaults.json", "bc"),
+            (
+                "SPIRE (close finetuned, defaults)",
+                "1000-1049",
+                "rl-coffee-approach/coffee-close-defaults.json",
+                "init-counted-close",
+            ),
+            (
+                "BC",
+                "1050-1149",
+                "coffee-close-approach/bc-fe55ef7-seeds-1050-1149.json",
+                None,
+            ),
+            (
+                "SPIRE (close finetuned, defaults)",
+                "1050-1149",
+                "rl-coffee-approach/coffee-close-defaults-1050.json",
                 None,
             ),
         ],
@@ -274,8 +306,9 @@ def main() -> int:
         "variants (the demos in every batch among them) are in the history folders. "
         "Square's BC and RL were made on the old servo expert's demos, the other tasks' BC and "
         "SPIRE on today's (3387882 and after). Coffee Preparation has no RL run. The last "
-        "tables evaluate Tool Hang's policies again after later changes to its episodes; the "
-        "last of them supersedes its row here.\n\n"
+        "tables evaluate Tool Hang's policies again after later changes to its episodes, and "
+        "Coffee's trained again on a new expert's demos; the last table of each task "
+        "supersedes its row here.\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
@@ -295,16 +328,12 @@ def main() -> int:
         "start up to the first action whose policy differs, so they differ only from where "
         "their policies do. Square's policies were not kept.\n\n" + "\n".join(counted) + "\n"
     )
-    for title, changed, rows in TOOL_HANG_AGAIN:
+    for task, title, changed, again in AGAIN:
         table = ["| policies | seeds | success | steps | source |", "|---|---|---|---|---|"]
-        for label, seeds, name, row in rows:
-            success, steps = ours(read("tool_hang", name, row))
+        for label, seeds, name, row in again:
+            success, steps = ours(read(task, name, row))
             table.append(f"| {label} | {seeds} | {success} | {steps} | `history/{name}` |")
-        text += (
-            f"\n## {title}\n\n{changed} The same policies as above, counted.\n\n"
-            + "\n".join(table)
-            + "\n"
-        )
+        text += f"\n## {title}\n\n{changed} Counted.\n\n" + "\n".join(table) + "\n"
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
     print(text)
