@@ -2,7 +2,7 @@
 
     python benchmarks/bc.py [--tasks square,tool_hang] [--demos 200] [--sweep 10,50]
                             [--episodes 50] [--steps 10000] [--lr-schedule cosine]
-                            [--workers 2] [--candidates 1]
+                            [--workers 2] [--candidates 1] [--variant default]
 
 Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
 on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present, and
@@ -13,6 +13,8 @@ evaluation on the first 10 and 50 sections (the demo-efficiency sweep). The mini
 80 % success is the smallest count of the sweep that reaches it. `--candidates K` trains K
 policies per action (training seeds 0..K-1) and deploys the one whose section succeeds most often
 on 50 validation rollouts from seed 2000 (`BCConfig.candidates`), apart from the evaluation's.
+`--variant broad` collects and evaluates on the tasks' broad variants (their data under
+benchmarks/data/TASK-broad/, their results keyed TASK-broad).
 Goal: BC at least the paper's BC success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
 """
 
@@ -30,16 +32,30 @@ from provenance import code_version
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "benchmarks" / "data"
-PAPER_BC = {"square": 0.924, "coffee": 0.968, "three_piece": 0.636, "tool_hang": 0.092}
-"""Mean BC success over 5 seeds in the paper (tasks.md); Coffee Preparation gives none."""
+PAPER_BC = {
+    "square": 0.924,
+    "coffee": 0.968,
+    "three_piece": 0.636,
+    "tool_hang": 0.092,
+    "square-broad": 0.964,
+    "coffee-broad": 0.416,
+    "three_piece-broad": 0.252,
+}
+"""Mean BC success over 5 seeds in the paper (tasks.md), keyed as the results are; Coffee
+Preparation and Tool Hang broad give none."""
 
 
-def collect(task: str, episodes: int) -> tuple[list[Path], float]:
+def key(task: str, variant: str) -> str:
+    """The task's name in the results and under benchmarks/data/."""
+    return task if variant == "default" else f"{task}-{variant}"
+
+
+def collect(task: str, episodes: int, variant: str) -> tuple[list[Path], float]:
     """The task's demo files, collected (two processes side by side) where not already there.
     A file an interrupted run left is continued after the last seed it holds."""
     from learning.datasets.hdf5 import recorded_seeds
 
-    folder = DATA / task
+    folder = DATA / key(task, variant)
     folder.mkdir(parents=True, exist_ok=True)
     half = episodes // 2
     files = [folder / f"demos-{seed}.hdf5" for seed in (0, half)]
@@ -51,11 +67,12 @@ def collect(task: str, episodes: int) -> tuple[list[Path], float]:
         if first >= end:
             continue
         command = [sys.executable, "-m", "tamp.cli", "collect", task, "--episodes"]
-        command += [str(end - first), "--seed", str(first), "--max-seconds", "60", "--out"]
+        command += [str(end - first), "--seed", str(first), "--max-seconds", "60"]
+        command += ["--variant", variant, "--out"]
         jobs.append(subprocess.Popen([*command, str(path)], stdout=subprocess.DEVNULL))
     for job in jobs:
         if job.wait() != 0:
-            raise RuntimeError(f"collection for {task} failed ({job.args})")
+            raise RuntimeError(f"collection for {task} failed ({job.args!r})")
     return files, time.perf_counter() - start
 
 
@@ -67,7 +84,7 @@ def train_and_evaluate(
     from learning.eval import EvalConfig, evaluate
     from worlds.tasks import TASKS
 
-    out = DATA / task / f"bc-{demos or 'all'}"
+    out = DATA / key(task, args.variant) / f"bc-{demos or 'all'}"
     trained = {}
     start = time.perf_counter()
     for action in TASKS[task].learned:
@@ -84,7 +101,13 @@ def train_and_evaluate(
         trained[action] = result_summary(train_bc(config))
     training = time.perf_counter() - start
     result = evaluate(
-        EvalConfig(task=task, skills=str(out), episodes=args.episodes, workers=args.workers)
+        EvalConfig(
+            task=task,
+            skills=str(out),
+            episodes=args.episodes,
+            workers=args.workers,
+            variant=args.variant,
+        )
     )
     payload = result.to_json()
     del payload["runs"]
@@ -113,6 +136,7 @@ def main() -> None:
     parser.add_argument(
         "--candidates", type=int, default=1, help="BC policies per action, best on validation"
     )
+    parser.add_argument("--variant", default="default", help="default or broad")
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
     args = parser.parse_args()
     from learning.eval import EvalResult, markdown_table
@@ -121,8 +145,9 @@ def main() -> None:
     if args.out.exists():  # tasks run earlier stay in the file
         results = json.loads(args.out.read_text()).get("tasks", {})
     for task in [t for t in args.tasks.split(",") if t]:
+        name = key(task, args.variant)
         start = time.perf_counter()
-        files, collecting = collect(task, args.demos)
+        files, collecting = collect(task, args.demos, args.variant)
         runs = [train_and_evaluate(task, files, None, args)]
         for count in sorted(int(n) for n in args.sweep.split(",") if n):
             runs.append(train_and_evaluate(task, files, count, args))
@@ -132,13 +157,14 @@ def main() -> None:
             for r in sorted(runs, key=lambda r: r["demos"] or 10**9)
             if r["evaluation"]["success_rate"] >= 0.8
         ]
-        results[task] = {
+        results[name] = {
+            "variant": args.variant,
             "collected_episodes": args.demos,
             "sections_per_action": {a: s["demos"] for a, s in sections.items()},
             "collection_seconds": round(collecting, 1),
             "success_rate": runs[0]["evaluation"]["success_rate"],
             "mean_steps": runs[0]["evaluation"]["mean_steps"],
-            "paper_bc_success": PAPER_BC.get(task),
+            "paper_bc_success": PAPER_BC.get(name),
             "min_demos_for_80_percent": reached[0] if reached else None,
             "runs": runs,
             "seconds": round(time.perf_counter() - start, 1),
@@ -159,16 +185,17 @@ def main() -> None:
             + "\n"
         )
         print(
-            f"{task}: BC {results[task]['success_rate']:.0%} over {args.episodes} rollouts "
-            f"(paper {PAPER_BC.get(task)}), min demos for 80 %: "
-            f"{results[task]['min_demos_for_80_percent']}",
+            f"{name}: BC {results[name]['success_rate']:.0%} over {args.episodes} rollouts "
+            f"(paper {PAPER_BC.get(name)}), min demos for 80 %: "
+            f"{results[name]['min_demos_for_80_percent']}",
             flush=True,
         )
     tables, labels = [], []
     for row in results.values():
         for run in row["runs"]:
             tables.append(EvalResult.from_json(run["evaluation"]))
-            labels.append(f"BC, {run['demos'] or 'all'} demos")
+            variant = "" if row.get("variant", "default") == "default" else f" {row['variant']},"
+            labels.append(f"BC,{variant} {run['demos'] or 'all'} demos")
     args.out.with_suffix(".md").write_text(markdown_table(tables, labels))
 
 
