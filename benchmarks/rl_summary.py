@@ -203,15 +203,27 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "Coffee on the demos of the expert that comes in behind the lid",
         "From fe55ef7 the scripted close waits behind the open lid instead of above it "
         "(`history/coffee-close-approach/`: its own close 146/146 against 134/146 on seeds "
-        "1000-1149). BC was trained again on 200 new demos (`bc-coffee.json`) and its close "
-        "finetuned from it with the defaults (`history/rl-coffee-approach/`).",
+        "1000-1149). BC was trained again on 200 new demos (`bc-coffee.json`), and its insert "
+        "and its close finetuned from it with the defaults, each in its own run (`history/rl-coffee-approach/`).",
         [
             ("BC", "1000-1049", "rl-coffee-approach/coffee-close-defaults.json", "bc"),
             (
-                "SPIRE (close finetuned, defaults)",
+                "close finetuned, defaults",
                 "1000-1049",
                 "rl-coffee-approach/coffee-close-defaults.json",
                 "init-counted-close",
+            ),
+            (
+                "insert finetuned, defaults",
+                "1000-1049",
+                "rl-coffee-approach/coffee-insert-defaults.json",
+                "init-counted-insert",
+            ),
+            (
+                "SPIRE (both finetuned, defaults)",
+                "1000-1049",
+                "rl-coffee-approach/coffee-both-finetuned-1000.json",
+                None,
             ),
             (
                 "BC",
@@ -220,7 +232,7 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 None,
             ),
             (
-                "SPIRE (close finetuned, defaults)",
+                "close finetuned, defaults",
                 "1050-1149",
                 "rl-coffee-approach/coffee-close-defaults-1050.json",
                 None,
