@@ -204,7 +204,8 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "From fe55ef7 the scripted close waits behind the open lid instead of above it "
         "(`history/coffee-close-approach/`: its own close 146/146 against 134/146 on seeds "
         "1000-1149). BC was trained again on 200 new demos (`bc-coffee.json`), and its insert "
-        "and its close finetuned from it with the defaults, each in its own run (`history/rl-coffee-approach/`).",
+        "and its close finetuned from it with the defaults, each in its own run "
+        "(`history/rl-coffee-approach/`).",
         [
             ("BC", "1000-1049", "rl-coffee-approach/coffee-close-defaults.json", "bc"),
             (
