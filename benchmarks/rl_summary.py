@@ -238,6 +238,12 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 "rl-coffee-approach/coffee-close-defaults-1050.json",
                 None,
             ),
+            (
+                "SPIRE (both finetuned, defaults)",
+                "1050-1149",
+                "rl-coffee-approach/coffee-both-finetuned-1050.json",
+                None,
+            ),
         ],
     ),
 ]
