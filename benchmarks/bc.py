@@ -136,7 +136,7 @@ def main() -> None:
     parser.add_argument(
         "--candidates", type=int, default=1, help="BC policies per action, best on validation"
     )
-    parser.add_argument("--variant", default="default", help="default or broad")
+    parser.add_argument("--variant", default="default", choices=("default", "broad"))
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
     args = parser.parse_args()
     from learning.eval import EvalResult, markdown_table
