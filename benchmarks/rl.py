@@ -6,6 +6,7 @@
                             [--repeats 4] [--with-demos] [--std 0.2,0.05] [--critic-warmup U]
                             [--agent kl_std_floor=0.3,discount=0.95]
                             [--select-every 4000] [--select-episodes 20] [--counted]
+                            [--variant broad]
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
@@ -22,6 +23,8 @@ theirs (and `noise`). `--select-every` validates each action's policy every that
 evaluations count theirs always, as `tamp eval` does). Each
 variant, named after every setting that changes its training, trains in its own folder,
 benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
+`--variant broad` trains and evaluates on the tasks' broad variants, from the BC policies
+`benchmarks/bc.py --variant broad` made under benchmarks/data/TASK-broad.
 Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
 benchmarks/results/rl.json and a Markdown table beside it; benchmarks/rl_summary.py gathers the
 runs kept under benchmarks/results/history into the paper's table.
@@ -42,20 +45,36 @@ from provenance import code_version
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "benchmarks" / "data"
-PAPER = {  # tasks.md: BC, SPIRE (success %)
+PAPER = {
     "square": (92.4, 100.0),
     "coffee": (96.8, 100.0),
     "three_piece": (63.6, 96.0),
     "tool_hang": (9.2, 94.0),
+    "square-broad": (96.4, 96.4),
+    "coffee-broad": (41.6, 84.4),
+    "three_piece-broad": (25.2, 78.4),
 }
+"""The paper's BC and SPIRE success (%), keyed as the results are: BC the mean over its 5
+seeds (tasks.md); SPIRE its best seed, read from its figure, for the default variants, and the
+mean for the broad ones (the text gives no best for those)."""
 
 
-def evaluate(task: str, skills: Path, episodes: int, workers: int) -> dict[str, Any]:
+def key(task: str, variant: str) -> str:
+    """The task's name in the results and under benchmarks/data/ (as benchmarks/bc.py has it)."""
+    return task if variant == "default" else f"{task}-{variant}"
+
+
+def evaluate(task: str, skills: Path, args: Any) -> dict[str, Any]:
     from learning.eval import EvalConfig, evaluate
 
     result = evaluate(
         EvalConfig(
-            task=task, skills=str(skills), episodes=episodes, workers=workers, fill_scripted=True
+            task=task,
+            variant=args.variant,
+            skills=str(skills),
+            episodes=args.episodes,
+            workers=args.workers,
+            fill_scripted=True,
         )
     )
     payload = result.to_json()
@@ -97,13 +116,14 @@ def finetune(
         config = RLConfig(
             task=task,
             action=action,
+            variant=args.variant,
             bc=None if mode == "scratch" else bc,
             out=out,
             agent=agent,
             frames=args.frames,
             workers=args.workers,
             repeats=args.repeats,
-            demos=demo_files(task) if with_demos else (),
+            demos=demo_files(bc.parent) if with_demos else (),
             max_demos=demos_of(bc) if with_demos else None,
             fill="scripted" if mode == "scratch" else str(bc),
             select_every=args.select_every,
@@ -116,9 +136,10 @@ def finetune(
     return time.perf_counter() - start, selections
 
 
-def demo_files(task: str) -> tuple[Path, ...]:
-    """benchmarks/bc.py's demo files of `task`, in the order its BC training read them."""
-    return tuple(sorted(DATA.glob(f"{task}/demos-*.hdf5"), key=lambda p: int(p.stem[6:])))
+def demo_files(folder: Path) -> tuple[Path, ...]:
+    """benchmarks/bc.py's demo files in a task's `folder`, in the order its BC training read
+    them."""
+    return tuple(sorted(folder.glob("demos-*.hdf5"), key=lambda p: int(p.stem[6:])))
 
 
 def demos_of(bc: Path) -> int | None:
@@ -214,6 +235,7 @@ def main() -> int:
     parser.add_argument(
         "--counted", action="store_true", help="the TAMP workers count their planning budgets"
     )
+    parser.add_argument("--variant", default="default", choices=("default", "broad"))
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "rl.json")
     args = parser.parse_args()
     results: dict[str, Any] = {
@@ -229,26 +251,29 @@ def main() -> int:
         "select_every": args.select_every,
         "select_episodes": args.select_episodes,
         "counted": args.counted,
+        "variant": args.variant,
         "tasks": {},
     }
     for task in (t for t in args.tasks.split(",") if t):
-        bc = DATA / task / args.bc
+        name = key(task, args.variant)
+        bc = DATA / name / args.bc
         if not bc.is_dir():
-            print(f"no BC policies in {bc}: run benchmarks/bc.py first", file=sys.stderr)
+            flag = "" if args.variant == "default" else f" --variant {args.variant}"
+            print(f"no BC policies in {bc}: run benchmarks/bc.py{flag} first", file=sys.stderr)
             return 2
-        rows: dict[str, Any] = {"bc": evaluate(task, bc, args.episodes, args.workers)}
-        results["tasks"][task] = rows
-        rows["paper"] = {"bc": PAPER[task][0], "spire": PAPER[task][1]} if task in PAPER else None
+        rows: dict[str, Any] = {"bc": evaluate(task, bc, args)}
+        results["tasks"][name] = rows
+        rows["paper"] = {"bc": PAPER[name][0], "spire": PAPER[name][1]} if name in PAPER else None
         runs: list[tuple[str, float | None]] = [(m, None) for m in args.modes.split(",") if m]
         runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
         for mode, alpha in runs:
-            name = variant(mode, alpha, args)
-            out = DATA / task / f"rl-{args.bc}-{name}"
+            run = variant(mode, alpha, args)
+            out = bc.parent / f"rl-{args.bc}-{run}"
             seconds, selections = finetune(task, bc, out, mode, alpha, args)
-            rows[name] = evaluate(task, out, args.episodes, args.workers)
-            rows[name]["training_seconds"] = round(seconds, 1)
+            rows[run] = evaluate(task, out, args)
+            rows[run]["training_seconds"] = round(seconds, 1)
             if selections:
-                rows[name]["selection"] = selections
+                rows[run]["selection"] = selections
             write(args.out, results)  # after every run: a long benchmark stopped keeps the rest
         write(args.out, results)
     lines = ["| task | method | success | mean steps |", "|---|---|---|---|"]

@@ -9,7 +9,7 @@
     tamp run TASK [--seed N] [--variant V] [--skills scripted|DIR] [--gif F] [--counted] [--json]
     tamp collect TASK --episodes N --out FILE.hdf5 [--source scripted|keyboard] [--counted]
     tamp train bc TASK --data F.hdf5 [F2 ...] --action NAME --out DIR [--steps N] [--eval-episodes E]
-    tamp train rl TASK --action NAME --bc DIR --out DIR [--residual] [--kl-alpha A] [--workers K]
+    tamp train rl TASK --action NAME --bc DIR --out DIR [--residual] [--kl-alpha A] [--workers K] [--variant V]
                   [--frames N] [--scratch] [--eval-episodes E]
     tamp eval TASK --skills scripted|DIR [--episodes N] [--workers K] [--fill-scripted]
                    [--timed] [--json]
@@ -201,6 +201,7 @@ def _parser() -> argparse.ArgumentParser:
     rl.add_argument("--demo-fraction", type=float, default=0.5, help="of each batch, with --demos")
     rl.add_argument("--backend", choices=("local", "ray"), default="local")
     rl.add_argument("--strategy", choices=("permissive", "sequential"), default="permissive")
+    rl.add_argument("--variant", choices=("default", "broad"), default="default")
     rl.add_argument("--step-limit", type=int, default=0, help="steps per section (0: the task's)")
     rl.add_argument("--lr", type=float, default=1e-4)
     rl.add_argument("--batch-size", type=int, default=256)
@@ -563,6 +564,7 @@ def _train_rl(args: argparse.Namespace) -> int:
         config = RLConfig(
             task=args.task,
             action=args.action,
+            variant=args.variant,
             bc=args.bc,
             out=args.out,
             agent=AgentConfig(**options),

@@ -38,7 +38,7 @@ from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import SchedulerConfig, TampScheduler
 from skills.observation import Observation
 from tamp.errors import SkillError
-from worlds.tasks import TASKS
+from worlds.tasks import TASKS, VARIANTS
 
 COLUMNS = (
     "frame",
@@ -63,6 +63,9 @@ class RLConfig:
     task: str = "square"
     action: str = ""
     """The learned action; empty: the task's first."""
+    variant: str = "default"
+    """The task's placement ranges (`worlds.tasks.VARIANTS`): the section starts, the
+    validations and the evaluations are all drawn from it."""
     bc: Path | None = None
     """The folder of BC policies (``<action>.pt``) to start from and stay near; None with
     ``agent.mode = "scratch"``."""
@@ -133,6 +136,8 @@ class RLConfig:
             raise ValueError(f"workers {self.workers}: at least 1; step_limit: not negative")
         if self.repeats < 1:
             raise ValueError(f"repeats {self.repeats}: at least 1")
+        if self.variant not in VARIANTS:
+            raise ValueError(f"variant {self.variant!r}: one of {', '.join(VARIANTS)}")
         if not 0.0 <= self.demo_fraction < 1.0:
             raise ValueError(f"demo_fraction {self.demo_fraction}: in [0, 1)")
         if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
@@ -287,6 +292,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     scheduler = SchedulerConfig(
         task=config.task,
         action=action,
+        variant=config.variant,
         workers=config.workers,
         backend=config.backend,
         strategy=config.strategy,
@@ -489,6 +495,7 @@ def _evaluate(
         result = evaluate(
             EvalConfig(
                 task=config.task,
+                variant=config.variant,
                 skills=folder,
                 episodes=config.eval_episodes if episodes is None else episodes,
                 seed=config.eval_seed if seed is None else seed,

@@ -461,3 +461,34 @@ def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
 def test_select_every_needs_validation_episodes() -> None:
     with pytest.raises(ValueError, match="select_episodes"):
         RLConfig(bc=Path("bc"), select_every=100, select_episodes=0)
+
+
+def test_the_variant_reaches_the_workers_and_the_validations(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    import learning.eval
+    import learning.rl.train
+
+    seen: dict[str, str] = {}
+
+    class Stop(Exception):
+        pass
+
+    def scheduler(config: Any) -> None:
+        seen["workers"] = config.variant
+        raise Stop
+
+    def evaluate(config: Any) -> None:
+        seen["validation"] = config.variant
+        raise Stop
+
+    monkeypatch.setattr(learning.rl.train, "TampScheduler", scheduler)
+    monkeypatch.setattr(learning.eval, "evaluate", evaluate)
+    config = _square_insert(tmp_path, variant="broad")
+    with pytest.raises(Stop):
+        train_rl(config)
+    with pytest.raises(Stop):
+        learning.rl.train._evaluate(config, "insert", "scripted", _bc(), episodes=1)
+    assert seen == {"workers": "broad", "validation": "broad"}
+    with pytest.raises(ValueError, match="variant 'wide': one of default, broad"):
+        RLConfig(bc=Path("bc"), variant="wide")
