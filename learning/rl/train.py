@@ -369,7 +369,9 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     plot_curves(
         log,
         folder / "curves.png",
-        f"RL {config.agent.mode} {config.task} {action}",
+        f"RL {config.agent.mode} {config.task}"
+        + ("" if config.variant == "default" else f" ({config.variant})")
+        + f" {action}",
         (
             "success_rate",
             "steps",
