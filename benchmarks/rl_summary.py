@@ -19,32 +19,47 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 HISTORY = ROOT / "benchmarks" / "results" / "history"
 METHODS = ("bc", "scratch", "spire")
-# tasks.md: success (mean over 5 seeds) and steps, per method; None where the paper gives none
+# tasks.md: success (mean over 5 seeds) and steps (best seed), per method; None where the paper
+# gives none. Keyed as the results are: a broad variant as TASK-broad.
 PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
     "square": {"bc": (92.4, 18.1), "scratch": (83.6, 8.3), "spire": (99.2, 11.6)},
+    "square-broad": {"bc": (96.4, 24.5), "scratch": (100.0, 8.4), "spire": (96.4, 13.6)},
     "coffee": {"bc": (96.8, 63.1), "scratch": (40.0, 15.0), "spire": (88.0, 38.4)},
+    "coffee-broad": {"bc": (41.6, 80.6), "scratch": (23.2, 25.7), "spire": (84.4, 61.3)},
+    "coffee_preparation": {"bc": (None, 193.3), "scratch": (None, None), "spire": (None, 168.5)},
     "three_piece": {"bc": (63.6, 58.7), "scratch": (0.0, None), "spire": (84.0, 34.0)},
+    "three_piece-broad": {"bc": (25.2, 62.2), "scratch": (0.0, None), "spire": (78.4, 38.1)},
     "tool_hang": {"bc": (9.2, 81.8), "scratch": (0.0, None), "spire": (54.0, 61.7)},
+    "tool_hang-broad": {"bc": (None, 130.5), "scratch": (None, None), "spire": (None, 109.8)},
 }
-# (task, method) -> (file under history/, row of its task; None: a `tamp eval --json` file).
-# Policies before 7e07a3c observed object poses in G only (`ObservationSpec.relative` false):
-# Three Piece's RL-from-scratch run is of that time.
+ALL_DEMOS = "all demos"
+"""The row of a benchmarks/bc.py file: its evaluation of the policies trained on every demo."""
+# (task, method) -> (file under history/, or under results/ for a `../` one; its row: a
+# benchmarks/rl.py row, `ALL_DEMOS` or None for a `tamp eval --json` file). Each is today's
+# evaluation of that method; the tables after the first keep the earlier ones. Policies before
+# 7e07a3c observed object poses in G only (`ObservationSpec.relative` false): Three Piece's
+# RL-from-scratch run is of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
-    ("square", "bc"): ("rl-square-relative/defaults.json", "bc"),
+    ("square", "bc"): ("rl-square-d04e480/square-spire.json", "bc"),
     ("square", "scratch"): ("rl-scratch-relative/square.json", "scratch"),
-    ("square", "spire"): ("rl-square-relative/defaults.json", "init"),
-    ("coffee", "bc"): ("rl-gentle-expert/coffee-close-defaults.json", "bc"),
+    ("square", "spire"): ("rl-square-d04e480/square-spire.json", "init-counted"),
+    ("square-broad", "bc"): ("../bc-square-broad.json", ALL_DEMOS),
+    ("coffee", "bc"): ("rl-coffee-approach/coffee-close-defaults.json", "bc"),
     ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
-    ("coffee", "spire"): ("rl-gentle-expert/coffee-close-defaults.json", "init-close"),
-    ("three_piece", "bc"): ("rl-gentle-expert/three_piece-place-on-defaults.json", "bc"),
+    ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
+    ("coffee-broad", "bc"): ("../bc-coffee-broad.json", ALL_DEMOS),
+    ("coffee_preparation", "bc"): ("../bc-coffee_preparation.json", ALL_DEMOS),
+    ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
-    ("three_piece", "spire"): (
-        "rl-gentle-expert/three_piece-place-on-defaults.json",
-        "init-repeats4-place-on",
+    ("three_piece", "spire"): ("leave-released/three_piece-spire-1000.json", None),
+    ("three_piece-broad", "bc"): ("rl-broad/three_piece-broad-place-on.json", "bc"),
+    ("three_piece-broad", "spire"): (
+        "rl-broad/three_piece-broad-place-on.json",
+        "init-repeats4-counted-place-on",
     ),
-    ("tool_hang", "bc"): ("rl-tool_hang-gentle-expert/hang-defaults.json", "bc"),
+    ("tool_hang", "bc"): ("leave-released/tool_hang-bc-1000.json", None),
     ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
-    ("tool_hang", "spire"): ("rl-tool_hang-gentle-expert/both-finetuned.json", None),
+    ("tool_hang", "spire"): ("leave-released/tool_hang-spire-1000.json", None),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
@@ -257,15 +272,27 @@ def cell(task: str, method: str) -> dict[str, Any] | None:
 
 
 def read(task: str, name: str, row: str | None) -> dict[str, Any]:
-    """Row `row` of `task` in the history file `name` (None: a `tamp eval --json` file)."""
+    """Row `row` of `task` in the history file `name` (None: a `tamp eval --json` file;
+    `ALL_DEMOS`: a benchmarks/bc.py file)."""
     payload = json.loads((HISTORY / name).read_text())
-    result = payload if row is None else payload["tasks"][task][row]
+    if row is None:
+        result = payload
+    elif row == ALL_DEMOS:
+        runs = payload["tasks"][task]["runs"]
+        result = next(run["evaluation"] for run in runs if run["demos"] is None)
+    else:
+        result = payload["tasks"][task][row]
     return {
         "success_rate": result["success_rate"],
         "mean_steps": result["mean_steps"],
         "episodes": result["episodes"],
         "source": f"{name}" + ("" if row is None else f" [{row}]"),
     }
+
+
+def shown(source: str) -> str:
+    """A source as the summary prints it: its path under benchmarks/results/."""
+    return f"`{source[3:]}`" if source.startswith("../") else f"`history/{source}`"
 
 
 def ours(result: dict[str, Any] | None) -> tuple[str, str]:
@@ -303,11 +330,11 @@ def main() -> int:
             result = read(task, name, row)
             success, steps = ours(result)
             ablation.append(
-                f"| {task} | {label} | {success} | {steps} | `history/{result['source']}` |"
+                f"| {task} | {label} | {success} | {steps} | {shown(result['source'])} |"
             )
         ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
     sources = [
-        f"- {task} {method}: `history/{c['source']}`, {c['episodes']} rollouts"
+        f"- {task} {method}: {shown(c['source'])}, {c['episodes']} rollouts"
         for task, row in summary.items()
         for method, c in row.items()
         if c is not None
@@ -316,34 +343,34 @@ def main() -> int:
         "# RL finetuning against BC and RL from scratch (ours, the paper's in brackets)\n\n"
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
-        "from seed 1000, one trained policy per action. The paper's success: the mean over "
-        "its 5 seeds; its steps: those of its best seed (tasks.md). All policies observe "
-        "the held object in the holder's frame as well as object poses in G, except Three "
-        "Piece's RL from scratch, which observed poses in G only (before 7e07a3c). SPIRE is "
-        "the defaults (`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the "
-        "learned actions its source names, the others keeping their BC policies; other "
-        "variants (the demos in every batch among them) are in the history folders. "
-        "Square's BC and RL were made on the old servo expert's demos, the other tasks' BC and "
-        "SPIRE on today's (3387882 and after). Coffee Preparation has no RL run. The last "
-        "tables evaluate Tool Hang's policies again after later changes to its episodes, and "
-        "Coffee's trained again on a new expert's demos; the last table of each task "
-        "supersedes its row here.\n\n"
+        "from seed 1000, one trained policy per action, each method's latest evaluation "
+        "(counted planning budgets, but for RL from scratch). The paper's success: the mean "
+        "over its 5 seeds; its steps: those of its best seed (tasks.md). SPIRE is the defaults "
+        "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
+        "its source names, the others keeping their BC policies; other variants (the demos in "
+        "every batch among them) are in the history folders. RL from scratch was run once per "
+        "default task, timed, on the experts and episodes of its day, and not again; Three "
+        "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
+        "object in the holder's frame. A task with BC only had no RL run. The tables after the "
+        "KL ablation keep the earlier evaluations, the last of each task being the one above."
+        "\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
-        + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of the table "
-        "above, the other learned action keeping its BC policy. The no-KL run's own "
-        "evaluation of Three Piece's BC read 88 %.\n\n" + "\n".join(ablation) + "\n"
+        + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of their "
+        "folders, timed, before the later changes to their episodes; the other learned action "
+        "kept its BC policy. The no-KL run's own evaluation of Three Piece's BC read 88 %."
+        "\n\n" + "\n".join(ablation) + "\n"
     )
     counted = ["| task | policies | success | steps | source |", "|---|---|---|---|---|"]
     for task, rows in COUNTED.items():
         for label, name in rows:
             success, steps = ours(read(task, name, None))
-            counted.append(f"| {task} | {label} | {success} | {steps} | `history/{name}` |")
+            counted.append(f"| {task} | {label} | {success} | {steps} | {shown(name)} |")
     text += (
         "\n## With counted planning budgets\n\nThe same policies evaluated again, 50 rollouts "
         "from seed 1000, with the planning budgets counted in work (`tamp eval`'s default "
-        "since db3490f; the runs above timed them). Rows of one task share every plan and "
+        "since db3490f; the KL ablation's timed them). Rows of one task share every plan and "
         "start up to the first action whose policy differs, so they differ only from where "
         "their policies do. Square's policies were not kept.\n\n" + "\n".join(counted) + "\n"
     )
@@ -351,7 +378,7 @@ def main() -> int:
         table = ["| policies | seeds | success | steps | source |", "|---|---|---|---|---|"]
         for label, seeds, name, row in again:
             success, steps = ours(read(task, name, row))
-            table.append(f"| {label} | {seeds} | {success} | {steps} | `history/{name}` |")
+            table.append(f"| {label} | {seeds} | {success} | {steps} | {shown(name)} |")
         text += f"\n## {title}\n\n{changed} Counted.\n\n" + "\n".join(table) + "\n"
     out = ROOT / "benchmarks" / "results" / "rl-summary.md"
     out.write_text(text)
