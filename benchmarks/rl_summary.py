@@ -119,6 +119,18 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
 # from the levers' starts; Coffee's were trained again on the new demos.
 AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
+        "square",
+        "Square on fresh demos",
+        "At d04e480 Square's BC was trained again on 200 demos of that commit's experts "
+        "(`bc.json`; `history/rl-square-relative/` had the old servo expert's), and its "
+        "insert finetuned from it with the defaults (`history/rl-square-d04e480/`).",
+        [
+            (label, seeds, f"rl-square-d04e480/square-{name}-{seeds[:4]}.json", None)
+            for seeds in ("1000-1049", "1050-1149")
+            for label, name in (("BC", "bc"), ("SPIRE (insert finetuned, defaults)", "spire"))
+        ],
+    ),
+    (
         "tool_hang",
         "Tool Hang, its frame and tool held near their centres of mass",
         "From 96e9d77 Tool Hang grasps its frame within 3 cm of its centre of mass and its "
