@@ -48,7 +48,11 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
     ("coffee-broad", "bc"): ("../bc-coffee-broad.json", ALL_DEMOS),
-    ("coffee_preparation", "bc"): ("../bc-coffee_preparation.json", ALL_DEMOS),
+    ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
+    ("coffee_preparation", "spire"): (
+        "rl-coffee_preparation/open-lid.json",
+        "init-repeats4-counted-open-lid",
+    ),
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("leave-released/three_piece-spire-1000.json", None),
