@@ -123,6 +123,23 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
 # from the levers' starts; Coffee's were trained again on the new demos.
 AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
+        "three_piece-broad",
+        "Three Piece broad, its place-on trained on to 40,000 frames",
+        "The SPIRE run of the main table resumed from its checkpoint at 20,000 frames "
+        "(`history/rl-broad/`); BC evaluated again beside it.",
+        [
+            (label, "1000-1049", f"rl-broad/three_piece-broad-place-on{suffix}.json", row)
+            for suffix in ("", "-40k")
+            for label, row in (
+                ("BC", "bc"),
+                (
+                    f"place-on finetuned, {'40k' if suffix else '20k'} frames",
+                    "init-repeats4-counted-place-on",
+                ),
+            )
+        ],
+    ),
+    (
         "square",
         "Square on fresh demos",
         "At d04e480 Square's BC was trained again on 200 demos of that commit's experts "
