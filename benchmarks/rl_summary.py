@@ -49,10 +49,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
     ("coffee-broad", "bc"): ("../bc-coffee-broad.json", ALL_DEMOS),
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
-    ("coffee_preparation", "spire"): (
-        "rl-coffee_preparation/open-lid.json",
-        "init-repeats4-counted-open-lid",
-    ),
+    ("coffee_preparation", "spire"): ("rl-coffee_preparation/both-finetuned-1000.json", None),
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("leave-released/three_piece-spire-1000.json", None),
@@ -122,6 +119,27 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
 # Hang's policies are those of the rows above with the same names, but for the hang trained
 # from the levers' starts; Coffee's were trained again on the new demos.
 AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
+    (
+        "coffee_preparation",
+        "Coffee Preparation, its weakest sections finetuned",
+        "From the BC of `bc-coffee_preparation.json` (d04e480): first the open-lid, BC's weak "
+        "section, then the mug's place-on, each in its own run (`history/rl-coffee_preparation/`).",
+        [
+            ("BC", "1000-1049", "rl-coffee_preparation/open-lid.json", "bc"),
+            (
+                "open-lid finetuned, defaults",
+                "1000-1049",
+                "rl-coffee_preparation/open-lid.json",
+                "init-repeats4-counted-open-lid",
+            ),
+            (
+                "SPIRE (place-on and open-lid finetuned, defaults)",
+                "1000-1049",
+                "rl-coffee_preparation/both-finetuned-1000.json",
+                None,
+            ),
+        ],
+    ),
     (
         "three_piece-broad",
         "Three Piece broad, its place-on trained on to 40,000 frames",
