@@ -41,6 +41,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
+from bc import key
 from provenance import code_version
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -55,13 +56,8 @@ PAPER = {
     "three_piece-broad": (25.2, 78.4),
 }
 """The paper's BC and SPIRE success (%), keyed as the results are: BC the mean over its 5
-seeds (tasks.md); SPIRE its best seed, read from its figure, for the default variants, and the
-mean for the broad ones (the text gives no best for those)."""
-
-
-def key(task: str, variant: str) -> str:
-    """The task's name in the results and under benchmarks/data/ (as benchmarks/bc.py has it)."""
-    return task if variant == "default" else f"{task}-{variant}"
+seeds (tasks.md); SPIRE the best of its 5 for the default variants (tasks.md gives Tool Hang's
+94 %, the paper's text Coffee's 100 %) and their mean for the broad ones."""
 
 
 def evaluate(task: str, skills: Path, args: Any) -> dict[str, Any]:
