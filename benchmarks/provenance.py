@@ -22,3 +22,27 @@ def code_version() -> str:
         if git("status", "--porcelain", "--untracked-files=no", "--", ".", ":!benchmarks/results")
         else ""
     )
+
+
+PACKAGES = ("tamp", "skills", "learning", "worlds", "constraints.txt")
+"""What an evaluation's outcome depends on: the packages and the pinned dependencies."""
+
+
+def package_version() -> str | None:
+    """The git trees of `PACKAGES` at HEAD, None when any of them differs from HEAD: two
+    checkouts with the same trees evaluate alike, whatever their benchmarks and docs."""
+    status = subprocess.run(
+        ["git", "status", "--porcelain", "--untracked-files=no", "--", *PACKAGES],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    trees = subprocess.run(
+        ["git", "rev-parse", *(f"HEAD:{p}" for p in PACKAGES)],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+    )
+    if status.returncode or status.stdout or trees.returncode:
+        return None
+    return ",".join(line[:12] for line in trees.stdout.split())

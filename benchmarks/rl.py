@@ -10,7 +10,8 @@
 
 Per task and mode: `tamp train rl` for each learned action, from the BC policies of
 benchmarks/data/TASK/<--bc> (made by benchmarks/bc.py), then `tamp eval` of the whole task on
-seeds 1000.. (each section one attempt), beside the BC policies' own evaluation.
+seeds 1000.. (each section one attempt), beside the BC policies' own evaluation (kept in
+the BC folder's evaluations.json and read back while the packages and the policies are the same).
 `--kl-alphas` adds runs of the default mode with other KL weights (the paper's ablation: 0).
 `--actions` finetunes only those learned actions, the others keep their BC policies;
 `--repeats` plays each section start that many times (`SchedulerConfig.repeats`);
@@ -33,6 +34,7 @@ runs kept under benchmarks/results/history into the paper's table.
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import shutil
 import sys
@@ -42,7 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from bc import key
-from provenance import code_version
+from provenance import code_version, package_version
 
 ROOT = Path(__file__).resolve().parent.parent
 DATA = ROOT / "benchmarks" / "data"
@@ -75,6 +77,27 @@ def evaluate(task: str, skills: Path, args: Any) -> dict[str, Any]:
     )
     payload = result.to_json()
     del payload["runs"]
+    return payload
+
+
+def bc_evaluation(task: str, bc: Path, args: Any) -> dict[str, Any]:
+    """The BC policies' evaluation, read back from `bc`/evaluations.json when one was made of
+    the same policy files by the same packages (`package_version`) on the same episodes, so
+    that resuming or extending a run does not evaluate BC again."""
+    version = package_version()
+    digest = hashlib.sha256()
+    for policy in sorted(bc.glob("*.pt")):
+        digest.update(policy.name.encode() + policy.read_bytes())
+    entry = f"{args.variant}-{args.episodes}-{digest.hexdigest()[:16]}-{version}"
+    store = bc / "evaluations.json"
+    kept = json.loads(store.read_text()) if store.is_file() else {}
+    if version is not None and entry in kept:
+        print(f"BC's evaluation read from {store} ({entry})", file=sys.stderr)
+        return {**kept[entry], "read_from": f"{store.relative_to(ROOT)} {entry}"}
+    payload = evaluate(task, bc, args)
+    if version is not None:  # uncommitted package changes: nothing to key the result by
+        kept[entry] = payload
+        store.write_text(json.dumps(kept, indent=2) + "\n")
     return payload
 
 
@@ -257,7 +280,7 @@ def main() -> int:
             flag = "" if args.variant == "default" else f" --variant {args.variant}"
             print(f"no BC policies in {bc}: run benchmarks/bc.py{flag} first", file=sys.stderr)
             return 2
-        rows: dict[str, Any] = {"bc": evaluate(task, bc, args)}
+        rows: dict[str, Any] = {"bc": bc_evaluation(task, bc, args)}
         results["tasks"][name] = rows
         rows["paper"] = {"bc": PAPER[name][0], "spire": PAPER[name][1]} if name in PAPER else None
         runs: list[tuple[str, float | None]] = [(m, None) for m in args.modes.split(",") if m]
