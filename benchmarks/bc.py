@@ -116,11 +116,7 @@ def train_and_evaluate(
         "training": trained,
         "training_seconds": round(training, 1),
         "evaluation": payload,
-        "failures": [
-            {"seed": r["seed"], "outcome": r["outcome"], "reason": r["reason"]}
-            for r in result.runs
-            if not r["success"]
-        ],
+        "failures": result.failures(),
     }
 
 

@@ -77,7 +77,7 @@ def evaluate(task: str, skills: Path, args: Any) -> dict[str, Any]:
     )
     payload = result.to_json()
     del payload["runs"]
-    return payload
+    return {**payload, "failures": result.failures()}
 
 
 def bc_evaluation(task: str, bc: Path, args: Any) -> dict[str, Any]:

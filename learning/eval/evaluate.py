@@ -74,6 +74,14 @@ class EvalResult:
     def success_rate(self) -> float:
         return self.successes / self.episodes
 
+    def failures(self) -> list[dict[str, Any]]:
+        """Seed, outcome and reason of each failed episode, in seed order."""
+        return [
+            {"seed": r["seed"], "outcome": r["outcome"], "reason": r["reason"]}
+            for r in self.runs
+            if not r["success"]
+        ]
+
     def to_json(self) -> dict[str, Any]:
         return {
             "task": self.task,

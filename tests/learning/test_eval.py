@@ -46,6 +46,8 @@ def _run(seed: int, success: bool, steps: list[tuple[str, bool, int]]) -> dict[s
     return {
         "seed": seed,
         "success": success,
+        "outcome": "success" if success else "action failed",
+        "reason": "" if success else f"{steps[-1][0]}: the step limit was reached",
         "handoffs": [{"action": a, "success": s, "steps": n} for a, s, n in steps],
     }
 
@@ -64,3 +66,7 @@ def test_steps_count_the_successful_rollouts_and_sections() -> None:
     table = markdown_table([result])
     assert "| tool_hang | bc | 33.3% (1/3) | 40.0 |" in table
     assert "insert 67% (2/3), 15.0; hang 50% (1/2), 30.0" in table
+    assert result.failures() == [
+        {"seed": 1, "outcome": "action failed", "reason": "hang: the step limit was reached"},
+        {"seed": 2, "outcome": "action failed", "reason": "insert: the step limit was reached"},
+    ]
