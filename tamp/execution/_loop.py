@@ -63,22 +63,38 @@ class RunConfig:
     motion: MotionConfig | None = None
     """Motion planning inside the streams; None for the scene's default (`Scene.motion`)."""
 
-    def counted(self, motion_checks: int = 20_000, round_attempts: int = 4) -> RunConfig:
+    def counted(
+        self, motion_checks: int = 20_000, round_attempts: int = 4, searches: int = 30
+    ) -> RunConfig:
         """These options with every planning budget counted in work instead of seconds: each
         motion query ends after `motion_checks` validity checks (`MotionConfig.max_checks`),
         each round of adaptive sampling after `round_attempts` binding attempts
-        (`SolveConfig.round_attempts`). A seeded episode then plays the same on any machine
+        (`SolveConfig.round_attempts`), and a plan not found after `searches` optimistic
+        searches (`SolveConfig.max_searches`). A seeded episode then plays the same on any machine
         under any load, so two evaluations of one policy differ only when the policy does.
-        `max_seconds` and `solve.max_time` stay as safety stops. The defaults match the timed
+        `max_seconds` and `solve.max_time` stay as safety stops, stretched `SAFETY` times so
+        that a loaded machine does not reach them first. The defaults match the timed
         budgets: 20,000 checks take 0.6 s of free motion and 3.4 s holding an object
         (`benchmarks/results/motion.json`: 36k and 5.8k checks a second) against the streams'
-        2 s, and the timed rounds of first plans made 1 to 11 attempts, most 2 to 6."""
+        2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and a Three
+        Piece replan that found nothing made 24 to 30 searches in its 120 s on a busy machine,
+        where plans found took at most 7 (`benchmarks/results/history/search-limit/`)."""
         motion = self.motion or STREAM_MOTION
         return replace(
             self,
             motion=replace(motion, max_checks=motion_checks),
-            solve=replace(self.solve, round_attempts=round_attempts),
+            solve=replace(
+                self.solve,
+                round_attempts=round_attempts,
+                max_searches=searches,
+                max_time=self.solve.max_time * SAFETY,
+            ),
+            max_seconds=self.max_seconds * SAFETY,
         )
+
+
+SAFETY = 5.0
+"""How far `RunConfig.counted` stretches the clock's limits, which stay only as safety stops."""
 
 
 @dataclass(frozen=True)

@@ -41,6 +41,16 @@ class _Outcome:
     reason: str = ""
 
 
+class _SearchesSpent(Exception):
+    """`SolveConfig.max_searches` searches were made; `solve` reports it."""
+
+
+def _count_search(config: SolveConfig, made: int) -> None:
+    """Before a search, `made` of them done: stop if they are all spent."""
+    if config.max_searches is not None and made >= config.max_searches:
+        raise _SearchesSpent
+
+
 class _Search:
     """Optimistic planning, shared by focused and adaptive."""
 
@@ -53,6 +63,7 @@ class _Search:
 
     def plan(self, limit: int) -> tuple[Optimistic, PlanResult, float]:
         context, trace = self.context, self.context.trace
+        _count_search(self.config, self.iteration)
         self.iteration += 1
         start = time.perf_counter()
         optimistic = instantiate(context, limit, self.joins)
@@ -313,6 +324,7 @@ def _incremental(context: SolveContext, config: SolveConfig) -> _Outcome:
     files = context.problem.streams
     iteration = 0
     while not context.deadline.expired():
+        _count_search(config, iteration)
         iteration += 1
         database = Database()
         for atom in context.facts:
@@ -391,6 +403,9 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
         outcome = _ALGORITHMS[config.algorithm](context, config)
     except DeadlineExceeded:
         outcome = _timed_out(context, config)
+    except _SearchesSpent:
+        reason = f"the search limit of {config.max_searches} was reached"
+        outcome = _no_plan(context.best, SolveStatus.SEARCH_LIMIT, reason)
     context.trace.seconds["total"] = time.perf_counter() - start
     steps = tuple(PlanAction(s.name, s.args, context.describe_values(s.args)) for s in outcome.plan)
     made = {a for s in outcome.plan for a in s.args if a in set(context.new_objects)}

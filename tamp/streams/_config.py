@@ -28,6 +28,11 @@ class SolveConfig:
     (adaptive): the rounds then end at the same points on every run, so a seeded solve whose
     streams are deterministic (motion budgets in checks, `MotionConfig.max_checks`) gives the
     same plan however loaded the machine is; `max_time` stays a safety stop. None to time them."""
+    max_searches: int | None = None
+    """Optimistic searches for the whole solve, the counted counterpart of `max_time`: a solve
+    that finds no plan stops after the same work on every run, however loaded the machine is
+    (a solve that fails spends its time searching at ever higher complexities, a few binding
+    attempts between searches). None to stop on `max_time` alone."""
     stall_attempts_per_stream: int = 20
     """Adaptive sets a skeleton aside after this many attempts per stream plan entry without any
     of its bindings getting further than before."""
@@ -67,5 +72,7 @@ class SolveConfig:
             raise ValueError("search_sample_ratio must be at least 0")
         if self.round_attempts is not None and self.round_attempts < 1:
             raise ValueError("round_attempts must be at least 1")
+        if self.max_searches is not None and self.max_searches < 1:
+            raise ValueError("max_searches must be at least 1")
         if self.max_skeletons is not None and self.max_skeletons < 1:
             raise ValueError("max_skeletons must be at least 1")

@@ -16,6 +16,8 @@ class SolveStatus(enum.Enum):
     INFEASIBLE = "infeasible"
     """No plan exists with the streams as far as they could be explored within the limits."""
     TIMEOUT = "timeout"
+    SEARCH_LIMIT = "search limit"
+    """`SolveConfig.max_searches` optimistic searches were made without a plan."""
 
 
 @dataclass(frozen=True)

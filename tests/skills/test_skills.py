@@ -277,7 +277,12 @@ def test_a_counted_episode_plays_the_same_on_a_slow_machine(
     start, clock = time.perf_counter(), time.perf_counter
     monkeypatch.setattr(time, "perf_counter", lambda: start + 3 * (clock() - start))
     assert played() == quiet
-    assert RunConfig().counted().motion == replace(STREAM_MOTION, max_checks=20_000)
+    counted = RunConfig().counted()
+    assert counted.motion == replace(STREAM_MOTION, max_checks=20_000)
+    assert (counted.solve.round_attempts, counted.solve.max_searches) == (4, 30)
+    # The clock's limits stay only as safety stops, beyond where a loaded machine gets.
+    assert counted.solve.max_time == 5 * RunConfig().solve.max_time
+    assert counted.max_seconds == 5 * RunConfig().max_seconds
 
 
 def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:

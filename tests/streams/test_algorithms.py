@@ -186,6 +186,41 @@ def test_streams_that_never_certify_end_within_the_limit() -> None:
         assert result.trace.seconds["total"] < 4
 
 
+def test_a_solve_without_a_plan_stops_after_its_searches_whatever_the_clock(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """A counted solve that finds no plan ends after `max_searches` optimistic searches: the
+    same calls on a quiet machine and on one whose every clock reading is a second later."""
+
+    def nothing(item: str) -> Iterator[None]:
+        while True:
+            yield None
+
+    problem = spots_problem(
+        {"sample-left": from_sampler(lambda item: None), "sample-right": nothing}
+    )
+
+    def calls(config: SolveConfig) -> list[tuple[str, tuple[str, ...]]]:
+        result = solve(problem, config)
+        assert result.status is SolveStatus.SEARCH_LIMIT, (config.algorithm, result.reason)
+        assert "search limit of 3" in result.reason
+        assert len(result.trace.iterations) == 3
+        return [(c.stream, c.inputs) for c in result.trace.calls]
+
+    for algorithm in ALGORITHMS:
+        config = SolveConfig(algorithm=algorithm, max_time=600, max_searches=3, round_attempts=2)
+        quiet = calls(config)
+        with monkeypatch.context() as patch:
+            patch.setattr(algorithms, "time", _late_clock())
+            assert calls(config) == quiet, algorithm
+
+
+def _late_clock() -> SimpleNamespace:
+    """A `time` module whose every reading of the clock is a second after the last."""
+    clock = itertools.count(start=time.perf_counter())
+    return SimpleNamespace(perf_counter=lambda: next(clock))
+
+
 def test_a_stream_that_raises_is_reported_and_the_planner_goes_on() -> None:
     def broken(item: str) -> tuple[float]:
         raise RuntimeError("the camera is unplugged")
@@ -328,8 +363,7 @@ def test_counted_rounds_do_not_depend_on_the_clock(monkeypatch: pytest.MonkeyPat
 
     quiet = calls()
     assert len(quiet) > 2  # more than one round
-    clock = itertools.count(start=time.perf_counter())
-    monkeypatch.setattr(algorithms, "time", SimpleNamespace(perf_counter=lambda: next(clock)))
+    monkeypatch.setattr(algorithms, "time", _late_clock())
     assert calls() == quiet
 
 
@@ -340,6 +374,8 @@ def test_config_rejects_bad_options() -> None:
         SolveConfig(max_time=0)
     with pytest.raises(ValueError, match="round_attempts"):
         SolveConfig(round_attempts=0)
+    with pytest.raises(ValueError, match="max_searches"):
+        SolveConfig(max_searches=0)
     assert math.isinf(SolveConfig().success_cost)
 
 
