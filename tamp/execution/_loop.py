@@ -64,7 +64,7 @@ class RunConfig:
     """Motion planning inside the streams; None for the scene's default (`Scene.motion`)."""
 
     def counted(
-        self, motion_checks: int = 20_000, round_attempts: int = 4, searches: int = 30
+        self, motion_checks: int = 20_000, round_attempts: int = 4, searches: int = 40
     ) -> RunConfig:
         """These options with every planning budget counted in work instead of seconds: each
         motion query ends after `motion_checks` validity checks (`MotionConfig.max_checks`),
@@ -76,9 +76,10 @@ class RunConfig:
         that a loaded machine does not reach them first. The defaults match the timed
         budgets: 20,000 checks take 0.6 s of free motion and 3.4 s holding an object
         (`benchmarks/results/motion.json`: 36k and 5.8k checks a second) against the streams'
-        2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and a Three
-        Piece replan that found nothing made 24 to 30 searches in its 120 s on a busy machine,
-        where plans found took at most 7 (`benchmarks/results/history/search-limit/`)."""
+        2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and Three
+        Piece broad's replans, which found their plans in at most 10 searches but for one in 30,
+        made 24 to 30 searches in 120 s on a busy machine
+        (`benchmarks/results/history/search-limit/`)."""
         motion = self.motion or STREAM_MOTION
         return replace(
             self,
@@ -93,7 +94,7 @@ class RunConfig:
         )
 
 
-SAFETY = 5.0
+SAFETY = 10.0
 """How far `RunConfig.counted` stretches the clock's limits, which stay only as safety stops."""
 
 
