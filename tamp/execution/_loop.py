@@ -73,7 +73,8 @@ class RunConfig:
         searches (`SolveConfig.max_searches`). A seeded episode then plays the same on any machine
         under any load, so two evaluations of one policy differ only when the policy does.
         `max_seconds` and `solve.max_time` stay as safety stops, stretched `SAFETY` times so
-        that a loaded machine does not reach them first. The defaults match the timed
+        that a loaded machine does not reach them first (once: counting counted options again
+        changes nothing). The defaults match the timed
         budgets: 20,000 checks take 0.6 s of free motion and 3.4 s holding an object
         (`benchmarks/results/motion.json`: 36k and 5.8k checks a second) against the streams'
         2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and Three
@@ -81,6 +82,7 @@ class RunConfig:
         made 24 to 30 searches in 120 s on a busy machine
         (`benchmarks/results/history/search-limit/`)."""
         motion = self.motion or STREAM_MOTION
+        stretch = 1.0 if self.solve.max_searches is not None else SAFETY  # counted already
         return replace(
             self,
             motion=replace(motion, max_checks=motion_checks),
@@ -88,9 +90,9 @@ class RunConfig:
                 self.solve,
                 round_attempts=round_attempts,
                 max_searches=searches,
-                max_time=self.solve.max_time * SAFETY,
+                max_time=self.solve.max_time * stretch,
             ),
-            max_seconds=self.max_seconds * SAFETY,
+            max_seconds=self.max_seconds * stretch,
         )
 
 

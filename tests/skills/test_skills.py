@@ -283,6 +283,7 @@ def test_a_counted_episode_plays_the_same_on_a_slow_machine(
     # The clock's limits stay only as safety stops, beyond where a loaded machine gets.
     assert counted.solve.max_time == 10 * RunConfig().solve.max_time
     assert counted.max_seconds == 10 * RunConfig().max_seconds
+    assert counted.counted() == counted
 
 
 def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
