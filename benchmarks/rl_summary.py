@@ -62,7 +62,11 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("tool_hang", "bc"): ("leave-released/tool_hang-bc-1000.json", None),
     ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
     ("tool_hang", "spire"): ("leave-released/tool_hang-spire-1000.json", None),
-    ("tool_hang-broad", "bc"): ("../bc-tool_hang-broad.json", ALL_DEMOS),
+    ("tool_hang-broad", "bc"): ("rl-broad/tool_hang-broad-hang.json", "bc"),
+    ("tool_hang-broad", "spire"): (
+        "rl-broad/tool_hang-broad-hang.json",
+        "init-repeats4-counted-hang",
+    ),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
 ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
