@@ -164,6 +164,24 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         ],
     ),
     (
+        "tool_hang-broad",
+        "Tool Hang broad, its hang trained on to 40,000 frames",
+        "The SPIRE run of the main table resumed from its checkpoint at 20,000 frames "
+        "(`history/rl-broad/`); BC's evaluation read back, the same policies and packages.",
+        [
+            ("BC", "1000-1049", "rl-broad/tool_hang-broad-hang.json", "bc"),
+            *(
+                (
+                    f"hang finetuned, {frames} frames",
+                    "1000-1049",
+                    f"rl-broad/tool_hang-broad-hang{suffix}.json",
+                    "init-repeats4-counted-hang",
+                )
+                for suffix, frames in (("", "20k"), ("-40k", "40k"))
+            ),
+        ],
+    ),
+    (
         "square",
         "Square on fresh demos",
         "At d04e480 Square's BC was trained again on 200 demos of that commit's experts "
