@@ -93,7 +93,7 @@ def bc_evaluation(task: str, bc: Path, args: Any) -> dict[str, Any]:
     kept = json.loads(store.read_text()) if store.is_file() else {}
     if version is not None and entry in kept:
         print(f"BC's evaluation read from {store} ({entry})", file=sys.stderr)
-        return {**kept[entry], "read_from": f"{store.relative_to(ROOT)} {entry}"}
+        return {**kept[entry], "read_from": f"{store} {entry}"}
     payload = evaluate(task, bc, args)
     if version is not None:  # uncommitted package changes: nothing to key the result by
         kept[entry] = payload

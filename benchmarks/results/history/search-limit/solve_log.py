@@ -5,8 +5,8 @@ The episodes of a task's policies, seeds FIRST to LAST - 1, each section one att
 
     python benchmarks/results/history/search-limit/solve_log.py policies TASK VARIANT SKILLS FIRST LAST
 
-or the scripted episodes of TASKS (comma-separated), as `tamp run` plays them (the learned
-sections retried):
+or the scripted episodes of TASKS (comma-separated), as `tamp run --counted` plays them (the
+learned sections retried):
 
     python benchmarks/results/history/search-limit/solve_log.py scripted TASKS FIRST LAST
 """
