@@ -188,9 +188,17 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "(`bc.json`; `history/rl-square-relative/` had the old servo expert's), and its "
         "insert finetuned from it with the defaults (`history/rl-square-d04e480/`).",
         [
-            (label, seeds, f"rl-square-d04e480/square-{name}-{seeds[:4]}.json", None)
-            for seeds in ("1000-1049", "1050-1149")
-            for label, name in (("BC", "bc"), ("SPIRE (insert finetuned, defaults)", "spire"))
+            *(
+                (label, seeds, f"rl-square-d04e480/square-{name}-{seeds[:4]}.json", None)
+                for seeds in ("1000-1049", "1050-1149")
+                for label, name in (("BC", "bc"), ("SPIRE (insert finetuned, defaults)", "spire"))
+            ),
+            (
+                "SPIRE resumed to 40,000 frames",
+                "1000-1049",
+                "rl-square-d04e480/square-spire-40k.json",
+                "init-counted",
+            ),
         ],
     ),
     (
