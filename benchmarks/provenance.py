@@ -8,20 +8,20 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
+def _git(*args: str) -> str | None:
+    """`git ARGS`'s output in the checkout, None if it fails."""
+    run = subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True)
+    return run.stdout.strip() if run.returncode == 0 else None
+
+
 def code_version() -> str:
     """The checkout's short commit, with "+dirty" when tracked files other than the results
     differ from it (a benchmark run rewrites its own result files)."""
-
-    def git(*args: str) -> str:
-        run = subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True)
-        return run.stdout.strip() if run.returncode == 0 else ""
-
-    commit = git("rev-parse", "--short", "HEAD") or "unknown"
-    return commit + (
-        "+dirty"
-        if git("status", "--porcelain", "--untracked-files=no", "--", ".", ":!benchmarks/results")
-        else ""
+    commit = _git("rev-parse", "--short", "HEAD") or "unknown"
+    changed = _git(
+        "status", "--porcelain", "--untracked-files=no", "--", ".", ":!benchmarks/results"
     )
+    return commit + ("+dirty" if changed else "")
 
 
 PACKAGES = ("tamp", "skills", "learning", "worlds", "constraints.txt")
@@ -31,18 +31,8 @@ PACKAGES = ("tamp", "skills", "learning", "worlds", "constraints.txt")
 def package_version() -> str | None:
     """The git trees of `PACKAGES` at HEAD, None when any of them differs from HEAD: two
     checkouts with the same trees evaluate alike, whatever their benchmarks and docs."""
-    status = subprocess.run(
-        ["git", "status", "--porcelain", "--untracked-files=no", "--", *PACKAGES],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
-    trees = subprocess.run(
-        ["git", "rev-parse", *(f"HEAD:{p}" for p in PACKAGES)],
-        cwd=ROOT,
-        capture_output=True,
-        text=True,
-    )
-    if status.returncode or status.stdout or trees.returncode:
+    changed = _git("status", "--porcelain", "--untracked-files=no", "--", *PACKAGES)
+    trees = _git("rev-parse", *(f"HEAD:{p}" for p in PACKAGES))
+    if changed is None or changed or trees is None:
         return None
-    return ",".join(line[:12] for line in trees.stdout.split())
+    return ",".join(line[:12] for line in trees.split())

@@ -70,14 +70,13 @@ class RunConfig:
         motion query ends after `motion_checks` validity checks (`MotionConfig.max_checks`),
         each round of adaptive sampling after `round_attempts` binding attempts
         (`SolveConfig.round_attempts`), and a plan not found after `searches` optimistic
-        searches (`SolveConfig.max_searches`). A seeded episode then plays the same on any machine
-        under any load, so two evaluations of one policy differ only when the policy does.
+        searches (`SolveConfig.max_searches`). A seeded episode then plays the same on any
+        machine under any load, so two evaluations of one policy differ only when the policy does.
         `max_seconds` and `solve.max_time` stay as safety stops, stretched `SAFETY` times so
         that a loaded machine does not reach them first (once: counting counted options again
-        changes nothing). The defaults match the timed
-        budgets: 20,000 checks take 0.6 s of free motion and 3.4 s holding an object
-        (`benchmarks/results/motion.json`: 36k and 5.8k checks a second) against the streams'
-        2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and Three
+        changes nothing). The defaults match the timed budgets: 20,000 checks take 0.6 s of
+        free motion and 3.4 s holding an object (`benchmarks/results/motion.json`: 36k and
+        5.8k checks a second) against the streams' 2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and Three
         Piece broad's replans, which found their plans in at most 10 searches but for one in 30,
         made 24 to 30 searches in 120 s on a busy machine
         (`benchmarks/results/history/search-limit/`)."""
