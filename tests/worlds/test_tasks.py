@@ -3,6 +3,7 @@ test answers from the physics state."""
 
 from __future__ import annotations
 
+import dataclasses
 import itertools
 import math
 from pathlib import Path
@@ -10,11 +11,13 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tamp.errors import SpecError
 from tamp.kinematics._grasps import Grasp
 from tamp.streams import SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TASKS, sample_task
+from worlds.tasks._task import _unreachable
 
 
 @pytest.mark.parametrize("name", sorted(TASKS))
@@ -32,6 +35,34 @@ def test_initial_states_are_seeded_and_free(name: str) -> None:
                 for other, d in world.body_distances(body, 0.0).items()
                 if other != "table"
             ), body
+
+
+def test_a_draw_with_a_piece_out_of_reach_is_drawn_again() -> None:
+    # Seed 1021's first draw puts piece 2 where the base blocks every grasp; 1020's passes.
+    definition = TASKS["three_piece"]
+    unchecked = dataclasses.replace(definition, picked=())
+    kept, blocked = (sample_task(definition, seed, "broad") for seed in (1020, 1021))
+    assert kept.poses == sample_task(unchecked, 1020, "broad").poses
+    first = sample_task(unchecked, 1021, "broad")
+    assert blocked.poses != first.poses
+    check = np.random.default_rng(0)
+    assert _unreachable(first, ("piece_1", "piece_2"), check) == ["piece_2"]
+    assert _unreachable(blocked, ("piece_1", "piece_2"), check) == []
+
+
+def test_a_picked_object_must_be_a_movable_one() -> None:
+    definition = dataclasses.replace(TASKS["three_piece"], picked=("piece_9",))
+    with pytest.raises(SpecError, match="piece_9") as error:
+        sample_task(definition, 0)
+    assert error.value.key == "piece_9"
+
+
+def test_no_draw_in_reach_is_an_error() -> None:
+    # Allowed one draw, seed 1021 has only the draw that leaves piece 2 out of reach.
+    with pytest.raises(
+        SpecError, match="seed 1021 left piece_2 with no reachable grasp in each of 1 draws"
+    ):
+        sample_task(TASKS["three_piece"], 1021, "broad", draws=1)
 
 
 @pytest.mark.parametrize("variant", ["default", "broad"])

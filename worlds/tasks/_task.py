@@ -8,6 +8,7 @@ a `tamp.streams.StreamProblem` whose bindings run on the instance's Drake world.
 from __future__ import annotations
 
 import dataclasses
+import itertools
 import shutil
 from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
@@ -71,6 +72,10 @@ class TaskDefinition:
     """Stream name -> the learned action whose nominal end pose it predicts."""
     section_steps: Mapping[str, int] = field(default_factory=lambda: {"default": 100})
     """Variant -> the step limit of a learned action (20 Hz control steps)."""
+    picked: tuple[str, ...] = ()
+    """Objects every plan picks where they start: `sample_task` draws again where one of them has
+    no grasp the arm reaches without touching anything (Three Piece broad's seed 1021 put piece 2
+    so close to the base that the fingers could not come down on it, and no plan existed)."""
 
     def world(self, variant: str = "default") -> WorldSpec:
         return load_world(self.folder / "world.yaml").variant(variant)
@@ -316,12 +321,41 @@ _DONE = object()
 
 
 def sample_task(
-    definition: TaskDefinition, seed: int, variant: str = "default", *, attempts: int = 200
+    definition: TaskDefinition,
+    seed: int,
+    variant: str = "default",
+    *,
+    attempts: int = 200,
+    draws: int = 20,
 ) -> TaskInstance:
     """Initial object poses drawn from the spec's regions with `seed`, none touching another
-    body; `SpecError` if the regions leave no room."""
+    body, each of the definition's `picked` objects with a grasp the arm reaches: a draw where
+    one has none is followed by another from the same generator, so a draw that passes is the
+    instance it always was. `SpecError` if the regions leave no room (`attempts` poses of one
+    object in one draw) or `draws` draws in a row leave an object out of reach."""
+    if draws < 1:
+        raise ValueError(f"draws {draws}: at least 1")
     spec = definition.world(variant)
+    objects = {body.name for body in spec.objects}
+    for name in definition.picked:
+        if name not in objects:
+            raise SpecError(
+                f"picked object '{name}' is not a movable object of the world", key=name
+            )
     rng = np.random.default_rng(seed)
+    for draw in range(draws):
+        instance = TaskInstance(definition, spec, seed, _draw_poses(spec, rng, attempts), variant)
+        check = np.random.default_rng(np.random.SeedSequence((seed, draw)))  # not `rng`'s stream
+        unreachable = _unreachable(instance, definition.picked, check)
+        if not unreachable:
+            return instance
+    raise SpecError(
+        f"seed {seed} left {unreachable[0]} with no reachable grasp in each of {draws} draws",
+        key=unreachable[0],
+    )
+
+
+def _draw_poses(spec: WorldSpec, rng: np.random.Generator, attempts: int) -> dict[str, Pose]:
     poses: dict[str, Pose] = {}
     with PyBulletWorld(spec) as world:
         for index, body in enumerate(spec.objects):  # out of the way until their turn
@@ -347,7 +381,32 @@ def sample_task(
                         f"no collision-free initial pose for '{body.name}' in its region",
                         key=body.name,
                     )
-    return TaskInstance(definition, spec, seed, poses, variant)
+    return poses
+
+
+REACH_GRASPS = 100
+"""Grasps `sample_task` tries on a `picked` object before it calls the object out of reach. Of
+200 grasps, none reached Three Piece broad's piece 2 on seed 1021, while a Square broad nut by
+the robot's base (seed 2009) had 5 that did: at 24, the check rejected that draw too
+(`benchmarks/results/history/reachable-starts/`)."""
+
+
+def _unreachable(
+    instance: TaskInstance, names: tuple[str, ...], rng: np.random.Generator
+) -> list[str]:
+    """The objects of `names` that no grasp of can be picked where `instance` starts them: none
+    of `REACH_GRASPS` grasps has a collision-free pick (the IK of the grasp and of its approach,
+    as the planner's `inverse-kinematics` stream finds them)."""
+    if not names:
+        return []
+    robot = RobotStreams(instance.scene())
+
+    def reachable(name: str) -> bool:
+        grasps = itertools.islice(robot.sample_grasp(name, rng), REACH_GRASPS)
+        X_WO = instance.poses[name]
+        return any(robot.inverse_kinematics(name, X_WO, g, rng) is not None for (g,) in grasps)
+
+    return [name for name in names if not reachable(name)]
 
 
 def _clamp(position: float, joint: Joint) -> float:

@@ -69,6 +69,7 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={},
+    picked=("pod",),
     achievements={
         "(Inserted pod machine insert-policy)": pod_in_machine,
         "(Closed machine close-policy)": success,

@@ -102,6 +102,7 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"mug": "body"},
+    picked=("mug",),
     achievements={
         "(Stacked mug machine place-policy)": mug_placed,
         "(LidOpen machine open-policy)": lid_open,

@@ -36,6 +36,7 @@ DEFINITION = TaskDefinition(
         "insert": PreActionSpec(PEG_TOP, height=(0.02, 0.04), yaws=(math.pi,), outcome=INSERTED)
     },
     grasp_parts={"nut": "handle"},
+    picked=("nut",),
     achievements={"(Inserted nut peg insert-policy)": success},
     pre_streams={"sample-pre-insert": "insert"},
     outcome_streams={"predict-insertion": "insert"},

@@ -60,6 +60,7 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"piece_1": "top"},
+    picked=("piece_1", "piece_2"),
     achievements={
         "(Inserted piece_1 base insert-policy)": piece_1_inserted,
         "(Stacked piece_2 piece_1 stack-policy)": success,

@@ -147,6 +147,7 @@ DEFINITION = TaskDefinition(
         ),
     },
     grasp_parts={"frame": "bar", "tool": "handle"},
+    picked=("frame", "tool"),
     grasp_levers={"frame": FRAME_LEVER, "tool": TOOL_LEVER},
     achievements={
         "(Inserted frame stand insert-policy)": frame_inserted,
