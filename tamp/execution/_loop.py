@@ -14,8 +14,9 @@ import numpy as np
 
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
+from tamp.execution._effects import ground_effects
 from tamp.kinematics._streams import STREAM_MOTION
-from tamp.language import load_domain, load_streams
+from tamp.language import Domain, load_domain, load_streams
 from tamp.motion import MotionConfig
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
@@ -58,8 +59,10 @@ class RunConfig:
     """Streams each plan leaves to the replans where only steps after its first learned action
     need them (`SolveConfig.deferred_streams`, set for each plan; names the task does not
     declare are left out): those steps are never run as planned, since the replan after the
-    learned action plans them again from where it ended. None for every stream the task
-    declares (grasps, IK, placements, motions); empty to compute every step of every plan."""
+    learned action plans them again from where it ended. A plan whose first learned action only
+    adds tested facts that hold already is a detour those unchecked steps made look feasible:
+    it is made again with every step computed. None for every stream the task declares (grasps,
+    IK, placements, motions); empty to compute every step of every plan."""
     motion: MotionConfig | None = None
     """Motion planning inside the streams; None for the scene's default (`Scene.motion`)."""
 
@@ -200,9 +203,20 @@ def run_episode(
             replan_after=handed_off,
         )
         result = solve(instance.stream_problem(scene, state), solve_config)
+        redone = _redone(domain, instance, state.achieved, result.plan, handed_off)
+        if redone and deferred:
+            # The plan's learned action only redoes what holds: a detour that looked feasible
+            # because the steps after it were left unchecked (Three Piece's piece 1 taken out of
+            # the base and inserted again, 8 times, while no pick could reach piece 2 lying on
+            # its end). Made again with every step checked, it is the plan or there is none.
+            left = config.max_seconds - (time.perf_counter() - start)
+            whole = replace(solve_config, deferred_streams=frozenset(), max_time=max(left, 1.0))
+            result = solve(instance.stream_problem(scene, state), whole)
         report.planning_seconds.append(time.perf_counter() - planning)
         if not result.solved:
             report.outcome, report.reason = Outcome.NO_PLAN, result.reason
+            if redone and deferred:
+                report.reason += f"; the plan left unchecked redid {', '.join(redone)}, which held"
             break
         report.plans.append(tuple(a.name for a in result.plan))
         if not result.plan:  # the goal facts hold but the physics test does not
@@ -218,6 +232,24 @@ def run_episode(
                 break
     report.seconds = time.perf_counter() - start
     return report
+
+
+def _redone(
+    domain: Domain,
+    instance: TaskInstance,
+    achieved: tuple[str, ...],
+    plan: tuple[PlanAction, ...],
+    learned: frozenset[str],
+) -> tuple[str, ...]:
+    """The tested facts that `plan`'s first learned action adds, if every one of them holds
+    already (`achieved`); empty otherwise, or when it adds none."""
+    first = next((a for a in plan if a.name in learned), None)
+    if first is None:
+        return ()
+    tested = {fact.lower() for fact in instance.definition.achievements}
+    adds = tuple(e.fact for e in ground_effects(domain, first) if e.added and e.fact in tested)
+    holding = {fact.lower() for fact in achieved}
+    return adds if adds and all(fact in holding for fact in adds) else ()
 
 
 def plan_seed(seed: int, episode: int, plan: int) -> int:

@@ -237,3 +237,50 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
         config = RunConfig(deferred_streams=frozenset(), max_plans=1)
         run_episode(world, instance, nominal_outcomes(instance), config)
     assert not any(isinstance(v, Deferred) for a in results[0].plan for v in a.values)
+
+
+def test_a_plan_that_only_redoes_what_holds_is_made_again_with_every_step_checked(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    """Piece 1 is in the base and piece 2 stands on its end, where no grasp of it lets the hand
+    lay it across piece 1. With the steps after the first learned action left unchecked, the
+    planner takes piece 1 out and inserts it again (the steps for piece 2 left to the replan,
+    which did the same, to the replan limit); checked in full, there is no plan."""
+    import math
+    from dataclasses import replace
+
+    from tamp.execution import _loop
+    from tamp.streams import SolveResult
+    from worlds.tasks import sample_task
+    from worlds.tasks.three_piece.task import INSERTED
+
+    solves: list[tuple[frozenset[str] | None, SolveResult]] = []
+
+    def recording(problem: object, config: SolveConfig) -> SolveResult:
+        solves.append((config.deferred_streams, solve(problem, config)))  # type: ignore[arg-type]
+        return solves[-1][1]
+
+    monkeypatch.setattr(_loop, "solve", recording)
+    instance = sample_task(TASKS["three_piece"], 0)
+    with PyBulletWorld(instance.spec) as world:
+        for name, pose in instance.poses.items():
+            world.set_pose(name, pose)
+        world.set_pose("piece_1", instance.poses["base"] @ INSERTED)
+        x, y, _ = instance.poses["piece_2"].xyz
+        world.set_pose("piece_2", Pose.from_rpy(xyz=(x, y, 0.04), rpy=(0.0, math.pi / 2, 0.0)))
+        config = replace(RunConfig().counted(searches=6), max_plans=3)
+        report = run_episode(world, instance, nominal_outcomes(instance), config)
+    (deferred, detour), (checked, whole) = solves
+    assert deferred and [a.name for a in detour.plan][:4] == [
+        "move",
+        "pick",
+        "move_holding",
+        "insert",
+    ]
+    assert detour.plan[1].args[0] == "piece_1"
+    assert checked == frozenset() and not whole.solved
+    assert report.outcome is Outcome.NO_PLAN and report.handoffs == [] and report.steps == []
+    assert report.reason == (
+        "the search limit of 6 was reached; the plan left unchecked redid"
+        " (inserted piece_1 base insert-policy), which held"
+    )
