@@ -54,10 +54,10 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
     ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
     ("three_piece", "spire"): ("leave-released/three_piece-spire-1000.json", None),
-    ("three_piece-broad", "bc"): ("rl-broad/three_piece-broad-place-on.json", "bc"),
+    ("three_piece-broad", "bc"): ("reachable-starts/three_piece-broad-bc.json", None),
     ("three_piece-broad", "spire"): (
-        "rl-broad/three_piece-broad-place-on.json",
-        "init-repeats4-counted-place-on",
+        "reachable-starts/three_piece-broad-place-on-demos.json",
+        None,
     ),
     ("tool_hang", "bc"): ("leave-released/tool_hang-bc-1000.json", None),
     ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
@@ -161,6 +161,30 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                     "init-repeats4-counted-place-on",
                 ),
             )
+        ],
+    ),
+    (
+        "three_piece-broad",
+        "Three Piece broad, its place-on finetuned with the demos, and the reach check",
+        "A second SPIRE run, with the demos in half of every batch (`history/rl-broad/`); then "
+        "all three evaluated again after `sample_task`'s reach check drew seed 1021 anew "
+        "(`history/reachable-starts/`).",
+        [
+            ("BC", "1000-1049", "rl-broad/three_piece-broad-place-on-demos.json", "bc"),
+            (
+                "place-on finetuned with the demos, 20k frames",
+                "1000-1049",
+                "rl-broad/three_piece-broad-place-on-demos.json",
+                "init-demos-repeats4-counted-place-on",
+            ),
+            *(
+                (f"{label}, after the reach check", "1000-1049", f"reachable-starts/{name}", None)
+                for label, name in (
+                    ("BC", "three_piece-broad-bc.json"),
+                    ("place-on finetuned, 40k frames", "three_piece-broad-place-on-40k.json"),
+                    ("place-on finetuned with the demos", "three_piece-broad-place-on-demos.json"),
+                )
+            ),
         ],
     ),
     (
@@ -430,8 +454,12 @@ def main() -> int:
         "(counted planning budgets, but for RL from scratch). The paper's success: the mean "
         "over its 5 seeds; its steps: those of its best seed (tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
-        "its source names, the others keeping their BC policies; other variants (the demos in "
-        "every batch among them) are in the history folders. RL from scratch was run once per "
+        "its source names, the others keeping their BC policies, but on Three Piece broad, "
+        "whose place-on was finetuned with the demos in half of every batch (`--with-demos`; "
+        "the defaults run: 88 %, below); other variants are in the history folders. Three "
+        "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
+        "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
+        "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and not again; Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         "object in the holder's frame. A task with BC only had no RL run. The tables after the "
