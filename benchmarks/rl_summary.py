@@ -32,10 +32,8 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
     "tool_hang": {"bc": (9.2, 81.8), "scratch": (0.0, None), "spire": (54.0, 61.7)},
     "tool_hang-broad": {"bc": (None, 130.5), "scratch": (None, None), "spire": (None, 109.8)},
 }
-ALL_DEMOS = "all demos"
-"""The row of a benchmarks/bc.py file: its evaluation of the policies trained on every demo."""
 # (task, method) -> (file under history/, or under results/ for a `../` one; its row: a
-# benchmarks/rl.py row, `ALL_DEMOS` or None for a `tamp eval --json` file). Each is today's
+# benchmarks/rl.py row, or None for a `tamp eval --json` file). Each is today's
 # evaluation of that method; the tables after the first keep the earlier ones. Policies before
 # 7e07a3c observed object poses in G only (`ObservationSpec.relative` false): Three Piece's
 # RL-from-scratch run is of that time.
@@ -48,7 +46,8 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "bc"): ("rl-coffee-approach/coffee-close-defaults.json", "bc"),
     ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
-    ("coffee-broad", "bc"): ("../bc-coffee-broad.json", ALL_DEMOS),
+    ("coffee-broad", "bc"): ("rl-broad/coffee-broad-close.json", "bc"),
+    ("coffee-broad", "spire"): ("rl-broad/coffee-broad-close.json", "init-counted-close"),
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
     ("coffee_preparation", "spire"): ("rl-coffee_preparation/both-finetuned-1000.json", None),
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
@@ -379,16 +378,9 @@ def cell(task: str, method: str) -> dict[str, Any] | None:
 
 
 def read(task: str, name: str, row: str | None) -> dict[str, Any]:
-    """Row `row` of `task` in the history file `name` (None: a `tamp eval --json` file;
-    `ALL_DEMOS`: a benchmarks/bc.py file)."""
+    """Row `row` of `task` in the history file `name` (None: a `tamp eval --json` file)."""
     payload = json.loads((HISTORY / name).read_text())
-    if row is None:
-        result = payload
-    elif row == ALL_DEMOS:
-        runs = payload["tasks"][task]["runs"]
-        result = next(run["evaluation"] for run in runs if run["demos"] is None)
-    else:
-        result = payload["tasks"][task][row]
+    result = payload if row is None else payload["tasks"][task][row]
     return {
         "success_rate": result["success_rate"],
         "mean_steps": result["mean_steps"],
