@@ -42,6 +42,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square", "scratch"): ("rl-scratch-relative/square.json", "scratch"),
     ("square", "spire"): ("rl-square-d04e480/square-spire.json", "init-counted"),
     ("square-broad", "bc"): ("rl-broad/square-broad-insert.json", "bc"),
+    ("square-broad", "scratch"): ("rl-broad/square-broad-scratch.json", "scratch-counted"),
     ("square-broad", "spire"): ("rl-broad/square-broad-insert.json", "init-counted"),
     ("coffee", "bc"): ("rl-coffee-approach/coffee-close-defaults.json", "bc"),
     ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
@@ -452,7 +453,8 @@ def main() -> int:
         "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
-        "default task, timed, on the experts and episodes of its day, and not again; Three "
+        "default task, timed, on the experts and episodes of its day, and not again, and once "
+        "on Square broad, counted (1e89819); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         "object in the holder's frame. A task with BC only had no RL run. The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above."
