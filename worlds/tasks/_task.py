@@ -386,9 +386,9 @@ def _draw_poses(spec: WorldSpec, rng: np.random.Generator, attempts: int) -> dic
 
 REACH_GRASPS = 100
 """Grasps `sample_task` tries on a `picked` object before it calls the object out of reach. Of
-200 grasps, none reached Three Piece broad's piece 2 on seed 1021, while a Square broad nut by
-the robot's base (seed 2009) had 5 that did: at 24, the check rejected that draw too
-(`benchmarks/results/history/reachable-starts/`)."""
+200 grasps, none reached Three Piece broad's piece 2 on seed 1021, while 14 reached Square
+broad's nut by the robot's base on seed 1124: at 24 grasps the check rejected that draw too; at
+100 it passes (`benchmarks/results/history/reachable-starts/`)."""
 
 
 def _unreachable(
