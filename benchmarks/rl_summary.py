@@ -49,6 +49,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
     ("coffee-broad", "bc"): ("rl-broad/coffee-broad-close.json", "bc"),
     ("coffee-broad", "spire"): ("rl-broad/coffee-broad-close.json", "init-counted-close"),
+    ("coffee-broad", "scratch"): ("rl-broad/coffee-broad-scratch.json", "scratch-counted"),
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
     ("coffee_preparation", "spire"): ("rl-coffee_preparation/both-finetuned-1000.json", None),
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
@@ -454,7 +455,7 @@ def main() -> int:
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and not again, and once "
-        "on Square broad, counted (1e89819); Three "
+        "on Square broad and Coffee broad, counted (1e89819, 4f9bf6d); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         "object in the holder's frame. A task with BC only had no RL run. The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above."
