@@ -203,19 +203,21 @@ def run_episode(
             replan_after=handed_off,
         )
         result = solve(instance.stream_problem(scene, state), solve_config)
-        redone = _redone(domain, instance, state.achieved, result.plan, handed_off)
-        if redone and deferred:
+        redone = (
+            _redone(domain, instance, state.achieved, result.plan, handed_off) if deferred else ()
+        )
+        if redone:
             # The plan's learned action only redoes what holds: a detour that looked feasible
             # because the steps after it were left unchecked (Three Piece's piece 1 taken out of
-            # the base and inserted again, 8 times, while no pick could reach piece 2 lying on
-            # its end). Made again with every step checked, it is the plan or there is none.
+            # the base and inserted again, 7 or 8 times, while piece 2 lay where no plan could
+            # take it). Made again with every step checked, it is the plan or there is none.
             left = config.max_seconds - (time.perf_counter() - start)
             whole = replace(solve_config, deferred_streams=frozenset(), max_time=max(left, 1.0))
             result = solve(instance.stream_problem(scene, state), whole)
         report.planning_seconds.append(time.perf_counter() - planning)
         if not result.solved:
             report.outcome, report.reason = Outcome.NO_PLAN, result.reason
-            if redone and deferred:
+            if redone:
                 report.reason += f"; the plan left unchecked redid {', '.join(redone)}, which held"
             break
         report.plans.append(tuple(a.name for a in result.plan))
