@@ -32,10 +32,9 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
     "tool_hang": {"bc": (9.2, 81.8), "scratch": (0.0, None), "spire": (54.0, 61.7)},
     "tool_hang-broad": {"bc": (None, 130.5), "scratch": (None, None), "spire": (None, 109.8)},
 }
-# (task, method) -> (file under history/, or under results/ for a `../` one; its row: a
-# benchmarks/rl.py row, or None for a `tamp eval --json` file). Each is today's
-# evaluation of that method; the tables after the first keep the earlier ones. Policies before
-# 7e07a3c observed object poses in G only (`ObservationSpec.relative` false): Three Piece's
+# (task, method) -> (file under history/; its row: a benchmarks/rl.py row, or None for a
+# `tamp eval --json` file). Each is today's evaluation of that method; the tables after the
+# first keep the earlier ones. Policies before 7e07a3c observed object poses in G only (`ObservationSpec.relative` false): Three Piece's
 # RL-from-scratch run is of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square", "bc"): ("rl-square-d04e480/square-spire.json", "bc"),
@@ -393,7 +392,7 @@ def read(task: str, name: str, row: str | None) -> dict[str, Any]:
 
 def shown(source: str) -> str:
     """A source as the summary prints it: its path under benchmarks/results/."""
-    return f"`{source[3:]}`" if source.startswith("../") else f"`history/{source}`"
+    return f"`history/{source}`"
 
 
 def ours(result: dict[str, Any] | None) -> tuple[str, str]:
