@@ -25,7 +25,8 @@ evaluations count theirs always, as `tamp eval` does). Each
 variant, named after every setting that changes its training, trains in its own folder,
 benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds).
 `--variant broad` trains and evaluates on the tasks' broad variants, from the BC policies
-`benchmarks/bc.py --variant broad` made under benchmarks/data/TASK-broad.
+`benchmarks/bc.py --variant broad` made under benchmarks/data/TASK-broad. `--modes scratch`
+alone runs without BC policies too, its BC row then left empty.
 Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
 benchmarks/results/rl.json and a Markdown table beside it; benchmarks/rl_summary.py gathers the
 runs kept under benchmarks/results/history into the paper's table.
@@ -276,15 +277,21 @@ def main() -> int:
     for task in (t for t in args.tasks.split(",") if t):
         name = key(task, args.variant)
         bc = DATA / name / args.bc
-        if not bc.is_dir():
+        runs: list[tuple[str, float | None]] = [(m, None) for m in args.modes.split(",") if m]
+        runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
+        rows: dict[str, Any] = {}
+        if bc.is_dir():
+            rows["bc"] = bc_evaluation(task, bc, args)
+        elif not args.actions and all(mode == "scratch" for mode, _ in runs):
+            # RL from scratch learns every action without BC: only BC's own row is missing
+            print(f"no BC policies in {bc}: BC is not evaluated", file=sys.stderr)
+            rows["bc"] = None
+        else:
             flag = "" if args.variant == "default" else f" --variant {args.variant}"
             print(f"no BC policies in {bc}: run benchmarks/bc.py{flag} first", file=sys.stderr)
             return 2
-        rows: dict[str, Any] = {"bc": bc_evaluation(task, bc, args)}
         results["tasks"][name] = rows
         rows["paper"] = {"bc": PAPER[name][0], "spire": PAPER[name][1]} if name in PAPER else None
-        runs: list[tuple[str, float | None]] = [(m, None) for m in args.modes.split(",") if m]
-        runs += [("init", float(a)) for a in args.kl_alphas.split(",") if a]
         for mode, alpha in runs:
             run = variant(mode, alpha, args)
             out = bc.parent / f"rl-{args.bc}-{run}"
