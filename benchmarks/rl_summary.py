@@ -59,6 +59,10 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
         "reachable-starts/three_piece-broad-place-on-demos.json",
         None,
     ),
+    ("three_piece-broad", "scratch"): (
+        "rl-broad/three_piece-broad-scratch.json",
+        "scratch-counted",
+    ),
     ("tool_hang", "bc"): ("leave-released/tool_hang-bc-1000.json", None),
     ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
     ("tool_hang", "spire"): ("leave-released/tool_hang-spire-1000.json", None),
@@ -454,7 +458,8 @@ def main() -> int:
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and not again, and once "
-        "on Square broad and Coffee broad, counted (1e89819, 4f9bf6d); Three "
+        "on Square broad, Coffee broad and Three Piece broad, counted (1e89819, 4f9bf6d, "
+        "96b6102); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         "object in the holder's frame. A task with BC only had no RL run. The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above."
