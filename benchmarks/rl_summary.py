@@ -38,7 +38,7 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
 # RL-from-scratch run is of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square", "bc"): ("rl-square-d04e480/square-spire.json", "bc"),
-    ("square", "scratch"): ("rl-scratch-relative/square.json", "scratch"),
+    ("square", "scratch"): ("rl-scratch-counted/square.json", "scratch-counted"),
     ("square", "spire"): ("rl-square-d04e480/square-spire.json", "init-counted"),
     ("square-broad", "bc"): ("rl-broad/square-broad-insert.json", "bc"),
     ("square-broad", "scratch"): ("rl-broad/square-broad-scratch.json", "scratch-counted"),
@@ -448,7 +448,8 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action, each method's latest evaluation "
-        "(counted planning budgets, but for RL from scratch). The paper's success: the mean "
+        "(counted planning budgets, but for RL from scratch on Coffee, Three Piece and Tool "
+        "Hang). The paper's success: the mean "
         "over its 5 seeds; its steps: those of its best seed (tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
         "its source names, the others keeping their BC policies, but on Three Piece broad, "
@@ -457,11 +458,12 @@ def main() -> int:
         "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
-        "default task, timed, on the experts and episodes of its day, and not again, and once "
-        "on Square broad, Coffee broad and Three Piece broad, counted (1e89819, 4f9bf6d, "
-        "96b6102); Three "
+        "default task, timed, on the experts and episodes of its day, and again, counted, on "
+        "Square (96b6102); once on Square broad, Coffee broad and Three Piece broad, counted "
+        "(1e89819, 4f9bf6d, 96b6102); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
-        "object in the holder's frame. A task with BC only had no RL run. The tables after the "
+        'object in the holder\'s frame. "not run": no RL from scratch on Coffee Preparation '
+        "(five learned actions, 100,000 frames) and Tool Hang broad. The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above."
         "\n\n"
         + "\n".join(lines)
