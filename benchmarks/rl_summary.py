@@ -44,7 +44,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("square-broad", "scratch"): ("rl-broad/square-broad-scratch.json", "scratch-counted"),
     ("square-broad", "spire"): ("rl-broad/square-broad-insert.json", "init-counted"),
     ("coffee", "bc"): ("rl-coffee-approach/coffee-close-defaults.json", "bc"),
-    ("coffee", "scratch"): ("rl-scratch-relative/coffee.json", "scratch"),
+    ("coffee", "scratch"): ("rl-scratch-counted/coffee.json", "scratch-counted"),
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
     ("coffee-broad", "bc"): ("rl-broad/coffee-broad-close.json", "bc"),
     ("coffee-broad", "spire"): ("rl-broad/coffee-broad-close.json", "init-counted-close"),
@@ -448,8 +448,8 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action, each method's latest evaluation "
-        "(counted planning budgets, but for RL from scratch on Coffee, Three Piece and Tool "
-        "Hang). The paper's success: the mean "
+        "(counted planning budgets, but for RL from scratch on Three Piece and Tool Hang). "
+        "The paper's success: the mean "
         "over its 5 seeds; its steps: those of its best seed (tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
         "its source names, the others keeping their BC policies, but on Three Piece broad, "
@@ -459,7 +459,7 @@ def main() -> int:
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and again, counted, on "
-        "Square (96b6102); once on Square broad, Coffee broad and Three Piece broad, counted "
+        "Square and Coffee (96b6102); once on Square broad, Coffee broad and Three Piece broad, counted "
         "(1e89819, 4f9bf6d, 96b6102); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         'object in the holder\'s frame. "not run": no RL from scratch on Coffee Preparation '
