@@ -64,7 +64,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
         "scratch-counted",
     ),
     ("tool_hang", "bc"): ("leave-released/tool_hang-bc-1000.json", None),
-    ("tool_hang", "scratch"): ("rl-scratch-relative/tool_hang.json", "scratch"),
+    ("tool_hang", "scratch"): ("rl-scratch-counted/tool_hang.json", "scratch-counted"),
     ("tool_hang", "spire"): ("leave-released/tool_hang-spire-1000.json", None),
     ("tool_hang-broad", "bc"): ("rl-broad/tool_hang-broad-hang.json", "bc"),
     ("tool_hang-broad", "spire"): (
@@ -448,7 +448,7 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action, each method's latest evaluation "
-        "(counted planning budgets, but for RL from scratch on Three Piece and Tool Hang). "
+        "(counted planning budgets, but for RL from scratch on Three Piece). "
         "The paper's success: the mean over its 5 seeds; its steps: those of its best seed "
         "(tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
@@ -459,7 +459,7 @@ def main() -> int:
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and again, counted, on "
-        "Square and Coffee (96b6102); once on Square broad, Coffee broad and Three Piece "
+        "Square, Coffee and Tool Hang (96b6102); once on Square broad, Coffee broad and Three Piece "
         "broad, counted (1e89819, 4f9bf6d, 96b6102); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         'object in the holder\'s frame. "not run": no RL from scratch on Coffee Preparation '
