@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from tamp.errors import require
 from worlds.pose import Pose
 from worlds.pybullet_world import Camera, PyBulletWorld
 from worlds.robot import HAND_LINK
@@ -53,10 +54,13 @@ class ObservationSpec:
     recorded poses in G, so demos need no re-recording)."""
 
     def __post_init__(self) -> None:
-        if self.camera is not None and self.camera not in CAMERAS:
-            raise ValueError(f"camera {self.camera!r}: expected one of {', '.join(CAMERAS)}")
-        if self.image_size < 8:
-            raise ValueError(f"image_size {self.image_size}: at least 8 pixels")
+        require(
+            self.camera is None or self.camera in CAMERAS,
+            self,
+            "camera",
+            f"None or one of {', '.join(CAMERAS)}",
+        )
+        require(self.image_size >= 8, self, "image_size", "at least 8 pixels")
 
     def low_dim_keys(self, joints: Mapping[str, int]) -> tuple[tuple[str, int], ...]:
         """(key, size in `flatten`) of every low-dimensional entry, in `flatten`'s order (each

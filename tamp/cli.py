@@ -32,7 +32,7 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from tamp.errors import BackendUnavailableError, PddlError, PlannerError
+from tamp.errors import BackendUnavailableError, ConfigError, PddlError, PlannerError
 from tamp.language import load_task
 from tamp.search import HEURISTICS, PlannerConfig, format_cost, plan
 from tamp.streams import ALGORITHMS, SolveConfig, jsonable, load_task_directory, solve
@@ -280,6 +280,16 @@ def _parser() -> argparse.ArgumentParser:
     return parser
 
 
+def _refusal(error: Exception, args: argparse.Namespace) -> str:
+    """A config's refusal in the words the user typed: the flag and its value, when the refused
+    option is a flag of the command (the config's name for it otherwise)."""
+    if not isinstance(error, ConfigError) or error.option not in vars(args):
+        return str(error)
+    flag = "--" + error.option.replace("_", "-")
+    given = flag if error.value is None else f"{flag} {error.value}"
+    return f"{given}: {error.requirement}"
+
+
 def _bench(args: argparse.Namespace) -> int:
     from worlds.tasks import TASKS
 
@@ -318,7 +328,7 @@ def _bench(args: argparse.Namespace) -> int:
     try:
         result, lines = benchmark(args, tasks)
     except ValueError as error:
-        print(f"tamp bench: {error}", file=sys.stderr)
+        print(f"tamp bench: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     text = json.dumps(result, indent=2)
     if args.out is not None:
@@ -587,7 +597,7 @@ def _train_rl(args: argparse.Namespace) -> int:
             seed=args.seed,
         )
     except ValueError as error:
-        print(f"tamp train: {error}", file=sys.stderr)
+        print(f"tamp train: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     fields = {"success_rate": ("success", ".0%"), "deviation": ("deviation", ".3f")}
     fields["eval_success"] = ("eval", ".0%")
@@ -632,7 +642,7 @@ def _train_bc(args: argparse.Namespace) -> int:
             select_episodes=args.select_episodes,
         )
     except ValueError as error:
-        print(f"tamp train: {error}", file=sys.stderr)
+        print(f"tamp train: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     fields = {"loss": ("loss", ".3f"), "eval_success": ("success", ".0%")}
     try:
@@ -683,7 +693,7 @@ def _eval(args: argparse.Namespace) -> int:
             ),
         )
     except (ValueError, SkillError) as error:
-        print(f"tamp eval: {error}", file=sys.stderr)
+        print(f"tamp eval: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     payload = result.to_json()
     if args.out is not None:
@@ -742,7 +752,7 @@ def _solve(args: argparse.Namespace) -> int:
             unit_costs=args.unit_costs,
         )
     except ValueError as error:
-        print(f"tamp solve: {error}", file=sys.stderr)
+        print(f"tamp solve: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
         problem = load_task_directory(args.task, strict=args.strict, problem=args.problem)
@@ -783,7 +793,7 @@ def _plan(args: argparse.Namespace) -> int:
             timeout=args.timeout,
         )
     except ValueError as error:
-        print(f"tamp plan: {error}", file=sys.stderr)
+        print(f"tamp plan: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     try:
         task = load_task(args.domain, args.problem, strict=args.strict)

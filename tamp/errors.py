@@ -15,6 +15,7 @@ names the file, line and column. The hierarchy lets callers catch a whole stage 
     │   │   └── UnsupportedFeatureError
     │   └── GroundingError         (the parsed task cannot be compiled for search)
     ├── SpecError                  (a world spec or task definition is malformed)
+    ├── ConfigError                (an option of a config dataclass is out of range)
     ├── PlannerError
     │   └── BackendUnavailableError
     ├── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
@@ -109,6 +110,30 @@ class SpecError(_InputError):
         where = f"{location}: " if location is not None else ""
         at = f"{key}: " if key else ""
         super().__init__(f"{where}{at}{message}")
+
+
+class ConfigError(_InputError, ValueError):
+    """An option of a config dataclass is out of range, or inconsistent with another: names the
+    config, the option and its value. Also a `ValueError`, which is what Python's own argument
+    checks raise, so code that catches that keeps working."""
+
+    def __init__(self, config: str, option: str, value: object, requirement: str) -> None:
+        self.config = config
+        self.option = option
+        self.value = value
+        self.requirement = requirement
+        super().__init__(f"{config}.{option} = {value!r}: {requirement}")
+
+    def __reduce__(self) -> tuple[type[ConfigError], tuple[str, str, object, str]]:
+        # Raised in a worker process, it crosses back whole.
+        return type(self), (self.config, self.option, self.value, self.requirement)
+
+
+def require(ok: bool, config: object, option: str, requirement: str) -> None:
+    """Raise `ConfigError` for `config`'s `option` unless `ok`: one line per check in a config's
+    ``__post_init__``."""
+    if not ok:
+        raise ConfigError(type(config).__name__, option, getattr(config, option), requirement)
 
 
 class PlannerError(TampError):

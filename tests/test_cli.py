@@ -94,7 +94,7 @@ def test_bad_input_exits_2_with_the_location(
     code, _, err = run(capsys, "plan", tmp_path / "missing.pddl", BW / "p04.pddl")
     assert code == 2 and "cannot read" in err
     code, _, err = run(capsys, "plan", BW / "domain.pddl", BW / "p04.pddl", "--search", "dfs")
-    assert code == 2 and "unknown search" in err
+    assert code == 2 and "--search dfs: one of lazy-gbfs" in err
 
 
 def test_warnings_go_to_stderr_and_strict_turns_them_into_errors(
@@ -282,7 +282,7 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
         (("run", "sqaure"), "no task 'sqaure'"),
         (("run", "square", "--skills", "/no/such/folder"), "no such folder of trained policies"),
         (("eval", "square", "--skills", "/no/such/folder"), "no such folder of trained policies"),
-        (("eval", "square", "--episodes", "0"), "episodes (0) and workers (1): at least 1"),
+        (("eval", "square", "--episodes", "0"), "--episodes 0: at least 1"),
         (
             ("train", "bc", "square", "--data", "x.hdf5", "--action", "hang", "--out", "o"),
             "square has no learned action 'hang' (learned: insert)",
@@ -293,17 +293,17 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
         ),
         (
             (*BC, "--candidates", "0"),
-            "candidates and select_episodes must be at least 1",
+            "--candidates 0: at least 1",
         ),
         (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
-        (RL, "mode 'init' starts from a BC policy: give bc"),
+        (RL, "--bc: a BC policy folder, which mode 'init' starts from"),
         (
             (*RL, "--scratch", "--residual"),
             "--residual and --scratch exclude each other",
         ),
         (
             (*RL, "--bc", "b", "--workers", "0"),
-            "workers 0: at least 1",
+            "--workers 0: at least 1",
         ),
         (
             (*RL, "--scratch", "--bc", "b"),
@@ -315,7 +315,7 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
         ),
         (
             (*RL, "--scratch", "--kl-alpha", "1"),
-            "RL from scratch has no BC policy to stay near",
+            "--kl-alpha 1.0: 0 for RL from scratch, which has no BC policy to stay near",
         ),
         (
             (*RL, "--scratch", "--demos", "/no/d.hdf5"),
@@ -323,11 +323,11 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
         ),
         (
             (*RL, "--bc", "b", "--demo-fraction", "1"),
-            "demo_fraction 1.0: in [0, 1)",
+            "--demo-fraction 1.0: in [0, 1)",
         ),
         (
             (*RL, "--bc", "b", "--select-every", "4000", "--select-episodes", "0"),
-            "with it select_episodes (0) at least 1",
+            "--select-episodes 0: at least 1 when select_every is set",
         ),
         (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
     ],

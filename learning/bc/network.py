@@ -14,6 +14,8 @@ from typing import Any
 import torch
 from torch import nn
 
+from tamp.errors import require
+
 
 @dataclass(frozen=True)
 class NetworkConfig:
@@ -29,10 +31,15 @@ class NetworkConfig:
     """Bounds of the predicted log standard deviation (of standardised actions)."""
 
     def __post_init__(self) -> None:
-        if self.hidden < 1 or self.layers < 0 or self.feature_dim < 1:
-            raise ValueError(f"{self}: hidden and feature_dim at least 1, layers at least 0")
-        if self.min_log_std >= self.max_log_std:
-            raise ValueError(f"min_log_std {self.min_log_std} must be below max_log_std")
+        for option in ("hidden", "feature_dim"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
+        require(self.layers >= 0, self, "layers", "not negative")
+        require(
+            self.min_log_std < self.max_log_std,
+            self,
+            "min_log_std",
+            f"below max_log_std ({self.max_log_std})",
+        )
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)

@@ -35,7 +35,7 @@ from learning.bc.data import Normalizer, load_sections
 from learning.bc.network import NetworkConfig
 from learning.bc.policy import INPUT_CLIP, TrainedPolicy
 from learning.curves import CsvLog, plot_curves
-from tamp.errors import SkillError
+from tamp.errors import SkillError, require
 
 LR_SCHEDULES = ("constant", "cosine")
 COLUMNS = ("step", "loss", "eval_success", "eval_steps", "seconds")
@@ -100,29 +100,18 @@ class BCConfig:
     rollouts that choose the policy are not the ones that then measure it."""
 
     def __post_init__(self) -> None:
-        if (
-            min(
-                self.steps,
-                self.batch_size,
-                self.checkpoint_every,
-                self.threads,
-                self.candidates,
-                self.select_episodes,
-            )
-            < 1
-        ):
-            raise ValueError(
-                "steps, batch_size, checkpoint_every, threads, candidates and select_episodes"
-                " must be at least 1"
-            )
-        if self.eval_every < 0 or self.eval_episodes < 0 or self.history < 0:
-            raise ValueError("eval_every, eval_episodes and history must not be negative")
-        if not self.data:
-            raise ValueError("no demo files given (data)")
-        if self.lr_schedule not in LR_SCHEDULES:
-            raise ValueError(
-                f"lr_schedule {self.lr_schedule!r}: expected one of {', '.join(LR_SCHEDULES)}"
-            )
+        positive = ("steps", "batch_size", "checkpoint_every", "threads", "candidates")
+        for option in (*positive, "select_episodes"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
+        for option in ("eval_every", "eval_episodes", "history"):
+            require(getattr(self, option) >= 0, self, option, "not negative")
+        require(bool(self.data), self, "data", "at least one demo file")
+        require(
+            self.lr_schedule in LR_SCHEDULES,
+            self,
+            "lr_schedule",
+            f"one of {', '.join(LR_SCHEDULES)}",
+        )
 
 
 @dataclass(frozen=True)

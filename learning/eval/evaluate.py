@@ -16,6 +16,7 @@ from typing import Any
 import numpy as np
 
 from skills.episode import EpisodeConfig, report_json, run_task
+from tamp.errors import require
 from tamp.execution import RunConfig
 
 
@@ -41,8 +42,8 @@ class EvalConfig:
     agree, whatever else runs beside them. False to keep `run`'s budgets as they are."""
 
     def __post_init__(self) -> None:
-        if self.episodes < 1 or self.workers < 1:
-            raise ValueError(f"episodes ({self.episodes}) and workers ({self.workers}): at least 1")
+        for option in ("episodes", "workers"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
 
 
 @dataclass(frozen=True)

@@ -37,6 +37,7 @@ from learning.bc.policy import TrainedPolicy
 from learning.rl.replay import Batch
 from skills.control import ACTION_DIM
 from skills.observation import ObservationSpec
+from tamp.errors import require
 
 MODES = ("init", "residual", "scratch")
 NOISES = ("schedule", "bc")
@@ -92,20 +93,26 @@ class AgentConfig:
     descent from BC's -0.5 to -1 (half the steps) at 2.5, against a return of at most 1."""
 
     def __post_init__(self) -> None:
-        if self.mode not in MODES:
-            raise ValueError(f"mode {self.mode!r}: expected one of {', '.join(MODES)}")
-        if self.noise not in NOISES:
-            raise ValueError(f"noise {self.noise!r}: expected one of {', '.join(NOISES)}")
-        if self.mode == "scratch" and self.noise == "bc":
-            raise ValueError("RL from scratch has no BC deviation to explore with: noise 'bc'")
-        if self.mode == "scratch" and self.kl_alpha > 0:
-            raise ValueError("RL from scratch has no BC policy to stay near: kl_alpha must be 0")
-        if self.kl_alpha < 0 or not 0 < self.discount <= 1 or self.nstep < 1:
-            raise ValueError("kl_alpha >= 0, discount in (0, 1], nstep >= 1")
-        if self.critic_warmup < 0:
-            raise ValueError(f"critic_warmup {self.critic_warmup}: not negative")
-        if min(self.batch_size, self.critic_hidden, self.actor_hidden, self.std_frames) < 1:
-            raise ValueError("batch_size, hidden sizes and std_frames must be at least 1")
+        require(self.mode in MODES, self, "mode", f"one of {', '.join(MODES)}")
+        require(self.noise in NOISES, self, "noise", f"one of {', '.join(NOISES)}")
+        scratch = self.mode == "scratch"
+        require(
+            not (scratch and self.noise == "bc"),
+            self,
+            "noise",
+            "not 'bc' for RL from scratch, which has no BC deviation to explore with",
+        )
+        require(
+            not (scratch and self.kl_alpha > 0),
+            self,
+            "kl_alpha",
+            "0 for RL from scratch, which has no BC policy to stay near",
+        )
+        for option in ("kl_alpha", "critic_warmup"):
+            require(getattr(self, option) >= 0, self, option, "not negative")
+        require(0 < self.discount <= 1, self, "discount", "in (0, 1]")
+        for option in ("nstep", "batch_size", "critic_hidden", "actor_hidden", "std_frames"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
 
     def std(self, frame: int) -> float:
         fraction = min(1.0, frame / self.std_frames)

@@ -37,7 +37,7 @@ from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import SchedulerConfig, TampScheduler
 from skills.observation import Observation
-from tamp.errors import SkillError
+from tamp.errors import SkillError, require
 from worlds.tasks import TASKS, VARIANTS
 
 COLUMNS = (
@@ -128,25 +128,26 @@ class RLConfig:
     """Torch threads of the learner (the workers have the other cores)."""
 
     def __post_init__(self) -> None:
-        if self.agent.mode != "scratch" and self.bc is None:
-            raise ValueError(f"mode {self.agent.mode!r} starts from a BC policy: give bc")
-        if min(self.frames, self.update_every, self.checkpoint_every, self.window) < 1:
-            raise ValueError("frames, update_every, checkpoint_every and window: at least 1")
-        if self.workers < 1 or self.step_limit < 0:
-            raise ValueError(f"workers {self.workers}: at least 1; step_limit: not negative")
-        if self.repeats < 1:
-            raise ValueError(f"repeats {self.repeats}: at least 1")
-        if self.variant not in VARIANTS:
-            raise ValueError(f"variant {self.variant!r}: one of {', '.join(VARIANTS)}")
-        if not 0.0 <= self.demo_fraction < 1.0:
-            raise ValueError(f"demo_fraction {self.demo_fraction}: in [0, 1)")
-        if min(self.seed_frames, self.eval_every, self.eval_episodes, self.history) < 0:
-            raise ValueError("seed_frames, eval_every, eval_episodes and history: not negative")
-        if self.select_every < 0 or (self.select_every and self.select_episodes < 1):
-            raise ValueError(
-                f"select_every {self.select_every}: not negative, and with it select_episodes"
-                f" ({self.select_episodes}) at least 1"
-            )
+        require(
+            self.agent.mode == "scratch" or self.bc is not None,
+            self,
+            "bc",
+            f"a BC policy folder, which mode {self.agent.mode!r} starts from",
+        )
+        for option in ("frames", "update_every", "checkpoint_every", "window", "workers"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
+        require(self.repeats >= 1, self, "repeats", "at least 1")
+        require(self.variant in VARIANTS, self, "variant", f"one of {', '.join(VARIANTS)}")
+        require(0.0 <= self.demo_fraction < 1.0, self, "demo_fraction", "in [0, 1)")
+        nonnegative = ("step_limit", "seed_frames", "eval_every", "eval_episodes", "history")
+        for option in (*nonnegative, "select_every"):
+            require(getattr(self, option) >= 0, self, option, "not negative")
+        require(
+            not self.select_every or self.select_episodes >= 1,
+            self,
+            "select_episodes",
+            "at least 1 when select_every is set",
+        )
 
 
 @dataclass(frozen=True)

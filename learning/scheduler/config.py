@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from skills.experts import ExpertConfig
+from tamp.errors import require
 from tamp.execution import RunConfig
 
 
@@ -51,9 +52,8 @@ class SchedulerConfig:
     """Replacement workers started before the scheduler gives up (`SchedulerError`)."""
 
     def __post_init__(self) -> None:
-        if self.workers < 1 or self.repeats < 1:
-            raise ValueError(f"workers {self.workers}, repeats {self.repeats}: at least 1")
-        if not 0.0 <= self.threshold <= 1.0:
-            raise ValueError(f"threshold {self.threshold}: a success rate in [0, 1]")
-        if self.window < 1 or self.step_limit < 0 or self.planning_delay < 0:
-            raise ValueError("window must be at least 1, step_limit and planning_delay >= 0")
+        for option in ("workers", "repeats", "window"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
+        require(0.0 <= self.threshold <= 1.0, self, "threshold", "a success rate in [0, 1]")
+        for option in ("step_limit", "planning_delay"):
+            require(getattr(self, option) >= 0, self, option, "not negative")

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 from skills.control import ControlConfig, rotation_vector, servo_action
 from skills.observation import Observation
 from skills.section import Section
+from tamp.errors import require
 from tamp.kinematics._streams import PreActionSpec
 from worlds.pose import IDENTITY, Pose
 from worlds.pybullet_world import PyBulletWorld
@@ -47,10 +48,8 @@ class ExpertConfig:
     control: ControlConfig = field(default_factory=ControlConfig)
 
     def __post_init__(self) -> None:
-        for name in ("gain", "turn_speed", "speed"):
-            value = getattr(self, name)
-            if not 0.0 < value <= 1.0:
-                raise ValueError(f"{name} {value}: must be in (0, 1]")
+        for option in ("gain", "turn_speed", "speed"):
+            require(0.0 < getattr(self, option) <= 1.0, self, option, "in (0, 1]")
 
 
 def holder_frame(world: PyBulletWorld, spec: PreActionSpec, holder: str) -> Pose:

@@ -23,6 +23,7 @@ from pydrake.math import RotationMatrix
 from pydrake.multibody.inverse_kinematics import InverseKinematics
 from pydrake.solvers import SnoptSolver, SolverOptions
 
+from tamp.errors import require
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from worlds.pose import Pose
 from worlds.robot import HAND_LINK, X_HandGrasp
@@ -63,12 +64,10 @@ class IkConfig:
     axis and 0.01 rad at up to 20 cm from the grasp frame)."""
 
     def __post_init__(self) -> None:
-        if self.restarts < 0:
-            raise ValueError(f"restarts {self.restarts}: must not be negative")
-        if self.limit_margin < 0:
-            raise ValueError(f"limit_margin {self.limit_margin}: must not be negative")
-        if self.distance_iterations is not None and self.distance_iterations < 1:
-            raise ValueError(f"distance_iterations {self.distance_iterations}: at least 1")
+        require(self.restarts >= 0, self, "restarts", "not negative")
+        require(self.limit_margin >= 0, self, "limit_margin", "not negative")
+        iterations = self.distance_iterations
+        require(iterations is None or iterations >= 1, self, "distance_iterations", "at least 1")
 
 
 @dataclass(frozen=True)

@@ -15,6 +15,7 @@ from itertools import chain, islice
 
 import numpy as np
 
+from tamp.errors import require
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from tamp.kinematics._grasps import Grasp, sample_grasps
 from tamp.kinematics._ik import IkConfig, Kinematics
@@ -79,8 +80,8 @@ class PreActionSpec:
     behind, where a hand turned with the open lid met the arm's joint limits."""
 
     def __post_init__(self) -> None:
-        if self.standoff < 0 or (self.standoff > 0 and self.holding):
-            raise ValueError(f"standoff {self.standoff}: at least 0, and 0 when holding")
+        ok = self.standoff >= 0 and not (self.standoff > 0 and self.holding)
+        require(ok, self, "standoff", "at least 0, and 0 when holding")
 
 
 STREAM_MOTION = MotionConfig(time_limit=2.0)

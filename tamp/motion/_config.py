@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from tamp.errors import require
+
 PLANNERS = (
     "rrt-connect",
     "rrt",
@@ -72,24 +74,18 @@ class MotionConfig:
     failed Tool Hang insertion left the wrist 4 cm into link 5, 0.3 m of sweep from free."""
 
     def __post_init__(self) -> None:
-        if min(self.start_escape, self.escape_attempts, self.self_escape) < 0:
-            raise ValueError("start_escape, self_escape and escape_attempts must be non-negative")
-        if self.planner not in PLANNERS:
-            raise ValueError(
-                f"unknown motion planner {self.planner!r}; known: {', '.join(PLANNERS)}"
-            )
-        if self.max_checks is not None and self.max_checks < 1:
-            raise ValueError(f"max_checks must be at least 1, got {self.max_checks}")
-        if self.max_checks is not None and self.planner in _THREADED:
-            raise ValueError(
-                f"max_checks cannot stop {self.planner}: OMPL asks its termination from a second"
-                " thread, which cannot call Python while solve() holds the GIL"
-            )
-        if self.time_limit <= 0:
-            raise ValueError(f"time_limit must be positive, got {self.time_limit}")
-        if self.resolution <= 0 or self.verify_resolution <= 0:
-            raise ValueError("checking resolutions must be positive")
-        if self.smoothing_ratio < 0:
-            raise ValueError(f"smoothing_ratio must be non-negative, got {self.smoothing_ratio}")
-        if self.range is not None and self.range <= 0:
-            raise ValueError(f"range must be positive, got {self.range}")
+        for option in ("start_escape", "escape_attempts", "self_escape", "smoothing_ratio"):
+            require(getattr(self, option) >= 0, self, option, "not negative")
+        require(self.planner in PLANNERS, self, "planner", f"one of {', '.join(PLANNERS)}")
+        checks = self.max_checks
+        require(checks is None or checks >= 1, self, "max_checks", "at least 1, or None")
+        require(
+            checks is None or self.planner not in _THREADED,
+            self,
+            "max_checks",
+            f"cannot stop {self.planner}: OMPL asks its termination from a second thread, which"
+            " cannot call Python while solve() holds the GIL",
+        )
+        for option in ("time_limit", "resolution", "verify_resolution"):
+            require(getattr(self, option) > 0, self, option, "positive")
+        require(self.range is None or self.range > 0, self, "range", "positive, or None")

@@ -5,6 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from tamp.errors import require
+
 SEARCHES = ("lazy-gbfs", "gbfs", "astar", "wastar")
 PLANNERS = ("python", "fd")
 COST_TYPES = ("auto", "unit", "action")
@@ -37,22 +39,16 @@ class PlannerConfig:
     strictly cheaper. For anytime improvement by a caller."""
 
     def __post_init__(self) -> None:
-        if self.planner not in PLANNERS:
-            raise ValueError(
-                f"unknown planner {self.planner!r}; expected one of {', '.join(PLANNERS)}"
-            )
-        if self.planner == "python" and self.search not in SEARCHES:
-            raise ValueError(
-                f"unknown search {self.search!r}; expected one of {', '.join(SEARCHES)}"
-            )
-        if self.cost_type not in COST_TYPES:
-            raise ValueError(
-                f"unknown cost type {self.cost_type!r}; expected one of {', '.join(COST_TYPES)}"
-            )
-        if self.timeout is not None and self.timeout <= 0:
-            raise ValueError("the timeout must be positive")
-        if self.weight < 1:
-            raise ValueError("the weighted A* weight must be at least 1")
+        require(self.planner in PLANNERS, self, "planner", f"one of {', '.join(PLANNERS)}")
+        require(
+            self.planner != "python" or self.search in SEARCHES,
+            self,
+            "search",
+            f"one of {', '.join(SEARCHES)}",
+        )
+        require(self.cost_type in COST_TYPES, self, "cost_type", f"one of {', '.join(COST_TYPES)}")
+        require(self.timeout is None or self.timeout > 0, self, "timeout", "positive, or None")
+        require(self.weight >= 1, self, "weight", "at least 1 (weighted A*)")
 
     @property
     def heuristic_name(self) -> str:

@@ -5,6 +5,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
+from tamp.errors import require
 from tamp.search import PlannerConfig
 
 ALGORITHMS = ("adaptive", "focused", "incremental")
@@ -62,17 +63,9 @@ class SolveConfig:
     stochastic ones)."""
 
     def __post_init__(self) -> None:
-        if self.algorithm not in ALGORITHMS:
-            raise ValueError(
-                f"unknown algorithm {self.algorithm!r}; expected one of {', '.join(ALGORITHMS)}"
-            )
-        if self.max_time <= 0:
-            raise ValueError("max_time must be positive")
-        if self.search_sample_ratio < 0:
-            raise ValueError("search_sample_ratio must be at least 0")
-        if self.round_attempts is not None and self.round_attempts < 1:
-            raise ValueError("round_attempts must be at least 1")
-        if self.max_searches is not None and self.max_searches < 1:
-            raise ValueError("max_searches must be at least 1")
-        if self.max_skeletons is not None and self.max_skeletons < 1:
-            raise ValueError("max_skeletons must be at least 1")
+        require(self.algorithm in ALGORITHMS, self, "algorithm", f"one of {', '.join(ALGORITHMS)}")
+        require(self.max_time > 0, self, "max_time", "positive")
+        require(self.search_sample_ratio >= 0, self, "search_sample_ratio", "not negative")
+        for option in ("round_attempts", "max_searches", "max_skeletons"):
+            value = getattr(self, option)
+            require(value is None or value >= 1, self, option, "at least 1, or None")

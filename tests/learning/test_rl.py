@@ -111,7 +111,7 @@ def test_a_mixed_batch_takes_its_fraction_from_the_demos() -> None:
     batch = mixed_batch(play, demos, 64, 0.25, 3, 0.99, np.random.default_rng(0))
     from_demos = (batch.actions == 7.0).all(axis=1)
     assert len(batch.actions) == 64 and from_demos.sum() == 16 and from_demos[-16:].all()
-    with pytest.raises(ValueError, match=r"demo_fraction 1\.0"):
+    with pytest.raises(ValueError, match=r"RLConfig\.demo_fraction = 1\.0: in \[0, 1\)"):
         RLConfig(bc=Path("bc"), demo_fraction=1.0)
 
 
@@ -200,7 +200,7 @@ def test_with_bc_noise_the_policy_starts_drawing_as_bc_draws(mode: str) -> None:
     assert not np.allclose(drawn, bc.act([observation]), atol=1e-3)  # a draw, not the mean
     with pytest.raises(ValueError, match="no BC deviation"):
         AgentConfig(mode="scratch", kl_alpha=0.0, noise="bc")
-    with pytest.raises(ValueError, match="noise 'loud'"):
+    with pytest.raises(ValueError, match=r"AgentConfig\.noise = 'loud': one of"):
         AgentConfig(noise="loud")
 
 
@@ -248,7 +248,7 @@ def test_the_actor_waits_for_the_critic_warmup() -> None:
     assert _deviation_after(agent, _buffer(), 5) == 0.0
     assert moved(critic, agent.critic) and not moved(actor, agent.actor)
     assert _deviation_after(agent, _buffer(), 2) > 0.0 and moved(actor, agent.actor)
-    with pytest.raises(ValueError, match="critic_warmup -1"):
+    with pytest.raises(ValueError, match=r"AgentConfig\.critic_warmup = -1: not negative"):
         AgentConfig(critic_warmup=-1)
 
 
@@ -459,7 +459,9 @@ def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
 
 
 def test_select_every_needs_validation_episodes() -> None:
-    with pytest.raises(ValueError, match="select_episodes"):
+    with pytest.raises(
+        ValueError, match=r"RLConfig\.select_episodes = 0: at least 1 when select_every"
+    ):
         RLConfig(bc=Path("bc"), select_every=100, select_episodes=0)
 
 
@@ -490,5 +492,5 @@ def test_the_variant_reaches_the_workers_and_the_validations(
     with pytest.raises(Stop):
         learning.rl.train._evaluate(config, "insert", "scripted", _bc(), episodes=1)
     assert seen == {"workers": "broad", "validation": "broad"}
-    with pytest.raises(ValueError, match="variant 'wide': one of default, broad"):
+    with pytest.raises(ValueError, match=r"RLConfig\.variant = 'wide': one of default, broad"):
         RLConfig(bc=Path("bc"), variant="wide")

@@ -91,7 +91,7 @@ def test_bad_configs_are_refused_before_any_worker_starts(tmp_path: Any) -> None
         TampScheduler(_config(action="hang"))
     with pytest.raises(SchedulerError, match="neither 'scripted' nor a folder"):
         TampScheduler(_config(fill=str(tmp_path / "missing")))
-    with pytest.raises(ValueError, match="workers 0"):
+    with pytest.raises(ValueError, match=r"SchedulerConfig\.workers = 0: at least 1"):
         SchedulerConfig(workers=0)
 
 
@@ -162,7 +162,7 @@ def test_a_repeated_section_replays_its_start_exactly() -> None:
         for seen, replayed in zip(first.observations, episode.observations, strict=True):
             for key in seen:
                 np.testing.assert_allclose(replayed[key], seen[key], atol=1e-9, err_msg=key)
-    with pytest.raises(ValueError, match="repeats 0"):
+    with pytest.raises(ValueError, match=r"SchedulerConfig\.repeats = 0: at least 1"):
         SchedulerConfig(repeats=0)
 
 

@@ -178,11 +178,11 @@ def test_outside_the_limits_is_no_motion_and_a_wrong_shape_is_an_error() -> None
 
 
 def test_bad_options_are_rejected() -> None:
-    with pytest.raises(ValueError, match="unknown motion planner"):
+    with pytest.raises(ValueError, match=r"MotionConfig\.planner = 'a-star': one of"):
         MotionConfig(planner="a-star")
-    with pytest.raises(ValueError, match="time_limit"):
+    with pytest.raises(ValueError, match=r"MotionConfig\.time_limit = 0: positive"):
         MotionConfig(time_limit=0)
-    with pytest.raises(ValueError, match="max_checks"):
+    with pytest.raises(ValueError, match=r"MotionConfig\.max_checks = 0: at least 1"):
         MotionConfig(max_checks=0)
     with pytest.raises(ValueError, match="second thread"):
         MotionConfig(planner="prm", max_checks=1000)

@@ -139,7 +139,7 @@ def test_two_tasks_solved_interleaved_do_not_interfere() -> None:
 
 
 def test_config_rejects_bad_options() -> None:
-    with pytest.raises(ValueError, match="unknown search"):
+    with pytest.raises(ValueError, match=r"PlannerConfig\.search = 'bfs': one of"):
         PlannerConfig(search="bfs")
     with pytest.raises(ValueError, match="planner"):
         PlannerConfig(planner="lama")

@@ -368,7 +368,7 @@ def test_counted_rounds_do_not_depend_on_the_clock(monkeypatch: pytest.MonkeyPat
 
 
 def test_config_rejects_bad_options() -> None:
-    with pytest.raises(ValueError, match="unknown algorithm"):
+    with pytest.raises(ValueError, match=r"SolveConfig\.algorithm = 'binding': one of"):
         SolveConfig(algorithm="binding")
     with pytest.raises(ValueError):
         SolveConfig(max_time=0)
