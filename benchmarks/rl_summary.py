@@ -67,6 +67,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("tool_hang", "scratch"): ("rl-scratch-counted/tool_hang.json", "scratch-counted"),
     ("tool_hang", "spire"): ("leave-released/tool_hang-spire-1000.json", None),
     ("tool_hang-broad", "bc"): ("rl-broad/tool_hang-broad-hang.json", "bc"),
+    ("tool_hang-broad", "scratch"): ("rl-broad/tool_hang-broad-scratch.json", "scratch-counted"),
     ("tool_hang-broad", "spire"): (
         "rl-broad/tool_hang-broad-hang.json",
         "init-repeats4-counted-hang",
@@ -459,11 +460,11 @@ def main() -> int:
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and again, counted, on "
-        "Square, Coffee and Tool Hang (96b6102); once on Square broad, Coffee broad and Three Piece "
-        "broad, counted (1e89819, 4f9bf6d, 96b6102); Three "
+        "Square, Coffee and Tool Hang (96b6102); once on Square broad, Coffee broad, Three Piece "
+        "broad and Tool Hang broad, counted (1e89819, 4f9bf6d, 96b6102, 96b6102); Three "
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         'object in the holder\'s frame. "not run": no RL from scratch on Coffee Preparation '
-        "(five learned actions, 100,000 frames) and Tool Hang broad. The tables after the "
+        "(five learned actions, 100,000 frames). The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above."
         "\n\n"
         + "\n".join(lines)
