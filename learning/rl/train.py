@@ -35,7 +35,7 @@ from learning.curves import CsvLog, plot_curves
 from learning.rl.agent import Agent, AgentConfig
 from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
-from learning.scheduler import SchedulerConfig, TampScheduler
+from learning.scheduler import BACKENDS, STRATEGIES, SchedulerConfig, TampScheduler
 from skills.observation import Observation
 from tamp.errors import SkillError, require
 from worlds.tasks import TASKS, VARIANTS
@@ -138,6 +138,8 @@ class RLConfig:
             require(getattr(self, option) >= 1, self, option, "at least 1")
         require(self.repeats >= 1, self, "repeats", "at least 1")
         require(self.variant in VARIANTS, self, "variant", f"one of {', '.join(VARIANTS)}")
+        require(self.backend in BACKENDS, self, "backend", f"one of {', '.join(BACKENDS)}")
+        require(self.strategy in STRATEGIES, self, "strategy", f"one of {', '.join(STRATEGIES)}")
         require(0.0 <= self.demo_fraction < 1.0, self, "demo_fraction", "in [0, 1)")
         nonnegative = ("step_limit", "seed_frames", "eval_every", "eval_episodes", "history")
         for option in (*nonnegative, "select_every"):

@@ -229,9 +229,12 @@ class RayBackend:
             ray.shutdown()
 
 
+BACKENDS = ("local", "ray")
+
+
 def make_backend(name: str) -> Backend:
     if name == "local":
         return LocalBackend()
     if name == "ray":
         return RayBackend()
-    raise ValueError(f"backend {name!r}: expected 'local' or 'ray'")
+    raise ValueError(f"backend {name!r}: expected one of {', '.join(BACKENDS)}")

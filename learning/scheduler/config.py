@@ -4,6 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from learning.scheduler.backend import BACKENDS
+from learning.scheduler.strategy import STRATEGIES
 from skills.experts import ExpertConfig
 from tamp.errors import require
 from tamp.execution import RunConfig
@@ -52,8 +54,12 @@ class SchedulerConfig:
     """Replacement workers started before the scheduler gives up (`SchedulerError`)."""
 
     def __post_init__(self) -> None:
+        require(self.backend in BACKENDS, self, "backend", f"one of {', '.join(BACKENDS)}")
+        require(self.strategy in STRATEGIES, self, "strategy", f"one of {', '.join(STRATEGIES)}")
         for option in ("workers", "repeats", "window"):
             require(getattr(self, option) >= 1, self, option, "at least 1")
         require(0.0 <= self.threshold <= 1.0, self, "threshold", "a success rate in [0, 1]")
-        for option in ("step_limit", "planning_delay"):
+        for option in ("step_limit", "planning_delay", "max_restarts"):
             require(getattr(self, option) >= 0, self, option, "not negative")
+        for option in ("step_timeout", "section_timeout"):
+            require(getattr(self, option) > 0, self, option, "positive")

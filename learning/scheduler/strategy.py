@@ -62,9 +62,12 @@ class Sequential:
         self._results.setdefault(section, deque(maxlen=self.window)).append(success)
 
 
+STRATEGIES = ("permissive", "sequential")
+
+
 def make_strategy(name: str, threshold: float = 0.8, window: int = 20) -> SamplingStrategy:
     if name == "permissive":
         return Permissive()
     if name == "sequential":
         return Sequential(threshold, window)
-    raise ValueError(f"strategy {name!r}: expected 'permissive' or 'sequential'")
+    raise ValueError(f"strategy {name!r}: expected one of {', '.join(STRATEGIES)}")

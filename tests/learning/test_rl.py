@@ -494,3 +494,5 @@ def test_the_variant_reaches_the_workers_and_the_validations(
     assert seen == {"workers": "broad", "validation": "broad"}
     with pytest.raises(ValueError, match=r"RLConfig\.variant = 'wide': one of default, broad"):
         RLConfig(bc=Path("bc"), variant="wide")
+    with pytest.raises(ValueError, match=r"RLConfig\.strategy = 'curious': one of permissive"):
+        RLConfig(bc=Path("bc"), strategy="curious")

@@ -93,6 +93,13 @@ def test_bad_configs_are_refused_before_any_worker_starts(tmp_path: Any) -> None
         TampScheduler(_config(fill=str(tmp_path / "missing")))
     with pytest.raises(ValueError, match=r"SchedulerConfig\.workers = 0: at least 1"):
         SchedulerConfig(workers=0)
+    # Names are checked when the config is made, not when the first worker starts.
+    with pytest.raises(ValueError, match=r"SchedulerConfig\.backend = 'slurm': one of local, ray"):
+        SchedulerConfig(backend="slurm")
+    with pytest.raises(ValueError, match=r"SchedulerConfig\.strategy = 'curious': one of"):
+        SchedulerConfig(strategy="curious")
+    with pytest.raises(ValueError, match=r"SchedulerConfig\.step_timeout = 0\.0: positive"):
+        SchedulerConfig(step_timeout=0.0)
 
 
 # --- the environment over real workers ---------------------------------------------------------
