@@ -63,9 +63,9 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
         "rl-broad/three_piece-broad-scratch.json",
         "scratch-counted",
     ),
-    ("tool_hang", "bc"): ("leave-released/tool_hang-bc-1000.json", None),
+    ("tool_hang", "bc"): ("rl-tool_hang-8868b53/tool_hang-spire.json", "bc"),
     ("tool_hang", "scratch"): ("rl-scratch-counted/tool_hang.json", "scratch-counted"),
-    ("tool_hang", "spire"): ("leave-released/tool_hang-spire-1000.json", None),
+    ("tool_hang", "spire"): ("rl-tool_hang-8868b53/tool_hang-spire.json", "init-repeats4-counted"),
     ("tool_hang-broad", "bc"): ("rl-broad/tool_hang-broad-hang.json", "bc"),
     ("tool_hang-broad", "scratch"): ("rl-broad/tool_hang-broad-scratch.json", "scratch-counted"),
     ("tool_hang-broad", "spire"): (
@@ -326,6 +326,31 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         ],
     ),
     (
+        "tool_hang",
+        "Tool Hang on fresh demos",
+        "At 8868b53 Tool Hang's BC was trained again on 200 demos of that commit's experts "
+        "and episodes (the levers, the back-off, the bar's line), and both its learned actions "
+        "finetuned from it with the defaults, each section start played 4 times "
+        "(`history/rl-tool_hang-8868b53/`). The policies above had been trained before those "
+        "changes.",
+        [
+            ("BC", "1000-1049", "rl-tool_hang-8868b53/tool_hang-spire.json", "bc"),
+            (
+                "SPIRE (both finetuned, defaults)",
+                "1000-1049",
+                "rl-tool_hang-8868b53/tool_hang-spire.json",
+                "init-repeats4-counted",
+            ),
+            ("BC", "1050-1149", "rl-tool_hang-8868b53/tool_hang-bc-1050.json", None),
+            (
+                "SPIRE (both finetuned, defaults)",
+                "1050-1149",
+                "rl-tool_hang-8868b53/tool_hang-spire-1050.json",
+                None,
+            ),
+        ],
+    ),
+    (
         "coffee",
         "Coffee on the demos of the expert that comes in behind the lid",
         "From fe55ef7 the scripted close waits behind the open lid instead of above it "
@@ -374,6 +399,13 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         ],
     ),
 ]
+
+
+TOOL_HANG_HELD_OUT = {
+    "bc": ("rl-tool_hang-8868b53/tool_hang-bc-1050.json", None),
+    "spire": ("rl-tool_hang-8868b53/tool_hang-spire-1050.json", None),
+}
+"""The main table's Tool Hang policies on seeds 1050-1149, which the header quotes."""
 
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
@@ -438,6 +470,10 @@ def main() -> int:
                 f"| {task} | {label} | {success} | {steps} | {shown(result['source'])} |"
             )
         ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
+
+    def held_out(method: str) -> str:
+        return ours(read("tool_hang", *TOOL_HANG_HELD_OUT[method]))[0]
+
     sources = [
         f"- {task} {method}: {shown(c['source'])}, {c['episodes']} rollouts"
         for task, row in summary.items()
@@ -465,7 +501,10 @@ def main() -> int:
         "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
         'object in the holder\'s frame. "not run": no RL from scratch on Coffee Preparation '
         "(five learned actions, 100,000 frames). The tables after the "
-        "KL ablation keep the earlier evaluations, the last of each task being the one above."
+        "KL ablation keep the earlier evaluations, the last of each task being the one above; "
+        "Square's, Tool Hang's and Coffee's also evaluate its policies on the held-out seeds "
+        f"1050-1149, where Tool Hang's SPIRE reads {held_out('spire')} against BC's "
+        f"{held_out('bc')}."
         "\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
