@@ -348,6 +348,15 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 "rl-tool_hang-8868b53/tool_hang-spire-1050.json",
                 None,
             ),
+            *(
+                (
+                    "hang finetuned, BC's insert",
+                    seeds,
+                    f"rl-tool_hang-8868b53/tool_hang-hang-only-{seeds[:4]}.json",
+                    None,
+                )
+                for seeds in ("1000-1049", "1050-1149")
+            ),
         ],
     ),
     (
