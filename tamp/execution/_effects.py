@@ -7,6 +7,7 @@ from collections.abc import Iterator
 from dataclasses import dataclass
 from typing import Any
 
+from tamp.errors import UnsupportedFeatureError
 from tamp.language import Domain
 from tamp.language._syntax import (
     AddEffect,
@@ -35,16 +36,23 @@ class GroundEffect:
         return f"({' '.join((self.predicate, *self.args))})".lower()
 
 
-def _literals(effect: Effect) -> Iterator[tuple[bool, str, tuple[str, ...]]]:
+def _literals(effect: Effect, action: str) -> Iterator[tuple[bool, str, tuple[str, ...]]]:
     if isinstance(effect, AddEffect):
         yield True, effect.atom.predicate.lower(), effect.atom.args
     elif isinstance(effect, DeleteEffect):
         yield False, effect.atom.predicate.lower(), effect.atom.args
     elif isinstance(effect, ConjunctiveEffect):
         for part in effect.effects:
-            yield from _literals(part)
+            yield from _literals(part, action)
     elif isinstance(effect, ConditionalEffect | UniversalEffect):
-        raise ValueError("only plain effects are read (no when, no forall)")
+        # What a robot's action sets, or a learned one must reach, is read off its effects
+        # without a state to test a `when` in or objects to range a `forall` over.
+        kind = "when" if isinstance(effect, ConditionalEffect) else "forall"
+        raise UnsupportedFeatureError(
+            f"action {action!r} has a {kind} effect: an executed action's effects are plain"
+            " adds and deletes",
+            effect.location,
+        )
 
 
 def ground_effects(domain: Domain, action: PlanAction) -> tuple[GroundEffect, ...]:
@@ -61,5 +69,5 @@ def ground_effects(domain: Domain, action: PlanAction) -> tuple[GroundEffect, ..
             tuple(names.get(a, a) for a in args),
             tuple(values.get(a, a) for a in args),
         )
-        for added, predicate, args in _literals(schema.effect)
+        for added, predicate, args in _literals(schema.effect, schema.name)
     )
