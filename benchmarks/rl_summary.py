@@ -357,6 +357,15 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 )
                 for seeds in ("1000-1049", "1050-1149")
             ),
+            *(
+                (
+                    "insert finetuned with selection, hang finetuned",
+                    seeds,
+                    f"rl-tool_hang-8868b53/tool_hang-select-both-{seeds[:4]}.json",
+                    None,
+                )
+                for seeds in ("1000-1049", "1050-1149")
+            ),
         ],
     ),
     (
