@@ -134,9 +134,9 @@ class RLConfig:
             "bc",
             f"a BC policy folder, which mode {self.agent.mode!r} starts from",
         )
-        for option in ("frames", "update_every", "checkpoint_every", "window", "workers"):
+        positive = ("frames", "update_every", "checkpoint_every", "window", "workers", "repeats")
+        for option in positive:
             require(getattr(self, option) >= 1, self, option, "at least 1")
-        require(self.repeats >= 1, self, "repeats", "at least 1")
         require(self.variant in VARIANTS, self, "variant", f"one of {', '.join(VARIANTS)}")
         require(self.backend in BACKENDS, self, "backend", f"one of {', '.join(BACKENDS)}")
         require(self.strategy in STRATEGIES, self, "strategy", f"one of {', '.join(STRATEGIES)}")
