@@ -24,8 +24,7 @@ def test_a_refused_option_names_its_config_option_and_value() -> None:
     assert (type(copy), vars(copy), str(copy)) == (ConfigError, vars(error), str(error))
 
 
-def test_the_first_refused_option_is_the_one_named() -> None:
-    # Options checked together before (workers and repeats) are each named on their own.
+def test_options_checked_together_before_are_each_named_on_their_own() -> None:
     with pytest.raises(ConfigError, match=r"^SchedulerConfig\.repeats = 0: at least 1$"):
         SchedulerConfig(workers=2, repeats=0)
     with pytest.raises(ConfigError, match=r"^AgentConfig\.discount = 1\.5: in \(0, 1\]$"):
