@@ -2,7 +2,7 @@
 
     python benchmarks/bc.py [--tasks square,tool_hang] [--demos 200] [--sweep 10,50]
                             [--episodes 50] [--steps 10000] [--lr-schedule cosine]
-                            [--workers 2] [--candidates 1] [--variant default]
+                            [--workers 2] [--candidates 1] [--variant default] [--counted]
 
 Per task: collect `--demos` episodes of scripted demonstrations (`tamp collect`, two processes
 on seeds 0.. and demos/2..; files under benchmarks/data/TASK/ are reused when present, and
@@ -13,6 +13,10 @@ evaluation on the first 10 and 50 sections (the demo-efficiency sweep). The mini
 80 % success is the smallest count of the sweep that reaches it. `--candidates K` trains K
 policies per action (training seeds 0..K-1) and deploys the one whose section succeeds most often
 on 50 validation rollouts from seed 2000 (`BCConfig.candidates`), apart from the evaluation's.
+`--counted` collects with the planning budgets counted in work (`tamp collect --counted`), so
+that the same seeds give the same demos on any machine under any load; timed collection can
+plan an episode differently when the machine is busy. Demo files reused must have been collected
+the same way. The evaluation counts its budgets either way (`EvalConfig.counted`).
 `--variant broad` collects and evaluates on the tasks' broad variants (their data under
 benchmarks/data/TASK-broad/, their results keyed TASK-broad).
 Goal: BC at least the paper's BC success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
@@ -50,10 +54,10 @@ def key(task: str, variant: str) -> str:
     return task if variant == "default" else f"{task}-{variant}"
 
 
-def collect(task: str, episodes: int, variant: str) -> tuple[list[Path], float]:
+def collect(task: str, episodes: int, variant: str, counted: bool) -> tuple[list[Path], float]:
     """The task's demo files, collected (two processes side by side) where not already there.
     A file an interrupted run left is continued after the last seed it holds."""
-    from learning.datasets.hdf5 import recorded_seeds
+    from learning.datasets.hdf5 import recorded_env_args, recorded_seeds
 
     folder = DATA / key(task, variant)
     folder.mkdir(parents=True, exist_ok=True)
@@ -61,14 +65,18 @@ def collect(task: str, episodes: int, variant: str) -> tuple[list[Path], float]:
     files = [folder / f"demos-{seed}.hdf5" for seed in (0, half)]
     start = time.perf_counter()
     jobs = []
+    planning = "counted" if counted else "timed"
     for seed, path in zip((0, half), files, strict=True):
         end = half if seed == 0 else episodes
+        recorded = recorded_env_args(path).get("planning", "timed") if path.exists() else planning
+        if recorded != planning:
+            raise SystemExit(f"{path}: collected with {recorded} planning; move it to collect anew")
         first = max(recorded_seeds(path), default=seed - 1) + 1 if path.exists() else seed
         if first >= end:
             continue
         command = [sys.executable, "-m", "tamp.cli", "collect", task, "--episodes"]
         command += [str(end - first), "--seed", str(first), "--max-seconds", "60"]
-        command += ["--variant", variant, "--out"]
+        command += ["--variant", variant, *(["--counted"] if counted else []), "--out"]
         jobs.append(subprocess.Popen([*command, str(path)], stdout=subprocess.DEVNULL))
     for job in jobs:
         if job.wait() != 0:
@@ -133,6 +141,9 @@ def main() -> None:
         "--candidates", type=int, default=1, help="BC policies per action, best on validation"
     )
     parser.add_argument("--variant", default="default", choices=("default", "broad"))
+    parser.add_argument(
+        "--counted", action="store_true", help="collect with the planning budgets counted"
+    )
     parser.add_argument("--out", type=Path, default=ROOT / "benchmarks" / "results" / "bc.json")
     args = parser.parse_args()
     from learning.eval import EvalResult, markdown_table
@@ -143,7 +154,7 @@ def main() -> None:
     for task in [t for t in args.tasks.split(",") if t]:
         name = key(task, args.variant)
         start = time.perf_counter()
-        files, collecting = collect(task, args.demos, args.variant)
+        files, collecting = collect(task, args.demos, args.variant, args.counted)
         runs = [train_and_evaluate(task, files, None, args)]
         for count in sorted(int(n) for n in args.sweep.split(",") if n):
             runs.append(train_and_evaluate(task, files, count, args))
@@ -156,6 +167,7 @@ def main() -> None:
         results[name] = {
             "variant": args.variant,
             "collected_episodes": args.demos,
+            "collection_planning": "counted" if args.counted else "timed",
             "sections_per_action": {a: s["demos"] for a, s in sections.items()},
             "collection_seconds": round(collecting, 1),
             "success_rate": runs[0]["evaluation"]["success_rate"],

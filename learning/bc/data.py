@@ -8,12 +8,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-import h5py
 import numpy as np
 from numpy.typing import NDArray
 
 from learning.datasets import read_demos
-from learning.datasets.hdf5 import Demo
+from learning.datasets.hdf5 import Demo, demo_file
 from skills.observation import CAMERAS, ObservationSpec
 from skills.section import definition_domain
 from tamp.errors import DatasetError
@@ -176,18 +175,11 @@ def _flatten(spec: ObservationSpec, demo: Demo) -> NDArray[np.float32]:
 
 def read_sections(path: Path, action: str, successful_only: bool) -> list[Demo]:
     """The non-empty sections of `action` in one demo file, in episode order."""
-    if not path.is_file():
-        raise DatasetError("no such demo file", str(path))
-    try:
-        with h5py.File(path, "r") as f:
-            mask = f.get("mask")
-            if mask is None or "data" not in f:
-                raise DatasetError("not a demo file (no data/ and mask/ groups)", str(path))
-            names = [n.decode() for n in mask[action][()]] if action in mask else []
-            if successful_only:
-                good = {n.decode() for n in mask["success"][()]} if "success" in mask else set()
-                names = [n for n in names if n in good]
-    except OSError as error:
-        raise DatasetError(f"cannot be read as HDF5 ({error})", str(path)) from error
+    with demo_file(path) as f:
+        mask = f["mask"]
+        names = [n.decode() for n in mask[action][()]] if action in mask else []
+        if successful_only:
+            good = {n.decode() for n in mask["success"][()]} if "success" in mask else set()
+            names = [n for n in names if n in good]
     names.sort(key=lambda n: int(n.split("_")[1]))
     return [d for d in read_demos(path, names) if len(d.actions)]

@@ -79,6 +79,8 @@ def collect(config: CollectConfig, progress: Callable[[str], None] | None = None
         "env_name": config.task,
         "type": "spire-tamp",
         "env_kwargs": {"variant": config.variant, "source": config.source},
+        # Timed budgets let a loaded machine change the plans, and so the demos.
+        "planning": "counted" if config.run.is_counted else "timed",
     }
     writer = DemoWriter(config.out, env_args)
     sections: Counter[str] = Counter()

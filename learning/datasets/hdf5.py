@@ -20,7 +20,8 @@ from __future__ import annotations
 import json
 import os
 import shutil
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -28,6 +29,8 @@ from typing import Any
 import h5py
 import numpy as np
 from numpy.typing import NDArray
+
+from tamp.errors import DatasetError
 
 
 @dataclass(frozen=True)
@@ -60,7 +63,9 @@ class Demo:
 
 
 class DemoWriter:
-    """Appends demos to `path` (created if missing; demos already there are kept)."""
+    """Appends demos to `path` (created if missing; demos already there are kept). A file holds
+    demos of one setting: appending under other `env_args` (another task, variant, source or
+    planning budget) is refused, so a file's `env_args` always describe every demo in it."""
 
     def __init__(self, path: Path | str, env_args: Mapping[str, Any]) -> None:
         self.path = Path(path)
@@ -68,6 +73,18 @@ class DemoWriter:
         if not self.path.exists():
             self.path.parent.mkdir(parents=True, exist_ok=True)
             self._commit(lambda f: None)
+            return
+        recorded = recorded_env_args(self.path)
+        # A key the file does not record (written before it was) stays unknown there.
+        differ = sorted(
+            k for k in recorded.keys() & self.env_args.keys() if recorded[k] != self.env_args[k]
+        )
+        if differ:
+            shown = ", ".join(f"{k} {recorded[k]!r}, not {self.env_args[k]!r}" for k in differ)
+            raise DatasetError(
+                f"holds demos of another setting ({shown}); write to a new file", str(self.path)
+            )
+        self.env_args = recorded
 
     @property
     def count(self) -> int:
@@ -124,16 +141,38 @@ class DemoWriter:
         return names[0]
 
 
+@contextmanager
+def demo_file(path: Path | str) -> Iterator[h5py.File]:
+    """`path` open for reading; a `DatasetError` naming it if it is missing, cannot be read as
+    HDF5 or is not a demo file."""
+    if not Path(path).is_file():
+        raise DatasetError("no such demo file", str(path))
+    try:
+        with h5py.File(path, "r") as f:
+            if "mask" not in f or "data" not in f:
+                raise DatasetError("not a demo file (no data/ and mask/ groups)", str(path))
+            yield f
+    except OSError as error:
+        raise DatasetError(f"cannot be read as HDF5 ({error})", str(path)) from error
+
+
+def recorded_env_args(path: Path | str) -> dict[str, Any]:
+    """The setting `path`'s demos were collected in (`collect`'s `env_args`)."""
+    with demo_file(path) as f:
+        text = f["data"].attrs.get("env_args")
+    return dict(json.loads(text)) if text else {}
+
+
 def recorded_seeds(path: Path | str) -> set[int]:
     """The episode seeds `path`'s demos came from (their attributes only; no arrays read)."""
-    with h5py.File(path, "r") as f:
+    with demo_file(path) as f:
         return {int(group.attrs["seed"]) for group in f["data"].values()}
 
 
 def read_demos(path: Path | str, names: Sequence[str] | None = None) -> list[Demo]:
     """The demos of `path` (all, or those named)."""
     demos = []
-    with h5py.File(path, "r") as f:
+    with demo_file(path) as f:
         data = f["data"]
         for name in (
             names if names is not None else sorted(data, key=lambda n: int(n.split("_")[1]))

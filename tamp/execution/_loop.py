@@ -66,6 +66,12 @@ class RunConfig:
     motion: MotionConfig | None = None
     """Motion planning inside the streams; None for the scene's default (`Scene.motion`)."""
 
+    @property
+    def is_counted(self) -> bool:
+        """Whether the plan search's budget is counted in searches, as `counted` sets it, rather
+        than in seconds only."""
+        return self.solve.max_searches is not None
+
     def counted(
         self, motion_checks: int = 20_000, round_attempts: int = 4, searches: int = 40
     ) -> RunConfig:
@@ -84,7 +90,7 @@ class RunConfig:
         made 24 to 30 searches in 120 s on a busy machine
         (`benchmarks/results/history/search-limit/`)."""
         motion = self.motion or STREAM_MOTION
-        stretch = 1.0 if self.solve.max_searches is not None else SAFETY  # counted already
+        stretch = 1.0 if self.is_counted else SAFETY
         return replace(
             self,
             motion=replace(motion, max_checks=motion_checks),

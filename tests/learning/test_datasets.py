@@ -1,4 +1,5 @@
-"""Demonstration files: robomimic's layout, read back intact, and atomic under a kill."""
+"""Demonstration files: robomimic's layout, read back intact, one setting per file, atomic
+under a kill; counted collection repeats itself."""
 
 from __future__ import annotations
 
@@ -7,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import h5py
@@ -14,7 +16,10 @@ import numpy as np
 import pytest
 
 from learning.datasets import DemoWriter, read_demos
-from learning.datasets.hdf5 import Demo, recorded_seeds
+from learning.datasets.collect import CollectConfig, collect
+from learning.datasets.hdf5 import Demo, recorded_env_args, recorded_seeds
+from tamp.errors import DatasetError
+from tamp.execution import RunConfig
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -58,6 +63,54 @@ def test_demos_round_trip_in_robomimics_layout(tmp_path: Path) -> None:
             assert np.array_equal(a.observations[key], b.observations[key])
     assert DemoWriter(path, {"env_name": "square"}).count == 2  # reopened, appended to
     assert recorded_seeds(path) == {5, 3}  # where an interrupted collection goes on from
+
+
+def test_appending_under_another_setting_is_refused_and_the_file_kept(tmp_path: Path) -> None:
+    path = tmp_path / "demos.hdf5"
+    DemoWriter(path, {"env_name": "square", "planning": "timed"}).add(_demo(3))
+    before = path.read_bytes()
+    with pytest.raises(DatasetError, match=r"demos\.hdf5: .*planning 'timed', not 'counted'"):
+        DemoWriter(path, {"env_name": "square", "planning": "counted"})
+    assert path.read_bytes() == before
+    # A file from before a key was recorded does not learn it from a later append.
+    old = tmp_path / "old.hdf5"
+    DemoWriter(old, {"env_name": "square"}).add(_demo(3))
+    DemoWriter(old, {"env_name": "square", "planning": "counted"}).add(_demo(4))
+    assert recorded_env_args(old) == {"env_name": "square"}
+
+
+@pytest.mark.parametrize(
+    ("content", "message"),
+    [
+        (None, "no such demo file"),
+        (b"junk", "cannot be read as HDF5"),
+        ("empty", "not a demo file"),
+    ],
+)
+def test_what_is_not_a_demo_file_is_refused_by_name(
+    tmp_path: Path, content: bytes | str | None, message: str
+) -> None:
+    path = tmp_path / "demos.hdf5"
+    if content == "empty":
+        h5py.File(path, "w").close()
+    elif isinstance(content, bytes):
+        path.write_bytes(content)
+    for read in (read_demos, recorded_seeds, recorded_env_args):
+        with pytest.raises(DatasetError, match=rf"demos\.hdf5: {message}"):
+            read(path)
+
+
+def test_a_counted_collection_records_it_and_repeats_itself(tmp_path: Path) -> None:
+    runs = []
+    for name in ("a", "b"):
+        config = CollectConfig(task="square", episodes=1, out=tmp_path / f"{name}.hdf5")
+        collect(replace(config, run=RunConfig().counted()))
+        assert recorded_env_args(config.out)["planning"] == "counted"
+        runs.append(read_demos(config.out))
+    first, second = runs
+    assert [d.action for d in first] == ["insert"]
+    for a, b in zip(first, second, strict=True):
+        assert np.array_equal(a.actions, b.actions) and np.array_equal(a.states, b.states)
 
 
 def test_a_demo_with_mismatched_lengths_is_refused() -> None:
