@@ -63,9 +63,12 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
         "rl-broad/three_piece-broad-scratch.json",
         "scratch-counted",
     ),
-    ("tool_hang", "bc"): ("rl-tool_hang-8868b53/tool_hang-spire.json", "bc"),
+    ("tool_hang", "bc"): ("rl-tool_hang-demos/tool_hang-spire-demos.json", "bc"),
     ("tool_hang", "scratch"): ("rl-scratch-counted/tool_hang.json", "scratch-counted"),
-    ("tool_hang", "spire"): ("rl-tool_hang-8868b53/tool_hang-spire.json", "init-repeats4-counted"),
+    ("tool_hang", "spire"): (
+        "rl-tool_hang-demos/tool_hang-spire-demos.json",
+        "init-demos-repeats4-counted",
+    ),
     ("tool_hang-broad", "bc"): ("rl-broad/tool_hang-broad-hang.json", "bc"),
     ("tool_hang-broad", "scratch"): ("rl-broad/tool_hang-broad-scratch.json", "scratch-counted"),
     ("tool_hang-broad", "spire"): (
@@ -369,6 +372,39 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         ],
     ),
     (
+        "tool_hang",
+        "Tool Hang with the demos in every batch",
+        "At d682cb3 the pipeline ran again from 200 new demos (the same seeds, timed: a "
+        "weaker BC, 90 % here against 94 % above), both learned actions finetuned with the "
+        "defaults and the BC policy's demos in half of every batch (`--with-demos`), and "
+        "evaluated on a third seed set, 1150-1249, as well (`history/rl-tool_hang-demos/`). "
+        "The main table's Tool Hang row.",
+        [
+            ("BC", "1000-1049", "rl-tool_hang-demos/tool_hang-spire-demos.json", "bc"),
+            (
+                "SPIRE (both finetuned, demos)",
+                "1000-1049",
+                "rl-tool_hang-demos/tool_hang-spire-demos.json",
+                "init-demos-repeats4-counted",
+            ),
+            (
+                "hang finetuned, BC's insert",
+                "1000-1049",
+                "rl-tool_hang-demos/tool_hang-hang-only-demos-1000.json",
+                None,
+            ),
+            *(
+                (label, seeds, f"rl-tool_hang-demos/tool_hang-{name}-{seeds[:4]}.json", None)
+                for seeds in ("1050-1149", "1150-1249")
+                for label, name in (
+                    ("BC", "bc"),
+                    ("SPIRE (both finetuned, demos)", "spire-demos"),
+                    ("hang finetuned, BC's insert", "hang-only-demos"),
+                )
+            ),
+        ],
+    ),
+    (
         "coffee",
         "Coffee on the demos of the expert that comes in behind the lid",
         "From fe55ef7 the scripted close waits behind the open lid instead of above it "
@@ -420,10 +456,11 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
 
 
 TOOL_HANG_HELD_OUT = {
-    "bc": ("rl-tool_hang-8868b53/tool_hang-bc-1050.json", None),
-    "spire": ("rl-tool_hang-8868b53/tool_hang-spire-1050.json", None),
+    (method, seeds): (f"rl-tool_hang-demos/tool_hang-{name}-{seeds[:4]}.json", None)
+    for method, name in (("bc", "bc"), ("spire", "spire-demos"))
+    for seeds in ("1050-1149", "1150-1249")
 }
-"""The main table's Tool Hang policies on seeds 1050-1149, which the header quotes."""
+"""The main table's Tool Hang policies on the held-out seeds, which the header quotes."""
 
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
@@ -489,8 +526,11 @@ def main() -> int:
             )
         ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
 
-    def held_out(method: str) -> str:
-        return ours(read("tool_hang", *TOOL_HANG_HELD_OUT[method]))[0]
+    def held_out(seeds: str) -> str:
+        spire, bc = (
+            ours(read("tool_hang", *TOOL_HANG_HELD_OUT[m, seeds]))[0] for m in ("spire", "bc")
+        )
+        return f"{spire} against BC's {bc} on {seeds}"
 
     sources = [
         f"- {task} {method}: {shown(c['source'])}, {c['episodes']} rollouts"
@@ -507,9 +547,11 @@ def main() -> int:
         "The paper's success: the mean over its 5 seeds; its steps: those of its best seed "
         "(tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
-        "its source names, the others keeping their BC policies, but on Three Piece broad, "
-        "whose place-on was finetuned with the demos in half of every batch (`--with-demos`; "
-        "the defaults run: 88 %, below); other variants are in the history folders. Three "
+        "its source names, the others keeping their BC policies, but on Three Piece broad "
+        "and Tool Hang, whose place-on and whose two actions were finetuned with the demos in "
+        "half of every batch (`--with-demos`; the defaults runs, below: Three Piece broad "
+        "88 %; Tool Hang, from another BC, 96 % here but 91 % against BC's 94 % on seeds "
+        "1050-1149); other variants are in the history folders. Three "
         "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
@@ -521,8 +563,8 @@ def main() -> int:
         "(five learned actions, 100,000 frames). The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above; "
         "Square's, Tool Hang's and Coffee's also evaluate its policies on the held-out seeds "
-        f"1050-1149, where Tool Hang's SPIRE reads {held_out('spire')} against BC's "
-        f"{held_out('bc')}."
+        "1050-1149, and Tool Hang's on 1150-1249 too, where Tool Hang's SPIRE reads "
+        f"{held_out('1050-1149')} and {held_out('1150-1249')}."
         "\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
