@@ -11,6 +11,9 @@ import sys
 import numpy as np
 
 from skills.episode import EpisodeConfig, run_task
+from skills.observation import Observation
+from skills.section import Section
+from skills.skill import SectionResult, Step
 from tamp.execution import RunConfig
 from worlds.pose import Pose
 
@@ -19,7 +22,7 @@ class InsertTrace:
     def __init__(self) -> None:
         self.t = 0
 
-    def step(self, section, step) -> None:  # type: ignore[no-untyped-def]
+    def step(self, section: Section, step: Step) -> None:
         if section.name != "insert":
             return
         o = step.observation
@@ -27,11 +30,16 @@ class InsertTrace:
             X_GH = Pose(tuple(o["h_pos"]), tuple(o["h_quat"]))
             X_HO = X_GH.inverse() @ Pose(tuple(o["o_pos"]), tuple(o["o_quat"]))
             tilt = np.degrees(np.arccos(np.clip(X_HO.rotation()[2, 2], -1.0, 1.0)))
-            print(self.t, np.round(np.array(X_HO.xyz) * 100, 1), round(float(tilt), 1),
-                  np.round(step.action[:3], 2), round(float(step.action[-1]), 2))
+            print(
+                self.t,
+                np.round(np.array(X_HO.xyz) * 100, 1),
+                round(float(tilt), 1),
+                np.round(step.action[:3], 2),
+                round(float(step.action[-1]), 2),
+            )
         self.t += 1
 
-    def end(self, section, observation, result) -> None:  # type: ignore[no-untyped-def]
+    def end(self, section: Section, observation: Observation, result: SectionResult) -> None:
         if section.name == "insert":
             print(f"insert: success {result.success} after {self.t} steps")
         self.t = 0
