@@ -32,7 +32,13 @@ from dataclasses import replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
-from tamp.errors import BackendUnavailableError, ConfigError, PddlError, PlannerError
+from tamp.errors import (
+    BackendUnavailableError,
+    ConfigError,
+    DatasetError,
+    PddlError,
+    PlannerError,
+)
 from tamp.language import load_task
 from tamp.search import HEURISTICS, PlannerConfig, format_cost, plan
 from tamp.streams import ALGORITHMS, SolveConfig, jsonable, load_task_directory, solve
@@ -506,7 +512,11 @@ def _collect(args: argparse.Namespace) -> int:
         seed=args.seed,
         run=_budgets(RunConfig(max_seconds=args.max_seconds), args),
     )
-    summary = collect(config, progress=lambda line: print(line, file=sys.stderr))
+    try:
+        summary = collect(config, progress=lambda line: print(line, file=sys.stderr))
+    except DatasetError as error:  # a file of another setting, or not a demo file
+        print(f"tamp collect: {error}", file=sys.stderr)
+        return EXIT_BAD_INPUT
     print(json.dumps(summary, indent=2))
     return EXIT_SOLVED
 
@@ -553,7 +563,7 @@ def _with_progress(
 def _train_rl(args: argparse.Namespace) -> int:
     from learning.rl import AgentConfig, RLConfig, train_rl
     from learning.rl.train import result_summary
-    from tamp.errors import DatasetError, SchedulerError, SkillError
+    from tamp.errors import SchedulerError, SkillError
 
     if args.residual and args.scratch:
         print("tamp train: --residual and --scratch exclude each other", file=sys.stderr)
@@ -619,7 +629,7 @@ def _train_rl(args: argparse.Namespace) -> int:
 def _train_bc(args: argparse.Namespace) -> int:
     from learning.bc import BCConfig, NetworkConfig, train_bc
     from learning.bc.train import result_summary
-    from tamp.errors import DatasetError, SkillError
+    from tamp.errors import SkillError
 
     try:
         config = BCConfig(

@@ -339,6 +339,20 @@ def test_run_collect_train_and_eval_bad_input_exits_2(
     assert code == 2 and message in err
 
 
+def test_collect_refuses_a_file_of_another_setting_before_any_episode(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    from learning.datasets import DemoWriter
+
+    data = tmp_path / "demos.hdf5"
+    DemoWriter(data, {"env_name": "square", "planning": "timed"})
+    before = data.read_bytes()
+    code, _, err = run(capsys, "collect", "square", "--episodes", "1", "--counted", "--out", data)
+    assert code == 2
+    assert f"tamp collect: {data}: holds demos of another setting (planning 'timed'" in err
+    assert data.read_bytes() == before
+
+
 def test_train_rl_from_the_command_line(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     from tests.helpers import untrained_square_policy
 
