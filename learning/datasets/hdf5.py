@@ -1,6 +1,6 @@
 """Demonstration files in robomimic's HDF5 layout, so that robomimic and other tools read them:
 
-    data/                       attrs: total (samples), env_args (JSON: task, variant, control)
+    data/                       attrs: total (samples), env_args (JSON: task, variant, source, planning)
     data/demo_K/                attrs: num_samples, action, section, task, seed, success
     data/demo_K/obs/<key>       (T, ...) one array per observation key
     data/demo_K/next_obs/<key>  (T, ...) the observation after each step
