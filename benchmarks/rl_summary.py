@@ -52,7 +52,7 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
     ("coffee_preparation", "spire"): ("rl-coffee_preparation/both-finetuned-1000.json", None),
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
-    ("three_piece", "scratch"): ("rl-three_piece-bc-all/scratch.json", "scratch"),
+    ("three_piece", "scratch"): ("rl-scratch-counted/three_piece.json", "scratch-counted"),
     ("three_piece", "spire"): ("leave-released/three_piece-spire-1000.json", None),
     ("three_piece-broad", "bc"): ("reachable-starts/three_piece-broad-bc.json", None),
     ("three_piece-broad", "spire"): (
@@ -543,7 +543,7 @@ def main() -> int:
         "Written by `python benchmarks/rl_summary.py` from the runs it names below; "
         "each history folder's README gives the command behind its file. Ours: 50 rollouts "
         "from seed 1000, one trained policy per action, each method's latest evaluation "
-        "(counted planning budgets, but for RL from scratch on Three Piece). "
+        "(counted planning budgets). "
         "The paper's success: the mean over its 5 seeds; its steps: those of its best seed "
         "(tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
@@ -556,10 +556,10 @@ def main() -> int:
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
         "default task, timed, on the experts and episodes of its day, and again, counted, on "
-        "Square, Coffee and Tool Hang (96b6102); once on Square broad, Coffee broad, Three Piece "
-        "broad and Tool Hang broad, counted (1e89819, 4f9bf6d, 96b6102, 96b6102); Three "
-        "Piece's observed poses in G only (before 7e07a3c), every other policy also the held "
-        'object in the holder\'s frame. "not run": no RL from scratch on Coffee Preparation '
+        "Square, Coffee and Tool Hang (96b6102) and Three Piece (8f2c8af); once on Square "
+        "broad, Coffee broad, Three Piece broad and Tool Hang broad, counted (1e89819, "
+        "4f9bf6d, 96b6102, 96b6102). "
+        '"not run": no RL from scratch on Coffee Preparation '
         "(five learned actions, 100,000 frames). The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above; "
         "Square's, Tool Hang's and Coffee's also evaluate its policies on the held-out seeds "
