@@ -141,6 +141,7 @@ def test_a_killed_collection_leaves_a_readable_file(tmp_path: Path) -> None:
         process.wait()
     demos = read_demos(path)
     assert len(demos) >= 1
+    assert recorded_env_args(path)["planning"] == "timed"  # tamp collect's default
     for demo in demos:
         assert (
             demo.action == "insert"
