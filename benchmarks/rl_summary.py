@@ -37,9 +37,9 @@ PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
 # first keep the earlier ones. Policies before 7e07a3c observed object poses in G only (`ObservationSpec.relative` false): Three Piece's
 # RL-from-scratch run is of that time.
 CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
-    ("square", "bc"): ("rl-square-d04e480/square-spire.json", "bc"),
+    ("square", "bc"): ("rl-square-demos/square-spire-demos.json", "bc"),
     ("square", "scratch"): ("rl-scratch-counted/square.json", "scratch-counted"),
-    ("square", "spire"): ("rl-square-d04e480/square-spire.json", "init-counted"),
+    ("square", "spire"): ("rl-square-demos/square-spire-demos.json", "init-demos-counted"),
     ("square-broad", "bc"): ("rl-broad/square-broad-insert.json", "bc"),
     ("square-broad", "scratch"): ("rl-broad/square-broad-scratch.json", "scratch-counted"),
     ("square-broad", "spire"): ("rl-broad/square-broad-insert.json", "init-counted"),
@@ -452,15 +452,42 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
             ),
         ],
     ),
+    (
+        "square",
+        "Square with the demos in every batch",
+        "At ea96f94 the BC above was trained again on 200 demos collected counted (the same "
+        "3,657 samples, the same evaluations episode for episode), and its insert finetuned "
+        "with the defaults and the BC policy's demos in half of every batch "
+        "(`--with-demos`; `history/rl-square-demos/`). The main table's Square row.",
+        [
+            ("BC", "1000-1049", "rl-square-demos/square-spire-demos.json", "bc"),
+            (
+                "SPIRE (insert finetuned, demos)",
+                "1000-1049",
+                "rl-square-demos/square-spire-demos.json",
+                "init-demos-counted",
+            ),
+            *(
+                (label, seeds, f"rl-square-demos/square-{name}-{seeds[:4]}.json", None)
+                for seeds in ("1050-1149", "1150-1249")
+                for label, name in (
+                    ("BC", "bc"),
+                    ("SPIRE (insert finetuned, demos)", "spire-demos"),
+                )
+            ),
+        ],
+    ),
 ]
 
 
-TOOL_HANG_HELD_OUT = {
-    (method, seeds): (f"rl-tool_hang-demos/tool_hang-{name}-{seeds[:4]}.json", None)
+HELD_OUT = {
+    (task, method, seeds): (f"{folder}/{task}-{name}-{seeds[:4]}.json", None)
+    for task, folder in (("square", "rl-square-demos"), ("tool_hang", "rl-tool_hang-demos"))
     for method, name in (("bc", "bc"), ("spire", "spire-demos"))
     for seeds in ("1050-1149", "1150-1249")
 }
-"""The main table's Tool Hang policies on the held-out seeds, which the header quotes."""
+"""The main table's Square and Tool Hang policies on the held-out seeds, which the header
+quotes."""
 
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
@@ -526,10 +553,8 @@ def main() -> int:
             )
         ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
 
-    def held_out(seeds: str) -> str:
-        spire, bc = (
-            ours(read("tool_hang", *TOOL_HANG_HELD_OUT[m, seeds]))[0] for m in ("spire", "bc")
-        )
+    def held_out(task: str, seeds: str) -> str:
+        spire, bc = (ours(read(task, *HELD_OUT[task, m, seeds]))[0] for m in ("spire", "bc"))
         return f"{spire} against BC's {bc} on {seeds}"
 
     sources = [
@@ -547,11 +572,11 @@ def main() -> int:
         "The paper's success: the mean over its 5 seeds; its steps: those of its best seed "
         "(tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
-        "its source names, the others keeping their BC policies, but on Three Piece broad "
-        "and Tool Hang, whose place-on and whose two actions were finetuned with the demos in "
-        "half of every batch (`--with-demos`; the defaults runs, below: Three Piece broad "
-        "88 %; Tool Hang, from another BC, 96 % here but 91 % against BC's 94 % on seeds "
-        "1050-1149); other variants are in the history folders. Three "
+        "its source names, the others keeping their BC policies, but on Square, Three Piece "
+        "broad and Tool Hang, whose insert, place-on and two actions were finetuned with the "
+        "demos in half of every batch (`--with-demos`; the defaults runs, below: Square 98 %; "
+        "Three Piece broad 88 %; Tool Hang, from another BC, 96 % here but 91 % against BC's "
+        "94 % on seeds 1050-1149); other variants are in the history folders. Three "
         "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
@@ -563,8 +588,9 @@ def main() -> int:
         "(five learned actions, 100,000 frames). The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above; "
         "Square's, Tool Hang's and Coffee's also evaluate its policies on the held-out seeds "
-        "1050-1149, and Tool Hang's on 1150-1249 too, where Tool Hang's SPIRE reads "
-        f"{held_out('1050-1149')} and {held_out('1150-1249')}."
+        "1050-1149, and Square's and Tool Hang's on 1150-1249 too, where Square's SPIRE reads "
+        f"{held_out('square', '1050-1149')} and {held_out('square', '1150-1249')}, and Tool "
+        f"Hang's {held_out('tool_hang', '1050-1149')} and {held_out('tool_hang', '1150-1249')}."
         "\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
