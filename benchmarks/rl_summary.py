@@ -46,8 +46,11 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "bc"): ("rl-coffee-approach/coffee-close-defaults.json", "bc"),
     ("coffee", "scratch"): ("rl-scratch-counted/coffee.json", "scratch-counted"),
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
-    ("coffee-broad", "bc"): ("rl-broad/coffee-broad-close.json", "bc"),
-    ("coffee-broad", "spire"): ("rl-broad/coffee-broad-close.json", "init-counted-close"),
+    ("coffee-broad", "bc"): ("rl-coffee-broad-held-out/coffee-broad-close.json", "bc"),
+    ("coffee-broad", "spire"): (
+        "rl-coffee-broad-held-out/coffee-broad-close.json",
+        "init-counted-close",
+    ),
     ("coffee-broad", "scratch"): ("rl-broad/coffee-broad-scratch.json", "scratch-counted"),
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
     ("coffee_preparation", "spire"): ("rl-coffee_preparation/both-finetuned-1000.json", None),
@@ -69,11 +72,11 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
         "rl-tool_hang-demos/tool_hang-spire-demos.json",
         "init-demos-repeats4-counted",
     ),
-    ("tool_hang-broad", "bc"): ("rl-broad/tool_hang-broad-hang.json", "bc"),
+    ("tool_hang-broad", "bc"): ("rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json", "bc"),
     ("tool_hang-broad", "scratch"): ("rl-broad/tool_hang-broad-scratch.json", "scratch-counted"),
     ("tool_hang-broad", "spire"): (
-        "rl-broad/tool_hang-broad-hang.json",
-        "init-repeats4-counted-hang",
+        "rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json",
+        "init-demos-repeats4-counted-hang",
     ),
 }
 # the KL ablation: task -> (label, file, row), the paper's (with, without) success beside it
@@ -455,8 +458,8 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
         "square",
         "Square with the demos in every batch",
-        "At ea96f94 the BC above was trained again on 200 demos collected counted (the same "
-        "3,657 samples, the same evaluations episode for episode), and its insert finetuned "
+        "At ea96f94 the BC above was trained again on 200 demos collected counted (as many "
+        "samples, 3,657, and the same evaluations episode for episode), and its insert finetuned "
         "with the defaults and the BC policy's demos in half of every batch "
         "(`--with-demos`; `history/rl-square-demos/`). The main table's Square row.",
         [
@@ -477,17 +480,87 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
             ),
         ],
     ),
+    (
+        "tool_hang-broad",
+        "Tool Hang broad with the demos in every batch",
+        "At ea96f94 a fresh BC (200 demos collected counted; 96 % here against 172cd3f's "
+        "98 % above) and its hang finetuned with the defaults and the BC policy's demos in "
+        "half of every batch (`--with-demos`; `history/rl-tool_hang-broad-demos/`); the "
+        "insert keeps its BC policy. The main table's Tool Hang broad row.",
+        [
+            ("BC", "1000-1049", "rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json", "bc"),
+            (
+                "hang finetuned, demos",
+                "1000-1049",
+                "rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json",
+                "init-demos-repeats4-counted-hang",
+            ),
+            *(
+                (
+                    label,
+                    seeds,
+                    f"rl-tool_hang-broad-demos/tool_hang-broad-{name}-{seeds[:4]}.json",
+                    None,
+                )
+                for seeds in ("1050-1149", "1150-1249")
+                for label, name in (("BC", "bc"), ("hang finetuned, demos", "spire-demos"))
+            ),
+        ],
+    ),
+    (
+        "coffee-broad",
+        "Coffee broad, its close finetuned again",
+        "At ea96f94 the pipeline of `history/rl-broad/` ran again, the defaults on the close, "
+        "from a BC trained again on 200 demos collected counted (as many samples as "
+        "1adf4b4's timed ones), and both were evaluated on held-out seeds too, since BC fails none of "
+        "1000-1049 (`history/rl-coffee-broad-held-out/`). The main table's Coffee broad row.",
+        [
+            ("BC", "1000-1049", "rl-coffee-broad-held-out/coffee-broad-close.json", "bc"),
+            (
+                "close finetuned, defaults",
+                "1000-1049",
+                "rl-coffee-broad-held-out/coffee-broad-close.json",
+                "init-counted-close",
+            ),
+            *(
+                (
+                    label,
+                    seeds,
+                    f"rl-coffee-broad-held-out/coffee-broad-{name}-{seeds[:4]}.json",
+                    None,
+                )
+                for seeds in ("1050-1149", "1150-1249")
+                for label, name in (("BC", "bc"), ("close finetuned, defaults", "spire"))
+            ),
+        ],
+    ),
 ]
 
 
-HELD_OUT = {
-    (task, method, seeds): (f"{folder}/{task}-{name}-{seeds[:4]}.json", None)
-    for task, folder in (("square", "rl-square-demos"), ("tool_hang", "rl-tool_hang-demos"))
-    for method, name in (("bc", "bc"), ("spire", "spire-demos"))
-    for seeds in ("1050-1149", "1150-1249")
-}
-"""The main table's Square and Tool Hang policies on the held-out seeds, which the header
-quotes."""
+HELD_OUT: list[tuple[str, str, str, str]] = [
+    (
+        "coffee",
+        "1050-1149",
+        "coffee-close-approach/bc-fe55ef7-seeds-1050-1149.json",
+        "rl-coffee-approach/coffee-both-finetuned-1050.json",
+    ),
+    *(
+        (
+            task,
+            seeds,
+            f"{folder}/{task}-bc-{seeds[:4]}.json",
+            f"{folder}/{task}-{spire}-{seeds[:4]}.json",
+        )
+        for task, folder, spire in (
+            ("square", "rl-square-demos", "spire-demos"),
+            ("coffee-broad", "rl-coffee-broad-held-out", "spire"),
+            ("tool_hang", "rl-tool_hang-demos", "spire-demos"),
+            ("tool_hang-broad", "rl-tool_hang-broad-demos", "spire-demos"),
+        )
+        for seeds in ("1050-1149", "1150-1249")
+    ),
+]
+"""The main table's BC and SPIRE policies on held-out seeds: task, seeds, BC's file, SPIRE's."""
 
 
 def cell(task: str, method: str) -> dict[str, Any] | None:
@@ -553,9 +626,16 @@ def main() -> int:
             )
         ablation.append(f"| {task} | paper: with KL, without | {with_kl:g} %, {without:g} % | | |")
 
-    def held_out(task: str, seeds: str) -> str:
-        spire, bc = (ours(read(task, *HELD_OUT[task, m, seeds]))[0] for m in ("spire", "bc"))
-        return f"{spire} against BC's {bc} on {seeds}"
+    held_out = [
+        "| task | seeds | BC success | SPIRE success | BC steps | SPIRE steps | sources |",
+        "|---|---|---|---|---|---|---|",
+    ]
+    for task, seeds, bc_name, spire_name in HELD_OUT:
+        bc, spire = (ours(read(task, name, None)) for name in (bc_name, spire_name))
+        held_out.append(
+            f"| {task} | {seeds} | {bc[0]} | {spire[0]} | {bc[1]} | {spire[1]} | "
+            f"{shown(bc_name)}, {shown(spire_name)} |"
+        )
 
     sources = [
         f"- {task} {method}: {shown(c['source'])}, {c['episodes']} rollouts"
@@ -573,10 +653,11 @@ def main() -> int:
         "(tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
         "its source names, the others keeping their BC policies, but on Square, Three Piece "
-        "broad and Tool Hang, whose insert, place-on and two actions were finetuned with the "
-        "demos in half of every batch (`--with-demos`; the defaults runs, below: Square 98 %; "
-        "Three Piece broad 88 %; Tool Hang, from another BC, 96 % here but 91 % against BC's "
-        "94 % on seeds 1050-1149); other variants are in the history folders. Three "
+        "broad, Tool Hang and Tool Hang broad, whose finetuning had the demos in half of "
+        "every batch (`--with-demos`; the defaults runs, below: Square 98 %; Three Piece "
+        "broad 88 %; Tool Hang, from another BC, 96 % here but 91 % against BC's 94 % on "
+        "seeds 1050-1149; Tool Hang broad, from another BC, 98 % against its BC's 98 %); "
+        "other variants are in the history folders. Three "
         "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
@@ -587,14 +668,15 @@ def main() -> int:
         '"not run": no RL from scratch on Coffee Preparation '
         "(five learned actions, 100,000 frames). The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above; "
-        "Square's, Tool Hang's and Coffee's also evaluate its policies on the held-out seeds "
-        "1050-1149, and Square's and Tool Hang's on 1150-1249 too, where Square's SPIRE reads "
-        f"{held_out('square', '1050-1149')} and {held_out('square', '1150-1249')}, and Tool "
-        f"Hang's {held_out('tool_hang', '1050-1149')} and {held_out('tool_hang', '1150-1249')}."
+        "the held-out seeds' table evaluates the same policies on 100 more seeds or 200."
         "\n\n"
         + "\n".join(lines)
         + "\n\nSources:\n\n"
         + "\n".join(sources)
+        + "\n\n## Held-out seeds\n\nThe main table's BC and SPIRE policies on the seeds "
+        "after 1000-1049, 100 rollouts per set, counted; no policy or configuration was "
+        "chosen on them. Coffee's BC row is the same BC policy's, evaluated at fe55ef7.\n\n"
+        + "\n".join(held_out)
         + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of their "
         "folders, timed, before the later changes to their episodes; the other learned action "
         "kept its BC policy. The no-KL run's own evaluation of Three Piece's BC read 88 %."
