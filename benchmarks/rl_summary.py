@@ -102,6 +102,17 @@ ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
             "init-repeats4-hang",
         ),
         ("hang finetuned, no KL", "rl-gentle-expert/tool_hang-hang-kl0.json", None),
+        ("BC, counted", "rl-kl-counted/tool_hang-hang-defaults.json", "bc"),
+        (
+            "hang finetuned, KL 0.05, counted",
+            "rl-kl-counted/tool_hang-hang-defaults.json",
+            "init-repeats4-counted-hang",
+        ),
+        (
+            "hang finetuned, no KL, counted",
+            "rl-kl-counted/tool_hang-hang-kl0.json",
+            "init-kl0-repeats4-counted-hang",
+        ),
     ],
 }
 PAPER_ABLATION = {"three_piece": (84.0, 17.6), "tool_hang": (74.4, 0.0)}
@@ -677,9 +688,11 @@ def main() -> int:
         "after 1000-1049, 100 rollouts per set, counted; no policy or configuration was "
         "chosen on them. Coffee's BC row is the same BC policy's, evaluated at fe55ef7.\n\n"
         + "\n".join(held_out)
-        + "\n\n## The KL ablation\n\nBoth tasks' runs began from the BC of their "
+        + "\n\n## The KL ablation\n\nThe rows not marked counted began from the BC of their "
         "folders, timed, before the later changes to their episodes; the other learned action "
-        "kept its BC policy. The no-KL run's own evaluation of Three Piece's BC read 88 %."
+        "kept its BC policy. The no-KL run's own evaluation of Three Piece's BC read 88 %. "
+        "Tool Hang's counted rows are two runs at c7e097c in one clone, both from the BC of "
+        "`history/rl-tool_hang-8868b53/` (`history/rl-kl-counted/`)."
         "\n\n" + "\n".join(ablation) + "\n"
     )
     counted = ["| task | policies | success | steps | source |", "|---|---|---|---|---|"]
