@@ -146,6 +146,25 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
 # what changed, rows of (label, seeds, file under history/, its row as in `CELLS`)). Tool
 # Hang's policies are those of the rows above with the same names, but for the hang trained
 # from the levers' starts; Coffee's were trained again on the new demos.
+HELD_OUT_SEEDS = ("1050-1149", "1150-1249")
+
+
+def held_out_file(folder: str, task: str, name: str, seeds: str) -> str:
+    """FOLDER/TASK-NAME-SEED.json: the held-out `tamp eval` files since `rl-tool_hang-demos/`."""
+    return f"{folder}/{task}-{name}-{seeds[:4]}.json"
+
+
+def held_out_rows(
+    folder: str, task: str, *finetuned: tuple[str, str]
+) -> list[tuple[str, str, str, str | None]]:
+    """A task's `AGAIN` rows on the held-out seeds: BC's, then each (label, file name) given."""
+    return [
+        (label, seeds, held_out_file(folder, task, name, seeds), None)
+        for seeds in HELD_OUT_SEEDS
+        for label, name in (("BC", "bc"), *finetuned)
+    ]
+
+
 AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
         "coffee_preparation",
@@ -407,14 +426,11 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 "rl-tool_hang-demos/tool_hang-hang-only-demos-1000.json",
                 None,
             ),
-            *(
-                (label, seeds, f"rl-tool_hang-demos/tool_hang-{name}-{seeds[:4]}.json", None)
-                for seeds in ("1050-1149", "1150-1249")
-                for label, name in (
-                    ("BC", "bc"),
-                    ("SPIRE (both finetuned, demos)", "spire-demos"),
-                    ("hang finetuned, BC's insert", "hang-only-demos"),
-                )
+            *held_out_rows(
+                "rl-tool_hang-demos",
+                "tool_hang",
+                ("SPIRE (both finetuned, demos)", "spire-demos"),
+                ("hang finetuned, BC's insert", "hang-only-demos"),
             ),
         ],
     ),
@@ -481,13 +497,8 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 "rl-square-demos/square-spire-demos.json",
                 "init-demos-counted",
             ),
-            *(
-                (label, seeds, f"rl-square-demos/square-{name}-{seeds[:4]}.json", None)
-                for seeds in ("1050-1149", "1150-1249")
-                for label, name in (
-                    ("BC", "bc"),
-                    ("SPIRE (insert finetuned, demos)", "spire-demos"),
-                )
+            *held_out_rows(
+                "rl-square-demos", "square", ("SPIRE (insert finetuned, demos)", "spire-demos")
             ),
         ],
     ),
@@ -506,15 +517,10 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 "rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json",
                 "init-demos-repeats4-counted-hang",
             ),
-            *(
-                (
-                    label,
-                    seeds,
-                    f"rl-tool_hang-broad-demos/tool_hang-broad-{name}-{seeds[:4]}.json",
-                    None,
-                )
-                for seeds in ("1050-1149", "1150-1249")
-                for label, name in (("BC", "bc"), ("hang finetuned, demos", "spire-demos"))
+            *held_out_rows(
+                "rl-tool_hang-broad-demos",
+                "tool_hang-broad",
+                ("hang finetuned, demos", "spire-demos"),
             ),
         ],
     ),
@@ -533,15 +539,8 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
                 "rl-coffee-broad-held-out/coffee-broad-close.json",
                 "init-counted-close",
             ),
-            *(
-                (
-                    label,
-                    seeds,
-                    f"rl-coffee-broad-held-out/coffee-broad-{name}-{seeds[:4]}.json",
-                    None,
-                )
-                for seeds in ("1050-1149", "1150-1249")
-                for label, name in (("BC", "bc"), ("close finetuned, defaults", "spire"))
+            *held_out_rows(
+                "rl-coffee-broad-held-out", "coffee-broad", ("close finetuned, defaults", "spire")
             ),
         ],
     ),
@@ -559,8 +558,8 @@ HELD_OUT: list[tuple[str, str, str, str]] = [
         (
             task,
             seeds,
-            f"{folder}/{task}-bc-{seeds[:4]}.json",
-            f"{folder}/{task}-{spire}-{seeds[:4]}.json",
+            held_out_file(folder, task, "bc", seeds),
+            held_out_file(folder, task, spire, seeds),
         )
         for task, folder, spire in (
             ("square", "rl-square-demos", "spire-demos"),
@@ -568,7 +567,7 @@ HELD_OUT: list[tuple[str, str, str, str]] = [
             ("tool_hang", "rl-tool_hang-demos", "spire-demos"),
             ("tool_hang-broad", "rl-tool_hang-broad-demos", "spire-demos"),
         )
-        for seeds in ("1050-1149", "1150-1249")
+        for seeds in HELD_OUT_SEEDS
     ),
 ]
 """The main table's BC and SPIRE policies on held-out seeds: task, seeds, BC's file, SPIRE's."""
