@@ -614,7 +614,11 @@ def figure(result: dict[str, Any] | None, paper: tuple[float | None, float | Non
     ]
 
 
-def main() -> int:
+SUMMARY = ROOT / "benchmarks" / "results" / "rl-summary.md"
+
+
+def render() -> str:
+    """The summary's Markdown, from the history files the tables above name."""
     summary: dict[str, dict[str, Any]] = {}
     lines = [
         "| task | BC success | RL success | SPIRE success | BC steps | RL steps | SPIRE steps |",
@@ -712,8 +716,12 @@ def main() -> int:
             success, steps = ours(read(task, name, row))
             table.append(f"| {label} | {seeds} | {success} | {steps} | {shown(name)} |")
         text += f"\n## {title}\n\n{changed} Counted.\n\n" + "\n".join(table) + "\n"
-    out = ROOT / "benchmarks" / "results" / "rl-summary.md"
-    out.write_text(text)
+    return text
+
+
+def main() -> int:
+    text = render()
+    SUMMARY.write_text(text)
     print(text)
     return 0
 
