@@ -165,6 +165,18 @@ def held_out_rows(
     ]
 
 
+def run_rows(
+    folder: str, task: str, out: str, row: str, label: str, held_out_name: str
+) -> list[tuple[str, str, str, str | None]]:
+    """One `benchmarks/rl.py` run's `AGAIN` rows: its BC and `row` on 1000-1049 (its `--out`
+    file), then both on the held-out seeds."""
+    return [
+        ("BC", "1000-1049", f"{folder}/{out}", "bc"),
+        (label, "1000-1049", f"{folder}/{out}", row),
+        *held_out_rows(folder, task, (label, held_out_name)),
+    ]
+
+
 AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
         "coffee_preparation",
@@ -489,18 +501,14 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "samples, 3,657, and the same evaluations episode for episode), and its insert finetuned "
         "with the defaults and the BC policy's demos in half of every batch "
         "(`--with-demos`; `history/rl-square-demos/`). The main table's Square row.",
-        [
-            ("BC", "1000-1049", "rl-square-demos/square-spire-demos.json", "bc"),
-            (
-                "SPIRE (insert finetuned, demos)",
-                "1000-1049",
-                "rl-square-demos/square-spire-demos.json",
-                "init-demos-counted",
-            ),
-            *held_out_rows(
-                "rl-square-demos", "square", ("SPIRE (insert finetuned, demos)", "spire-demos")
-            ),
-        ],
+        run_rows(
+            "rl-square-demos",
+            "square",
+            "square-spire-demos.json",
+            "init-demos-counted",
+            "SPIRE (insert finetuned, demos)",
+            "spire-demos",
+        ),
     ),
     (
         "tool_hang-broad",
@@ -509,20 +517,14 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "98 % above) and its hang finetuned with the defaults and the BC policy's demos in "
         "half of every batch (`--with-demos`; `history/rl-tool_hang-broad-demos/`); the "
         "insert keeps its BC policy. The main table's Tool Hang broad row.",
-        [
-            ("BC", "1000-1049", "rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json", "bc"),
-            (
-                "hang finetuned, demos",
-                "1000-1049",
-                "rl-tool_hang-broad-demos/tool_hang-broad-hang-demos.json",
-                "init-demos-repeats4-counted-hang",
-            ),
-            *held_out_rows(
-                "rl-tool_hang-broad-demos",
-                "tool_hang-broad",
-                ("hang finetuned, demos", "spire-demos"),
-            ),
-        ],
+        run_rows(
+            "rl-tool_hang-broad-demos",
+            "tool_hang-broad",
+            "tool_hang-broad-hang-demos.json",
+            "init-demos-repeats4-counted-hang",
+            "hang finetuned, demos",
+            "spire-demos",
+        ),
     ),
     (
         "coffee-broad",
@@ -531,18 +533,14 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "from a BC trained again on 200 demos collected counted (as many samples as "
         "1adf4b4's timed ones), and both were evaluated on held-out seeds too, since BC fails none of "
         "1000-1049 (`history/rl-coffee-broad-held-out/`). The main table's Coffee broad row.",
-        [
-            ("BC", "1000-1049", "rl-coffee-broad-held-out/coffee-broad-close.json", "bc"),
-            (
-                "close finetuned, defaults",
-                "1000-1049",
-                "rl-coffee-broad-held-out/coffee-broad-close.json",
-                "init-counted-close",
-            ),
-            *held_out_rows(
-                "rl-coffee-broad-held-out", "coffee-broad", ("close finetuned, defaults", "spire")
-            ),
-        ],
+        run_rows(
+            "rl-coffee-broad-held-out",
+            "coffee-broad",
+            "coffee-broad-close.json",
+            "init-counted-close",
+            "close finetuned, defaults",
+            "spire",
+        ),
     ),
 ]
 
