@@ -93,6 +93,17 @@ ABLATION: dict[str, list[tuple[str, str, str | None]]] = {
             "rl-gentle-expert/three_piece-place-on-kl0.json",
             "init-kl0-repeats4-place-on",
         ),
+        ("BC, counted", "rl-kl-counted/three_piece-place-on-kl.json", "bc"),
+        (
+            "place-on finetuned, KL 0.05, counted",
+            "rl-kl-counted/three_piece-place-on-kl.json",
+            "init-repeats4-counted-place-on",
+        ),
+        (
+            "place-on finetuned, no KL, counted",
+            "rl-kl-counted/three_piece-place-on-kl.json",
+            "init-kl0-repeats4-counted-place-on",
+        ),
     ],
     "tool_hang": [
         ("BC", "rl-tool_hang-gentle-expert/hang-defaults.json", "bc"),
@@ -692,8 +703,9 @@ def render() -> str:
         + "\n\n## The KL ablation\n\nThe rows not marked counted began from the BC of their "
         "folders, timed, before the later changes to their episodes; the other learned action "
         "kept its BC policy. The no-KL run's own evaluation of Three Piece's BC read 88 %. "
-        "Tool Hang's counted rows are two runs at c7e097c in one clone, both from the BC of "
-        "`history/rl-tool_hang-8868b53/` (`history/rl-kl-counted/`)."
+        "The counted rows (`history/rl-kl-counted/`): Tool Hang's are two runs at c7e097c in "
+        "one clone, both from the BC of `history/rl-tool_hang-8868b53/`; Three Piece's one run "
+        "at 84a53cd from a fresh BC."
         "\n\n" + "\n".join(ablation) + "\n"
     )
     counted = ["| task | policies | success | steps | source |", "|---|---|---|---|---|"]
