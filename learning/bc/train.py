@@ -229,7 +229,8 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
     checkpoint = folder / "checkpoint.pt"
     step = 0
     if checkpoint.is_file():
-        step = _restore(checkpoint, config, policy, optimiser, sampler)
+        step, trained = _restore(checkpoint, config, policy, optimiser, sampler)
+        start -= trained  # the log's seconds run on across resumes
     log = CsvLog(folder / "log.csv", COLUMNS, resume_step=step)
     resumed_from = step
     normalised = policy.observations.apply(data.low_dim)
@@ -258,7 +259,9 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
             last or (config.eval_every > 0 and step % config.eval_every == 0)
         )
         if checkpoint_now:
-            _checkpoint(checkpoint, config, policy, optimiser, sampler, step)
+            _checkpoint(
+                checkpoint, config, policy, optimiser, sampler, step, time.perf_counter() - start
+            )
         if checkpoint_now or evaluate_now:  # the evaluation loads the policy from its file
             policy.save(policy_path)
         if evaluate_now:
@@ -318,6 +321,7 @@ def _checkpoint(
     optimiser: torch.optim.Optimizer,
     sampler: torch.Generator,
     step: int,
+    seconds: float,
 ) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     partial = path.with_name(path.name + ".partial")
@@ -330,6 +334,7 @@ def _checkpoint(
             "optimiser": optimiser.state_dict(),
             "sampler": sampler.get_state(),
             "torch_rng": torch.get_rng_state(),
+            "seconds": seconds,
         },
         partial,
     )
@@ -342,7 +347,8 @@ def _restore(
     policy: TrainedPolicy,
     optimiser: torch.optim.Optimizer,
     sampler: torch.Generator,
-) -> int:
+) -> tuple[int, float]:
+    """Take on the checkpoint's state: the step it ended and the seconds trained to it."""
     state: dict[str, Any] = torch.load(path, weights_only=True)
     if (state["task"], state["action"]) != (config.task, config.action):
         raise SkillError(
@@ -357,7 +363,7 @@ def _restore(
     optimiser.load_state_dict(state["optimiser"])
     sampler.set_state(state["sampler"])
     torch.set_rng_state(state["torch_rng"])
-    return int(state["step"])
+    return int(state["step"]), float(state.get("seconds", 0.0))
 
 
 def result_summary(result: BCResult) -> dict[str, Any]:

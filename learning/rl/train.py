@@ -4,7 +4,8 @@
                                    drawn as BC under `noise = "bc"`), rewritten at each
                                    checkpoint; with `select_every`, the best validated one
     <out>/<action>/last.pt         with `select_every`: the latest, rewritten at each checkpoint
-    <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters
+    <out>/<action>/checkpoint.pt   agent, optimisers, replay buffer, random states, counters,
+                                   seconds trained
     <out>/<action>/log.csv         one row per section played
     <out>/<action>/curves.png      success rate, steps, deviation from BC, actor loss, reward
 
@@ -205,6 +206,14 @@ class TrainingState:
     resume, not saved."""
     validations: list[dict[str, Any]] = field(default_factory=list)
     best: Selection | None = None
+    started: float = field(default_factory=time.perf_counter)
+    """`time.perf_counter()` when training began, moved back on a resume by the seconds the
+    checkpoint had trained: the log's seconds run on across resumes."""
+
+    @property
+    def seconds(self) -> float:
+        """Wall time trained, with that before a resume (up to its checkpoint)."""
+        return time.perf_counter() - self.started
 
     @classmethod
     def fresh(cls, agent: Agent, config: RLConfig) -> TrainingState:
@@ -231,6 +240,7 @@ class TrainingState:
                 "successes": list(self.successes),
                 "validations": self.validations,
                 "best": None if self.best is None else vars(self.best),
+                "seconds": self.seconds,
             },
             partial,
         )
@@ -248,6 +258,7 @@ class TrainingState:
         self.successes.extend(bool(s) for s in saved["successes"])
         self.validations = list(saved.get("validations", []))
         self.best = Selection(**saved["best"]) if saved.get("best") else None
+        self.started -= float(saved.get("seconds", 0.0))
 
 
 def train_rl(
@@ -273,7 +284,7 @@ def _reference(config: RLConfig, action: str) -> TrainedPolicy | None:
 
 
 def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None) -> RLResult:
-    start = time.perf_counter()
+    start = time.perf_counter()  # the scheduler's start-up counts as training time
     definition = TASKS.get(config.task)
     if definition is None:
         raise SkillError(f"no task {config.task!r} (tasks: {', '.join(TASKS)})")
@@ -308,6 +319,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         scheduler = replace(scheduler, run=scheduler.run.counted())
     with TampScheduler(scheduler) as env:
         state = TrainingState.fresh(_agent(config, reference, action, env), config)
+        state.started = start
         if demos:
             state.demos = ReplayBuffer()
             for demo in demo_episodes(demos, state.agent.policy):
@@ -357,7 +369,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
                 next_eval = frame + config.eval_every if config.eval_every else config.frames
                 row["eval_success"] = _evaluate(config, action, fill, agent.deployable())[0]
                 evaluations.append(dict(row))
-            row["seconds"] = round(time.perf_counter() - start, 2)
+            row["seconds"] = round(state.seconds, 2)
             log.write(row)
             if progress is not None:
                 progress(frame, row)
@@ -393,7 +405,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         state.episodes,
         sum(successes) / len(successes) if successes else 0.0,
         evaluations,
-        time.perf_counter() - start,
+        state.seconds,
         counts,
         state.validations,
         None if best is None else best.frame,

@@ -159,6 +159,8 @@ def test_a_resumed_run_ends_where_an_uninterrupted_one_does(
         assert torch.equal(a, b)
     rows = (tmp_path / "b" / "policies" / "insert" / "log.csv").read_text().splitlines()
     assert [r.split(",")[0] for r in rows[1:]] == ["50", "100", "150", "200"]
+    seconds = [float(r.rsplit(",", 1)[1]) for r in rows[1:]]
+    assert seconds == sorted(seconds)  # the clock runs on from the checkpoint's
 
 
 def test_an_unknown_schedule_is_refused_with_the_known_ones(demos: Path, tmp_path: Path) -> None:

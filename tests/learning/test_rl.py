@@ -395,7 +395,10 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     longer = train_rl(dataclasses.replace(config, frames=40))
     assert longer.resumed_from == result.frames and longer.frames >= 40
     assert longer.episodes > result.episodes
-    assert len((folder / "log.csv").read_text().splitlines()) == longer.episodes + 1
+    rows = (folder / "log.csv").read_text().splitlines()
+    assert len(rows) == longer.episodes + 1
+    seconds = [float(row.rsplit(",", 1)[1]) for row in rows[1:]]
+    assert seconds == sorted(seconds) and longer.seconds > result.seconds  # a clock run on
 
 
 def test_a_counted_run_repeats_frame_by_frame(tmp_path: Path) -> None:
