@@ -53,6 +53,10 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ),
     ("coffee-broad", "scratch"): ("rl-broad/coffee-broad-scratch.json", "scratch-counted"),
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
+    ("coffee_preparation", "scratch"): (
+        "rl-scratch-counted/coffee_preparation.json",
+        "scratch-counted",
+    ),
     ("coffee_preparation", "spire"): ("rl-coffee_preparation/both-finetuned-1000.json", None),
     ("three_piece", "bc"): ("leave-released/three_piece-bc-1000.json", None),
     ("three_piece", "scratch"): ("rl-scratch-counted/three_piece.json", "scratch-counted"),
@@ -684,12 +688,11 @@ def render() -> str:
         "Piece broad's rows are of `sample_task`'s reach check (1e89819), which drew its "
         "seed 1021 anew; the other tasks' seeds 1000-1049 are as they were. "
         "RL from scratch was run once per "
-        "default task, timed, on the experts and episodes of its day, and again, counted, on "
-        "Square, Coffee and Tool Hang (96b6102) and Three Piece (8f2c8af); once on Square "
-        "broad, Coffee broad, Three Piece broad and Tool Hang broad, counted (1e89819, "
-        "4f9bf6d, 96b6102, 96b6102). "
-        '"not run": no RL from scratch on Coffee Preparation '
-        "(five learned actions, 100,000 frames). The tables after the "
+        "default task but Coffee Preparation, timed, on the experts and episodes of its day, "
+        "and again, counted, on Square, Coffee and Tool Hang (96b6102) and Three Piece "
+        "(8f2c8af); once on Coffee Preparation (c7e097c, five learned actions, 100,000 "
+        "frames), Square broad, Coffee broad, Three Piece broad and Tool Hang broad, counted "
+        "(c7e097c, 1e89819, 4f9bf6d, 96b6102, 96b6102). The tables after the "
         "KL ablation keep the earlier evaluations, the last of each task being the one above; "
         "the held-out seeds' table evaluates the same policies on 100 more seeds or 200."
         "\n\n"
