@@ -46,11 +46,8 @@ CELLS: dict[tuple[str, str], tuple[str, str | None]] = {
     ("coffee", "bc"): ("rl-coffee-approach/coffee-close-defaults.json", "bc"),
     ("coffee", "scratch"): ("rl-scratch-counted/coffee.json", "scratch-counted"),
     ("coffee", "spire"): ("rl-coffee-approach/coffee-both-finetuned-1000.json", None),
-    ("coffee-broad", "bc"): ("rl-coffee-broad-held-out/coffee-broad-close.json", "bc"),
-    ("coffee-broad", "spire"): (
-        "rl-coffee-broad-held-out/coffee-broad-close.json",
-        "init-counted-close",
-    ),
+    ("coffee-broad", "bc"): ("rl-coffee-broad-both/coffee-broad-insert.json", "bc"),
+    ("coffee-broad", "spire"): ("rl-coffee-broad-both/coffee-broad-both-1000.json", None),
     ("coffee-broad", "scratch"): ("rl-broad/coffee-broad-scratch.json", "scratch-counted"),
     ("coffee_preparation", "bc"): ("rl-coffee_preparation/open-lid.json", "bc"),
     ("coffee_preparation", "scratch"): (
@@ -178,6 +175,17 @@ def held_out_rows(
         for seeds in HELD_OUT_SEEDS
         for label, name in (("BC", "bc"), *finetuned)
     ]
+
+
+# Coffee broad's both-finetuned run was evaluated on two seed sets new to every policy; BC's
+# and the close-only policies' runs on the first two sets are in the folder before it.
+COFFEE_BROAD_BOTH = "rl-coffee-broad-both"
+COFFEE_BROAD_NEW_SEEDS = ("1250-1349", "1350-1449")
+
+
+def coffee_broad_folder(seeds: str) -> str:
+    """Where BC's and the close-only policies' evaluation of Coffee broad on `seeds` is."""
+    return "rl-coffee-broad-held-out" if seeds in HELD_OUT_SEEDS else COFFEE_BROAD_BOTH
 
 
 def run_rows(
@@ -547,7 +555,8 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
         "At ea96f94 the pipeline of `history/rl-broad/` ran again, the defaults on the close, "
         "from a BC trained again on 200 demos collected counted (as many samples as "
         "1adf4b4's timed ones), and both were evaluated on held-out seeds too, since BC fails none of "
-        "1000-1049 (`history/rl-coffee-broad-held-out/`). The main table's Coffee broad row.",
+        "1000-1049 (`history/rl-coffee-broad-held-out/`). Its SPIRE is the close of the "
+        "section below.",
         run_rows(
             "rl-coffee-broad-held-out",
             "coffee-broad",
@@ -556,6 +565,38 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
             "close finetuned, defaults",
             "spire",
         ),
+    ),
+    (
+        "coffee-broad",
+        "Coffee broad, both its actions finetuned",
+        "At 491b828 the insert of the BC above was finetuned too, with the defaults, after the "
+        "close-only policies' held-out failures, all in BC's insert, had been seen; 1250-1449 "
+        "were new to every policy (`history/rl-coffee-broad-both/`). The close is that of the "
+        "section above. The main table's Coffee broad row.",
+        [
+            ("BC", "1000-1049", f"{COFFEE_BROAD_BOTH}/coffee-broad-insert.json", "bc"),
+            (
+                "insert finetuned, defaults",
+                "1000-1049",
+                f"{COFFEE_BROAD_BOTH}/coffee-broad-insert.json",
+                "init-counted-insert",
+            ),
+            (
+                "SPIRE (both finetuned, defaults)",
+                "1000-1049",
+                held_out_file(COFFEE_BROAD_BOTH, "coffee-broad", "both", "1000-1049"),
+                None,
+            ),
+            *(
+                (label, seeds, held_out_file(folder, "coffee-broad", name, seeds), None)
+                for seeds in (*HELD_OUT_SEEDS, *COFFEE_BROAD_NEW_SEEDS)
+                for label, name, folder in (
+                    ("BC", "bc", coffee_broad_folder(seeds)),
+                    ("close finetuned, defaults", "spire", coffee_broad_folder(seeds)),
+                    ("SPIRE (both finetuned, defaults)", "both", COFFEE_BROAD_BOTH),
+                )
+            ),
+        ],
     ),
 ]
 
@@ -576,11 +617,19 @@ HELD_OUT: list[tuple[str, str, str, str]] = [
         )
         for task, folder, spire in (
             ("square", "rl-square-demos", "spire-demos"),
-            ("coffee-broad", "rl-coffee-broad-held-out", "spire"),
             ("tool_hang", "rl-tool_hang-demos", "spire-demos"),
             ("tool_hang-broad", "rl-tool_hang-broad-demos", "spire-demos"),
         )
         for seeds in HELD_OUT_SEEDS
+    ),
+    *(
+        (
+            "coffee-broad",
+            seeds,
+            held_out_file(coffee_broad_folder(seeds), "coffee-broad", "bc", seeds),
+            held_out_file(COFFEE_BROAD_BOTH, "coffee-broad", "both", seeds),
+        )
+        for seeds in (*HELD_OUT_SEEDS, *COFFEE_BROAD_NEW_SEEDS)
     ),
 ]
 """The main table's BC and SPIRE policies on held-out seeds: task, seeds, BC's file, SPIRE's."""
@@ -701,7 +750,9 @@ def render() -> str:
         + "\n".join(sources)
         + "\n\n## Held-out seeds\n\nThe main table's BC and SPIRE policies on the seeds "
         "after 1000-1049, 100 rollouts per set, counted; no policy or configuration was "
-        "chosen on them. Coffee's BC row is the same BC policy's, evaluated at fe55ef7.\n\n"
+        "chosen on them, but Coffee broad's SPIRE: its insert was finetuned after the "
+        "close-only policies' failures on 1050-1249 had been seen, and 1250-1449 were new to "
+        "it and to BC. Coffee's BC row is the same BC policy's, evaluated at fe55ef7.\n\n"
         + "\n".join(held_out)
         + "\n\n## The KL ablation\n\nThe rows not marked counted began from the BC of their "
         "folders, timed, before the later changes to their episodes; the other learned action "
