@@ -154,15 +154,11 @@ COUNTED: dict[str, list[tuple[str, str]]] = {
     ],
 }
 
-# A task evaluated again after a change to its episodes or its demos, counted: (task, title,
-# what changed, rows of (label, seeds, file under history/, its row as in `CELLS`)). Tool
-# Hang's policies are those of the rows above with the same names, but for the hang trained
-# from the levers' starts; Coffee's were trained again on the new demos.
 HELD_OUT_SEEDS = ("1050-1149", "1150-1249")
 
 
-def held_out_file(folder: str, task: str, name: str, seeds: str) -> str:
-    """FOLDER/TASK-NAME-SEED.json: the held-out `tamp eval` files since `rl-tool_hang-demos/`."""
+def eval_file(folder: str, task: str, name: str, seeds: str) -> str:
+    """FOLDER/TASK-NAME-SEED.json: a `tamp eval` file as named since `rl-tool_hang-demos/`."""
     return f"{folder}/{task}-{name}-{seeds[:4]}.json"
 
 
@@ -171,7 +167,7 @@ def held_out_rows(
 ) -> list[tuple[str, str, str, str | None]]:
     """A task's `AGAIN` rows on the held-out seeds: BC's, then each (label, file name) given."""
     return [
-        (label, seeds, held_out_file(folder, task, name, seeds), None)
+        (label, seeds, eval_file(folder, task, name, seeds), None)
         for seeds in HELD_OUT_SEEDS
         for label, name in (("BC", "bc"), *finetuned)
     ]
@@ -200,6 +196,10 @@ def run_rows(
     ]
 
 
+# A task evaluated again after a change to its episodes or its demos, counted: (task, title,
+# what changed, rows of (label, seeds, file under history/, its row as in `CELLS`)). Tool
+# Hang's policies are those of the rows above with the same names, but for the hang trained
+# from the levers' starts; Coffee's were trained again on the new demos.
 AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
     (
         "coffee_preparation",
@@ -584,11 +584,11 @@ AGAIN: list[tuple[str, str, str, list[tuple[str, str, str, str | None]]]] = [
             (
                 "SPIRE (both finetuned, defaults)",
                 "1000-1049",
-                held_out_file(COFFEE_BROAD_BOTH, "coffee-broad", "both", "1000-1049"),
+                eval_file(COFFEE_BROAD_BOTH, "coffee-broad", "both", "1000-1049"),
                 None,
             ),
             *(
-                (label, seeds, held_out_file(folder, "coffee-broad", name, seeds), None)
+                (label, seeds, eval_file(folder, "coffee-broad", name, seeds), None)
                 for seeds in (*HELD_OUT_SEEDS, *COFFEE_BROAD_NEW_SEEDS)
                 for label, name, folder in (
                     ("BC", "bc", coffee_broad_folder(seeds)),
@@ -612,8 +612,8 @@ HELD_OUT: list[tuple[str, str, str, str]] = [
         (
             task,
             seeds,
-            held_out_file(folder, task, "bc", seeds),
-            held_out_file(folder, task, spire, seeds),
+            eval_file(folder, task, "bc", seeds),
+            eval_file(folder, task, spire, seeds),
         )
         for task, folder, spire in (
             ("square", "rl-square-demos", "spire-demos"),
@@ -626,8 +626,8 @@ HELD_OUT: list[tuple[str, str, str, str]] = [
         (
             "coffee-broad",
             seeds,
-            held_out_file(coffee_broad_folder(seeds), "coffee-broad", "bc", seeds),
-            held_out_file(COFFEE_BROAD_BOTH, "coffee-broad", "both", seeds),
+            eval_file(coffee_broad_folder(seeds), "coffee-broad", "bc", seeds),
+            eval_file(COFFEE_BROAD_BOTH, "coffee-broad", "both", seeds),
         )
         for seeds in (*HELD_OUT_SEEDS, *COFFEE_BROAD_NEW_SEEDS)
     ),

@@ -126,6 +126,7 @@ class BCResult:
     samples: int
     evaluations: list[dict[str, float]]
     seconds: float
+    """Wall time trained, with that before a resume (to its checkpoint)."""
     selection: tuple[dict[str, float], ...] = ()
     """Each candidate's seed and validation figures (`success`, `steps`), when there were
     several; this result is the selected one's."""

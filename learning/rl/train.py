@@ -164,6 +164,7 @@ class RLResult:
     """Over the last `window` sections."""
     evaluations: list[dict[str, float]]
     seconds: float
+    """Wall time trained, with that before a resume (to its checkpoint)."""
     scheduler: dict[str, Any]
     """The scheduler's counts: accepted, rejected, crashed, replaced, discarded."""
     validations: list[dict[str, Any]] = field(default_factory=list)
