@@ -547,17 +547,24 @@ def _with_progress(
     (row key -> label and format spec) as they come."""
     from tqdm import tqdm
 
-    with tqdm(total=total, desc=description, unit=unit, file=sys.stderr, mininterval=1.0) as bar:
-        shown: dict[str, str] = {}
+    bar: tqdm[Any] | None = None  # opened at the first row: an error before it prints no bar
+    shown: dict[str, str] = {}
 
-        def progress(count: int, row: dict[str, float]) -> None:
-            for key, (label, spec) in fields.items():
-                if key in row:
-                    shown[label] = format(row[key], spec)
-            bar.set_postfix(shown, refresh=False)
-            bar.update(count - bar.n)
+    def progress(count: int, row: dict[str, float]) -> None:
+        nonlocal bar
+        if bar is None:
+            bar = tqdm(total=total, desc=description, unit=unit, file=sys.stderr, mininterval=1.0)
+        for key, (label, spec) in fields.items():
+            if key in row:
+                shown[label] = format(row[key], spec)
+        bar.set_postfix(shown, refresh=False)
+        bar.update(count - bar.n)
 
+    try:
         return run(progress)
+    finally:
+        if bar is not None:
+            bar.close()
 
 
 def _train_rl(args: argparse.Namespace) -> int:

@@ -337,6 +337,7 @@ def test_run_collect_train_and_eval_bad_input_exits_2(
 ) -> None:
     code, _, err = run(capsys, *args)
     assert code == 2 and message in err
+    assert "%|" not in err  # refused before a progress bar was drawn
 
 
 def test_collect_refuses_a_file_of_another_setting_before_any_episode(
