@@ -56,6 +56,17 @@ _COUNTED_HELP = (
 )
 
 
+def _seed(text: str) -> int:
+    """A `--seed`: a whole number, 0 or more (what numpy's generators take)."""
+    try:
+        value = int(text)
+    except ValueError:
+        value = -1
+    if value < 0:
+        raise argparse.ArgumentTypeError(f"{text!r}: a whole number, 0 or more")
+    return value
+
+
 def _parser() -> argparse.ArgumentParser:
     parser = argparse.ArgumentParser(prog="tamp", description="Task and motion planning.")
     commands = parser.add_subparsers(dest="command", required=True)
@@ -91,7 +102,7 @@ def _parser() -> argparse.ArgumentParser:
     solve_parser.add_argument("task", type=Path)
     solve_parser.add_argument("--algorithm", choices=ALGORITHMS, default="adaptive")
     solve_parser.add_argument("--timeout", type=float, default=60.0, help="seconds (default 60)")
-    solve_parser.add_argument("--seed", type=int, default=0, help="seeds the samplers' rng")
+    solve_parser.add_argument("--seed", type=_seed, default=0, help="seeds the samplers' rng")
     solve_parser.add_argument("--problem", default="problem.pddl", help="problem file in TASKDIR")
     solve_parser.add_argument("--unit-costs", action="store_true", help="minimise plan length")
     solve_parser.add_argument(
@@ -102,7 +113,7 @@ def _parser() -> argparse.ArgumentParser:
     show = commands.add_parser("show", help="render a task's sampled initial scene to a PNG")
     show.add_argument("task")
     show.add_argument("--variant", default="default", help="default or broad")
-    show.add_argument("--seed", type=int, default=0)
+    show.add_argument("--seed", type=_seed, default=0)
     show.add_argument("--out", type=Path, default=Path("scene.png"))
     show.add_argument("--width", type=int, default=640)
     show.add_argument("--height", type=int, default=480)
@@ -110,7 +121,7 @@ def _parser() -> argparse.ArgumentParser:
         "run", help="run a task end to end in PyBullet: TAMP plus skills (Algorithm 1)"
     )
     run.add_argument("task")
-    run.add_argument("--seed", type=int, default=0)
+    run.add_argument("--seed", type=_seed, default=0)
     run.add_argument("--variant", choices=("default", "broad"), default="default")
     run.add_argument("--skills", default="scripted", help="scripted, or a folder of policies")
     run.add_argument("--gif", type=Path, default=None, help="write an animation of the rollout")
@@ -131,7 +142,7 @@ def _parser() -> argparse.ArgumentParser:
     collect.add_argument("--out", type=Path, required=True, help="FILE.hdf5 (appended to)")
     collect.add_argument("--source", choices=("scripted", "keyboard"), default="scripted")
     collect.add_argument("--variant", choices=("default", "broad"), default="default")
-    collect.add_argument("--seed", type=int, default=0, help="the first episode's seed")
+    collect.add_argument("--seed", type=_seed, default=0, help="the first episode's seed")
     collect.add_argument(
         "--max-seconds", type=float, default=600.0, help="wall-clock limit of each episode"
     )
@@ -163,7 +174,7 @@ def _parser() -> argparse.ArgumentParser:
     )
     bc.add_argument("--eval-every", type=int, default=0, help="steps between evaluations")
     bc.add_argument("--eval-episodes", type=int, default=0, help="episodes per evaluation")
-    bc.add_argument("--seed", type=int, default=0)
+    bc.add_argument("--seed", type=_seed, default=0)
     bc.add_argument(
         "--candidates",
         type=int,
@@ -221,7 +232,7 @@ def _parser() -> argparse.ArgumentParser:
         help="frames between validations on seeds 2000..; the best is deployed (0: the last)",
     )
     rl.add_argument("--select-episodes", type=int, default=20, help="rollouts per validation")
-    rl.add_argument("--seed", type=int, default=0)
+    rl.add_argument("--seed", type=_seed, default=0)
     rl.add_argument("--json", action="store_true", help="print the summary as JSON")
 
     evaluation = commands.add_parser(
@@ -231,7 +242,7 @@ def _parser() -> argparse.ArgumentParser:
     evaluation.add_argument("--skills", default="scripted", help="scripted, or a policy folder")
     evaluation.add_argument("--episodes", type=int, default=50)
     evaluation.add_argument("--workers", type=int, default=1)
-    evaluation.add_argument("--seed", type=int, default=1000, help="the first episode's seed")
+    evaluation.add_argument("--seed", type=_seed, default=1000, help="the first episode's seed")
     evaluation.add_argument("--variant", choices=("default", "broad"), default="default")
     evaluation.add_argument(
         "--fill-scripted",
@@ -280,7 +291,7 @@ def _parser() -> argparse.ArgumentParser:
         default=5.0,
         help="scheduler: seconds each plan is held back in the slow-planner run (0: skip it)",
     )
-    bench.add_argument("--seed", type=int, default=0, help="motion: the query sampler's seed")
+    bench.add_argument("--seed", type=_seed, default=0, help="motion: the query sampler's seed")
     bench.add_argument("--json", action="store_true", help="print the whole result as JSON")
     bench.add_argument("--out", type=Path, default=None, help="also write the JSON here")
     return parser

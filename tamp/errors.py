@@ -154,7 +154,8 @@ class SkillError(TampError):
 
 
 class DatasetError(TampError):
-    """A demonstration file cannot be read, or holds nothing of what was asked: names the file."""
+    """A demonstration file cannot be read or written, or holds nothing of what was asked:
+    names the file."""
 
     def __init__(self, message: str, path: str = "") -> None:
         self.message = message

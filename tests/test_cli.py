@@ -340,6 +340,25 @@ def test_run_collect_train_and_eval_bad_input_exits_2(
     assert "%|" not in err  # refused before a progress bar was drawn
 
 
+@pytest.mark.parametrize("command", ["run", "eval", "collect"])
+def test_a_negative_seed_is_refused_by_the_parser(
+    capsys: pytest.CaptureFixture[str], command: str
+) -> None:
+    with pytest.raises(SystemExit) as exit_:
+        main([command, "square", "--seed", "-1"])
+    assert exit_.value.code == 2
+    assert "argument --seed: '-1': a whole number, 0 or more" in capsys.readouterr().err
+
+
+def test_collect_refuses_a_file_it_cannot_create(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    (tmp_path / "folder").write_text("a file, not a folder")
+    out = tmp_path / "folder" / "demos.hdf5"
+    code, _, err = run(capsys, "collect", "square", "--episodes", "1", "--out", out)
+    assert code == 2 and f"tamp collect: {out}: cannot be written: " in err
+
+
 def test_collect_refuses_a_file_of_another_setting_before_any_episode(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:

@@ -71,8 +71,12 @@ class DemoWriter:
         self.path = Path(path)
         self.env_args = dict(env_args)
         if not self.path.exists():
-            self.path.parent.mkdir(parents=True, exist_ok=True)
-            self._commit(lambda f: None)
+            try:
+                self.path.parent.mkdir(parents=True, exist_ok=True)
+                self._commit(lambda f: None)
+            except OSError as error:  # said before any episode is played for it
+                reason = error.strerror or str(error)
+                raise DatasetError(f"cannot be written: {reason}", str(self.path)) from error
             return
         recorded = recorded_env_args(self.path)
         # A key the file does not record (written before it was) stays unknown there.

@@ -79,6 +79,12 @@ def test_appending_under_another_setting_is_refused_and_the_file_kept(tmp_path: 
     assert recorded_env_args(old) == {"env_name": "square"}
 
 
+def test_a_file_that_cannot_be_created_is_refused_by_name(tmp_path: Path) -> None:
+    (tmp_path / "folder").write_text("a file, not a folder")
+    with pytest.raises(DatasetError, match=r"folder/demos\.hdf5: cannot be written: "):
+        DemoWriter(tmp_path / "folder" / "demos.hdf5", {"env_name": "square"})
+
+
 @pytest.mark.parametrize(
     ("content", "message"),
     [
