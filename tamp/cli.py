@@ -337,6 +337,8 @@ def _bench(args: argparse.Namespace) -> int:
     if problem:
         print(f"tamp bench: {problem}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    if not _can_write("bench", args.out):
+        return EXIT_BAD_INPUT
     benchmark = {
         "motion": _bench_motion,
         "execution": _bench_execution,
@@ -419,6 +421,25 @@ def _bench_scheduler(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[
     return result, summary_lines(result)
 
 
+def _can_write(command: str, path: Path | None) -> bool:
+    """Whether the output file `path` (None: none asked for) can be written, tried before any
+    work so that a long run does not end on a path it cannot write; if not, says so on stderr."""
+    if path is None:
+        return True
+    probe = path.with_name(path.name + ".probe")
+    try:
+        if path.is_dir():
+            raise IsADirectoryError(0, "a folder, not a file")
+        path.parent.mkdir(parents=True, exist_ok=True)
+        probe.touch()
+        probe.unlink()
+    except OSError as error:
+        reason = error.strerror or str(error)
+        print(f"tamp {command}: {path}: cannot be written: {reason}", file=sys.stderr)
+        return False
+    return True
+
+
 def _known_task(command: str, name: str) -> bool:
     """Whether task `name` exists; if not, says so (with the tasks there are) on stderr."""
     from worlds.tasks import TASKS
@@ -434,7 +455,7 @@ def _run(args: argparse.Namespace) -> int:
     from tamp.errors import SkillError
     from tamp.execution import RunConfig
 
-    if not _known_task("run", args.task):
+    if not _known_task("run", args.task) or not _can_write("run", args.gif):
         return EXIT_BAD_INPUT
     if args.max_plans < 1 or args.max_seconds <= 0:
         print("tamp run: --max-plans must be at least 1, --max-seconds positive", file=sys.stderr)
@@ -701,7 +722,7 @@ def _eval(args: argparse.Namespace) -> int:
     from learning.eval import EvalConfig, evaluate, markdown_table
     from tamp.errors import SkillError
 
-    if not _known_task("eval", args.task):
+    if not _known_task("eval", args.task) or not _can_write("eval", args.out):
         return EXIT_BAD_INPUT
     try:
         config = EvalConfig(
@@ -756,6 +777,8 @@ def _show(args: argparse.Namespace) -> int:
     definition = TASKS.get(args.task)
     if definition is None:
         print(f"error: no task '{args.task}'; tasks: {', '.join(TASKS)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if not _can_write("show", args.out):
         return EXIT_BAD_INPUT
     try:
         instance = sample_task(definition, args.seed, args.variant)
@@ -822,6 +845,8 @@ def _plan(args: argparse.Namespace) -> int:
         )
     except ValueError as error:
         print(f"tamp plan: {_refusal(error, args)}", file=sys.stderr)
+        return EXIT_BAD_INPUT
+    if not _can_write("plan", args.plan_file):
         return EXIT_BAD_INPUT
     try:
         task = load_task(args.domain, args.problem, strict=args.strict)

@@ -350,6 +350,28 @@ def test_a_negative_seed_is_refused_by_the_parser(
     assert "argument --seed: '-1': a whole number, 0 or more" in capsys.readouterr().err
 
 
+@pytest.mark.parametrize(
+    "args",
+    [
+        ("eval", "square", "--episodes", "1", "--out"),
+        ("run", "square", "--gif"),
+        ("show", "square", "--out"),
+        ("bench", "motion", "--queries", "1", "--out"),
+        ("plan", BW / "domain.pddl", BW / "p04.pddl", "--plan-file"),
+    ],
+)
+def test_an_output_that_cannot_be_written_is_refused_before_any_work(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path, args: tuple[object, ...]
+) -> None:
+    (tmp_path / "folder").write_text("a file, not a folder")
+    out = tmp_path / "folder" / "out"
+    code, text, err = run(capsys, *args, out)
+    assert code == 2 and f"{out}: cannot be written: " in err
+    assert text == "" and "seed" not in err  # nothing was run
+    code, _, err = run(capsys, *args, tmp_path)
+    assert code == 2 and f"{tmp_path}: cannot be written: a folder, not a file" in err
+
+
 def test_collect_refuses_a_file_it_cannot_create(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
