@@ -12,7 +12,8 @@
 A checkpoint is written at the end of a section, so it holds no half-played one; a resumed run
 continues the agent, its buffer and its random streams exactly. The TAMP workers' own state is
 not restored: after a resume they start new episodes (seeded by the frame count, so not the
-ones already played).
+ones already played). A checkpoint of another run (task, variant, action or agent options) is
+refused rather than resumed.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ import os
 import time
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass, field, replace
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -207,6 +208,8 @@ class TrainingState:
     resume, not saved."""
     validations: list[dict[str, Any]] = field(default_factory=list)
     best: Selection | None = None
+    setting: dict[str, Any] = field(default_factory=dict)
+    """What the run is of (`_setting`): a checkpoint of another is not resumed."""
     started: float = field(default_factory=time.perf_counter)
     """`time.perf_counter()` when training began, moved back on a resume by the seconds the
     checkpoint had trained: the log's seconds run on across resumes."""
@@ -242,6 +245,7 @@ class TrainingState:
                 "validations": self.validations,
                 "best": None if self.best is None else vars(self.best),
                 "seconds": self.seconds,
+                "setting": self.setting,
             },
             partial,
         )
@@ -284,6 +288,25 @@ def _reference(config: RLConfig, action: str) -> TrainedPolicy | None:
     return TrainedPolicy.load(path, action=action, task=config.task)
 
 
+def _setting(config: RLConfig, action: str) -> dict[str, Any]:
+    """What a checkpoint must match to be resumed: the task, its variant, the action and the
+    agent's options. The frames may grow, and the workers change, between resumes."""
+    return {
+        "task": config.task,
+        "variant": config.variant,
+        "action": action,
+        **{f"agent.{k}": v for k, v in asdict(config.agent).items()},
+    }
+
+
+def _refuse_another_setting(path: Path, saved: dict[str, Any], setting: dict[str, Any]) -> None:
+    # A key the checkpoint does not hold (written before it was recorded) stays unchecked.
+    differ = [k for k in setting if k in saved and saved[k] != setting[k]]
+    if differ:
+        shown = ", ".join(f"{k} {saved[k]!r}, not {setting[k]!r}" for k in differ)
+        raise SkillError(f"{path}: a checkpoint of another run ({shown}); use another --out")
+
+
 def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None) -> RLResult:
     start = time.perf_counter()  # the scheduler's start-up counts as training time
     definition = TASKS.get(config.task)
@@ -299,6 +322,9 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     folder = config.out / action
     checkpoint = folder / "checkpoint.pt"
     saved = torch.load(checkpoint, weights_only=False) if checkpoint.is_file() else None
+    setting = _setting(config, action)
+    if saved is not None:
+        _refuse_another_setting(checkpoint, saved.get("setting", {}), setting)
     frame = int(saved["frame"]) if saved else 0
     demos = (
         select_sections(config.demos, action, max_demos=config.max_demos) if config.demos else []
@@ -320,7 +346,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         scheduler = replace(scheduler, run=scheduler.run.counted())
     with TampScheduler(scheduler) as env:
         state = TrainingState.fresh(_agent(config, reference, action, env), config)
-        state.started = start
+        state.started, state.setting = start, setting
         if demos:
             state.demos = ReplayBuffer()
             for demo in demo_episodes(demos, state.agent.policy):

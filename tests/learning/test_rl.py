@@ -30,7 +30,7 @@ from learning.scheduler.worker import LearnerLink
 from skills.experts.scripted import scripted_skills
 from skills.observation import ObservationSpec
 from skills.section import Section
-from tamp.errors import DatasetError
+from tamp.errors import DatasetError, SkillError
 from tamp.execution import nominal_outcomes
 from tamp.streams import PlanAction
 from tests.helpers import SQUARE_INSERT_FEATURES, synthetic_section, untrained_square_policy
@@ -399,6 +399,13 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     assert len(rows) == longer.episodes + 1
     seconds = [float(row.rsplit(",", 1)[1]) for row in rows[1:]]
     assert seconds == sorted(seconds) and longer.seconds > result.seconds  # a clock run on
+
+    # Another setting in the same folder is refused, before any worker starts, the run kept.
+    before = (folder / "checkpoint.pt").read_bytes()
+    other = dataclasses.replace(config.agent, kl_alpha=0.5)
+    with pytest.raises(SkillError, match=r"another run \(agent\.kl_alpha 0\.05, not 0\.5\)"):
+        train_rl(dataclasses.replace(config, agent=other, frames=60))
+    assert (folder / "checkpoint.pt").read_bytes() == before
 
 
 def test_a_counted_run_repeats_frame_by_frame(tmp_path: Path) -> None:
