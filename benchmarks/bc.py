@@ -151,6 +151,20 @@ def main() -> None:
     results: dict[str, Any] = {}
     if args.out.exists():  # tasks run earlier stay in the file
         results = json.loads(args.out.read_text()).get("tasks", {})
+
+    def save() -> None:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        payload = {
+            "benchmark": "bc",
+            "code": code_version(),
+            "steps": args.steps,
+            "lr_schedule": args.lr_schedule,
+            "candidates": args.candidates,
+            "tasks": results,
+        }
+        args.out.write_text(json.dumps(payload, indent=2) + "\n")
+
+    save()  # before any task: an --out that cannot be written fails now, not after one
     for task in [t for t in args.tasks.split(",") if t]:
         name = key(task, args.variant)
         start = time.perf_counter()
@@ -177,21 +191,7 @@ def main() -> None:
             "runs": runs,
             "seconds": round(time.perf_counter() - start, 1),
         }
-        args.out.parent.mkdir(parents=True, exist_ok=True)
-        args.out.write_text(
-            json.dumps(
-                {
-                    "benchmark": "bc",
-                    "code": code_version(),
-                    "steps": args.steps,
-                    "lr_schedule": args.lr_schedule,
-                    "candidates": args.candidates,
-                    "tasks": results,
-                },
-                indent=2,
-            )
-            + "\n"
-        )
+        save()
         print(
             f"{name}: BC {results[name]['success_rate']:.0%} over {args.episodes} rollouts "
             f"(paper {PAPER_BC.get(name)}), min demos for 80 %: "

@@ -274,6 +274,8 @@ def main() -> int:
         "variant": args.variant,
         "tasks": {},
     }
+    if not args.out.exists():  # an --out that cannot be written fails now, not after a run
+        write(args.out, results)
     for task in (t for t in args.tasks.split(",") if t):
         name = key(task, args.variant)
         bc = DATA / name / args.bc
