@@ -883,25 +883,18 @@ def _plan(args: argparse.Namespace) -> int:
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = _parser().parse_args(argv)
-    if args.command == "plan":
-        return _plan(args)
-    if args.command == "solve":
-        return _solve(args)
-    if args.command == "tasks":
-        return _tasks(args)
-    if args.command == "show":
-        return _show(args)
-    if args.command == "bench":
-        return _bench(args)
-    if args.command == "run":
-        return _run(args)
-    if args.command == "collect":
-        return _collect(args)
-    if args.command == "train":
-        return _train(args)
-    if args.command == "eval":
-        return _eval(args)
-    raise AssertionError(args.command)
+    commands: dict[str, Callable[[argparse.Namespace], int]] = {
+        "plan": _plan,
+        "solve": _solve,
+        "tasks": _tasks,
+        "show": _show,
+        "bench": _bench,
+        "run": _run,
+        "collect": _collect,
+        "train": _train,
+        "eval": _eval,
+    }
+    return commands[args.command](args)
 
 
 if __name__ == "__main__":
