@@ -752,6 +752,8 @@ def _eval(args: argparse.Namespace) -> int:
         print(json.dumps(payload, indent=2))
     else:
         print(markdown_table([result]), end="")
+        for failure in result.failures():  # what to look into first
+            print(f"seed {failure['seed']}: {failure['outcome']}: {failure['reason']}")
     return EXIT_SOLVED
 
 

@@ -440,6 +440,12 @@ def test_train_then_evaluate_from_the_command_line(
     assert code == 0 and payload["episodes"] == 1
     assert payload["sections"]["insert"]["attempts"] == 1
     assert payload["runs"][0]["handoffs"][0]["steps"] > 0
+    # Without --json: the table, then a line for each failed episode (counted: the same runs).
+    code, text, _ = run(capsys, "eval", "square", "--skills", out, "--episodes", "1")
+    runs = payload["runs"]
+    failed = [f"seed {r['seed']}: {r['outcome']}: {r['reason']}" for r in runs if not r["success"]]
+    assert code == 0 and text.startswith("| task | skills | success |")
+    assert [line for line in text.splitlines() if line.startswith("seed ")] == failed
 
 
 def test_train_bc_without_the_relative_pose(
