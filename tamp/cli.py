@@ -421,16 +421,19 @@ def _bench_scheduler(args: argparse.Namespace, tasks: tuple[str, ...]) -> tuple[
     return result, summary_lines(result)
 
 
-def _can_write(command: str, path: Path | None) -> bool:
-    """Whether the output file `path` (None: none asked for) can be written, tried before any
-    work so that a long run does not end on a path it cannot write; if not, says so on stderr."""
+def _can_write(command: str, path: Path | None, *, folder: bool = False) -> bool:
+    """Whether the output file `path` (with `folder`, the folder to write files in; None: no
+    output asked for) can be written, tried before any work so that a long run does not end on
+    a path it cannot write; if not, says so on stderr."""
     if path is None:
         return True
-    probe = path.with_name(path.name + ".probe")
+    probe = path / ".probe" if folder else path.with_name(path.name + ".probe")
     try:
-        if path.is_dir():
+        if path.is_dir() and not folder:
             raise IsADirectoryError(0, "a folder, not a file")
-        path.parent.mkdir(parents=True, exist_ok=True)
+        if path.exists() and folder and not path.is_dir():
+            raise NotADirectoryError(0, "a file, not a folder")
+        probe.parent.mkdir(parents=True, exist_ok=True)
         probe.touch()
         probe.unlink()
     except OSError as error:
@@ -564,6 +567,8 @@ def _train(args: argparse.Namespace) -> int:
             f"tamp train: {args.task} has no learned action '{args.action}' (learned: {learned})",
             file=sys.stderr,
         )
+        return EXIT_BAD_INPUT
+    if not _can_write("train", args.out, folder=True):
         return EXIT_BAD_INPUT
     return _train_rl(args) if args.method == "rl" else _train_bc(args)
 

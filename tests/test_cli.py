@@ -372,6 +372,16 @@ def test_an_output_that_cannot_be_written_is_refused_before_any_work(
     assert code == 2 and f"{tmp_path}: cannot be written: a folder, not a file" in err
 
 
+def test_train_refuses_an_out_that_is_a_file(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    (tmp_path / "file").write_text("")
+    for method, options in (("bc", ("--data", tmp_path / "d.hdf5")), ("rl", ("--scratch",))):
+        args = ("train", method, "square", *options, "--action", "insert")
+        code, _, err = run(capsys, *args, "--out", tmp_path / "file")
+        assert code == 2 and f"{tmp_path / 'file'}: cannot be written: a file, not a folder" in err
+
+
 def test_collect_refuses_a_file_it_cannot_create(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
