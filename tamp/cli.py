@@ -785,6 +785,10 @@ def _show(args: argparse.Namespace) -> int:
     if definition is None:
         print(f"error: no task '{args.task}'; tasks: {', '.join(TASKS)}", file=sys.stderr)
         return EXIT_BAD_INPUT
+    for option in ("width", "height"):
+        if getattr(args, option) < 1:  # pybullet aborts the process on a negative size
+            print(f"tamp show: --{option} {getattr(args, option)}: at least 1", file=sys.stderr)
+            return EXIT_BAD_INPUT
     if not _can_write("show", args.out):
         return EXIT_BAD_INPUT
     try:

@@ -296,6 +296,8 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
             "--candidates 0: at least 1",
         ),
         (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
+        (("show", "square", "--width", "-5", "--out", "s.png"), "--width -5: at least 1"),
+        (("show", "square", "--height", "0", "--out", "s.png"), "--height 0: at least 1"),
         (RL, "--bc: a BC policy folder, which mode 'init' starts from"),
         (
             (*RL, "--scratch", "--residual"),
