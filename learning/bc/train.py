@@ -103,8 +103,9 @@ class BCConfig:
         positive = ("steps", "batch_size", "checkpoint_every", "threads", "candidates")
         for option in (*positive, "select_episodes"):
             require(getattr(self, option) >= 1, self, option, "at least 1")
-        for option in ("eval_every", "eval_episodes", "history"):
+        for option in ("eval_every", "eval_episodes", "history", "weight_decay"):
             require(getattr(self, option) >= 0, self, option, "not negative")
+        require(self.lr > 0, self, "lr", "positive")
         require(bool(self.data), self, "data", "at least one demo file")
         require(
             self.lr_schedule in LR_SCHEDULES,

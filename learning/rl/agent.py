@@ -108,8 +108,11 @@ class AgentConfig:
             "kl_alpha",
             "0 for RL from scratch, which has no BC policy to stay near",
         )
-        for option in ("kl_alpha", "critic_warmup"):
+        for option in ("kl_alpha", "critic_warmup", "std_start", "std_end", "std_clip"):
             require(getattr(self, option) >= 0, self, option, "not negative")
+        for option in ("lr", "kl_std_floor"):
+            require(getattr(self, option) > 0, self, option, "positive")
+        require(0 < self.tau <= 1, self, "tau", "in (0, 1]")
         require(0 < self.discount <= 1, self, "discount", "in (0, 1]")
         for option in ("nstep", "batch_size", "critic_hidden", "actor_hidden", "std_frames"):
             require(getattr(self, option) >= 1, self, option, "at least 1")

@@ -168,6 +168,14 @@ def test_an_unknown_schedule_is_refused_with_the_known_ones(demos: Path, tmp_pat
         _config(tmp_path, demos, lr_schedule="linear")
 
 
+@pytest.mark.parametrize(("option", "value"), [("lr", 0.0), ("lr", -1.0), ("weight_decay", -0.1)])
+def test_a_rate_out_of_range_is_refused_by_name(
+    demos: Path, tmp_path: Path, option: str, value: float
+) -> None:
+    with pytest.raises(ValueError, match=rf"BCConfig\.{option} = {value}: "):
+        _config(tmp_path, demos, **{option: value})
+
+
 def test_a_checkpoint_of_another_action_is_not_resumed(demos: Path, tmp_path: Path) -> None:
     train_bc(_config(tmp_path, demos, steps=10))
     checkpoint = tmp_path / "policies" / "insert" / "checkpoint.pt"

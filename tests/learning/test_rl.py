@@ -252,6 +252,24 @@ def test_the_actor_waits_for_the_critic_warmup() -> None:
         AgentConfig(critic_warmup=-1)
 
 
+@pytest.mark.parametrize(
+    ("option", "value", "requirement"),
+    [
+        ("lr", 0.0, "positive"),
+        ("kl_std_floor", 0.0, "positive"),
+        ("std_start", -0.1, "not negative"),
+        ("std_clip", -0.1, "not negative"),
+        ("tau", 1.5, r"in \(0, 1\]"),
+        ("discount", 0.0, r"in \(0, 1\]"),
+    ],
+)
+def test_an_agent_option_out_of_range_is_refused_by_name(
+    option: str, value: float, requirement: str
+) -> None:
+    with pytest.raises(ValueError, match=rf"AgentConfig\.{option} = {value}: {requirement}"):
+        AgentConfig(**{option: value})
+
+
 @pytest.mark.parametrize("bounded", [True, False])
 def test_targets_bootstrap_within_the_range_of_a_sparse_return(bounded: bool) -> None:
     agent = _agent("init", bounded_values=bounded)
