@@ -429,10 +429,10 @@ def _can_write(command: str, path: Path | None, *, folder: bool = False) -> bool
         return True
     probe = path / ".probe" if folder else path.with_name(path.name + ".probe")
     try:
-        if path.is_dir() and not folder:
-            raise IsADirectoryError(0, "a folder, not a file")
-        if path.exists() and folder and not path.is_dir():
+        if folder and path.exists() and not path.is_dir():
             raise NotADirectoryError(0, "a file, not a folder")
+        if not folder and path.is_dir():
+            raise IsADirectoryError(0, "a folder, not a file")
         probe.parent.mkdir(parents=True, exist_ok=True)
         probe.touch()
         probe.unlink()
