@@ -146,7 +146,8 @@ def train_bc(
     threads = torch.get_num_threads()
     torch.set_num_threads(config.threads)
     try:
-        return _train(config, progress) if config.candidates == 1 else _select(config, progress)
+        with torch.random.fork_rng():  # seeded inside, the caller's RNG left as it was
+            return _train(config, progress) if config.candidates == 1 else _select(config, progress)
     finally:
         torch.set_num_threads(threads)  # the process's setting, as it was
 

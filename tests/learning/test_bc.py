@@ -142,6 +142,13 @@ def _interrupt_at(at: int) -> Callable[[int, dict[str, float]], None]:
     return progress
 
 
+def test_training_leaves_the_callers_torch_rng_as_it_found_it(demos: Path, tmp_path: Path) -> None:
+    torch.manual_seed(123)
+    before = torch.get_rng_state()
+    train_bc(_config(tmp_path, demos, steps=10))
+    assert torch.equal(torch.get_rng_state(), before)
+
+
 @pytest.mark.parametrize("schedule", ["constant", "cosine"])
 def test_a_resumed_run_ends_where_an_uninterrupted_one_does(
     demos: Path, tmp_path: Path, schedule: str
