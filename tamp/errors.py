@@ -26,6 +26,7 @@ names the file, line and column. The hierarchy lets callers catch a whole stage 
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 
@@ -134,6 +135,14 @@ def require(ok: bool, config: object, option: str, requirement: str) -> None:
     ``__post_init__``."""
     if not ok:
         raise ConfigError(type(config).__name__, option, getattr(config, option), requirement)
+
+
+def mismatches(recorded: Mapping[str, object], wanted: Mapping[str, object]) -> str:
+    """The keys both hold with other values, as an error names them (``planning 'timed', not
+    'counted'``; "" when none). A key only one side holds (recorded before it was) is not
+    compared."""
+    differ = sorted(k for k in recorded.keys() & wanted.keys() if recorded[k] != wanted[k])
+    return ", ".join(f"{k} {recorded[k]!r}, not {wanted[k]!r}" for k in differ)
 
 
 class PlannerError(TampError):

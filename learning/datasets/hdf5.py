@@ -30,7 +30,7 @@ import h5py
 import numpy as np
 from numpy.typing import NDArray
 
-from tamp.errors import DatasetError
+from tamp.errors import DatasetError, mismatches
 
 
 @dataclass(frozen=True)
@@ -80,11 +80,8 @@ class DemoWriter:
             return
         recorded = recorded_env_args(self.path)
         # A key the file does not record (written before it was) stays unknown there.
-        differ = sorted(
-            k for k in recorded.keys() & self.env_args.keys() if recorded[k] != self.env_args[k]
-        )
-        if differ:
-            shown = ", ".join(f"{k} {recorded[k]!r}, not {self.env_args[k]!r}" for k in differ)
+        shown = mismatches(recorded, self.env_args)
+        if shown:
             raise DatasetError(
                 f"holds demos of another setting ({shown}); write to a new file", str(self.path)
             )

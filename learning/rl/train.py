@@ -39,7 +39,7 @@ from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import BACKENDS, STRATEGIES, SchedulerConfig, TampScheduler
 from skills.observation import Observation
-from tamp.errors import SkillError, require
+from tamp.errors import SkillError, mismatches, require
 from worlds.tasks import TASKS, VARIANTS
 
 COLUMNS = (
@@ -299,14 +299,6 @@ def _setting(config: RLConfig, action: str) -> dict[str, Any]:
     }
 
 
-def _refuse_another_setting(path: Path, saved: dict[str, Any], setting: dict[str, Any]) -> None:
-    # A key the checkpoint does not hold (written before it was recorded) stays unchecked.
-    differ = [k for k in setting if k in saved and saved[k] != setting[k]]
-    if differ:
-        shown = ", ".join(f"{k} {saved[k]!r}, not {setting[k]!r}" for k in differ)
-        raise SkillError(f"{path}: a checkpoint of another run ({shown}); use another --out")
-
-
 def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None) -> RLResult:
     start = time.perf_counter()  # the scheduler's start-up counts as training time
     definition = TASKS.get(config.task)
@@ -323,8 +315,10 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     checkpoint = folder / "checkpoint.pt"
     saved = torch.load(checkpoint, weights_only=False) if checkpoint.is_file() else None
     setting = _setting(config, action)
-    if saved is not None:
-        _refuse_another_setting(checkpoint, saved.get("setting", {}), setting)
+    # A key the checkpoint does not hold (written before it was recorded) stays unchecked.
+    shown = mismatches(saved.get("setting", {}), setting) if saved is not None else ""
+    if shown:
+        raise SkillError(f"{checkpoint}: a checkpoint of another run ({shown}); use another --out")
     frame = int(saved["frame"]) if saved else 0
     demos = (
         select_sections(config.demos, action, max_demos=config.max_demos) if config.demos else []
