@@ -725,7 +725,7 @@ def _trained(args: argparse.Namespace, summary: dict[str, Any], line: str) -> in
 
 def _eval(args: argparse.Namespace) -> int:
     from learning.eval import EvalConfig, evaluate, markdown_table
-    from tamp.errors import SkillError
+    from tamp.errors import SeedError, SkillError
 
     if not _known_task("eval", args.task) or not _can_write("eval", args.out):
         return EXIT_BAD_INPUT
@@ -746,7 +746,7 @@ def _eval(args: argparse.Namespace) -> int:
                 f"seed {run['seed']}: {run['outcome']}", file=sys.stderr, flush=True
             ),
         )
-    except (ValueError, SkillError) as error:
+    except (ValueError, SkillError, SeedError) as error:
         print(f"tamp eval: {_refusal(error, args)}", file=sys.stderr)
         return EXIT_BAD_INPUT
     payload = result.to_json()

@@ -21,6 +21,7 @@ names the file, line and column. The hierarchy lets callers catch a whole stage 
     ├── DeadlineExceeded           (a time limit ran out; planners turn it into a status)
     ├── SkillError                 (a skill cannot be found, registered or loaded)
     ├── DatasetError               (a demo file is missing, malformed or lacks what is asked)
+    ├── SeedError                  (seeds of one use asked for another: an evaluation on training seeds)
     └── SchedulerError             (the TAMP workers keep failing, or are asked the impossible)
 """
 
@@ -170,6 +171,16 @@ class DatasetError(TampError):
         self.message = message
         self.path = path
         super().__init__(f"{path}: {message}" if path else message)
+
+
+class SeedError(_InputError):
+    """Seeds asked for one use lie in another's range (`learning.seeds`): an evaluation on seeds
+    a policy was trained or selected on. Names both ranges."""
+
+    def __init__(self, message: str, range_: object = None) -> None:
+        self.message = message
+        self.range = range_
+        super().__init__(message)
 
 
 class SchedulerError(TampError):

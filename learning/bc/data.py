@@ -68,6 +68,8 @@ class SectionData:
     """Sections the steps come from."""
     history: int = 0
     """Past steps whose observation changes follow each observation in `low_dim`."""
+    seeds: tuple[int, ...] = ()
+    """The episode seeds the sections were recorded in."""
 
     @property
     def size(self) -> int:
@@ -164,7 +166,8 @@ def load_sections(
         key = f"{spec.camera}_image"
         images = np.concatenate([d.observations[key][:-1] for d in demos]).astype(np.uint8)
     actions = np.concatenate([d.actions for d in demos]).astype(np.float32)
-    return SectionData(task, action, spec, low_dim, actions, images, len(demos), history)
+    seeds = tuple(d.seed for d in demos)
+    return SectionData(task, action, spec, low_dim, actions, images, len(demos), history, seeds)
 
 
 def _flatten(spec: ObservationSpec, demo: Demo) -> NDArray[np.float32]:

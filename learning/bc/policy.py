@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from learning.bc.data import Normalizer, stack_history
 from learning.bc.network import GaussianPolicyNet, NetworkConfig
+from learning.seeds import SeedRanges
 from skills.control import ACTION_DIM
 from skills.observation import Observation, ObservationSpec
 from skills.registry import SkillRegistry
@@ -54,6 +55,9 @@ class TrainedPolicy:
     action_std: float | None = None
     """The standard deviation (in action units) the actions are drawn with; None: the
     network's own (BC). An RL actor has no trained deviation: it acts with its mean (0)."""
+    seeds: SeedRanges = field(default_factory=SeedRanges)
+    """The episode seeds this policy, and those it was finetuned from, were trained and
+    selected on (`learning.seeds`): an evaluation on any of them is refused."""
 
     @classmethod
     def create(
@@ -129,6 +133,7 @@ class TrainedPolicy:
             "weights": self.network.state_dict(),
             "residual": None if self.residual is None else self.residual.state_dict(),
             "action_std": self.action_std,
+            "seeds": self.seeds.to_json(),
         }
 
     @classmethod
@@ -155,6 +160,7 @@ class TrainedPolicy:
             policy.residual.load_state_dict(state["residual"])
             policy.residual.eval()
         policy.action_std = state.get("action_std")
+        policy.seeds = SeedRanges.from_json(state.get("seeds"))
         return policy
 
     def make_residual(self) -> GaussianPolicyNet:

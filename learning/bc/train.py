@@ -35,6 +35,7 @@ from learning.bc.data import Normalizer, load_sections
 from learning.bc.network import NetworkConfig
 from learning.bc.policy import INPUT_CLIP, TrainedPolicy
 from learning.curves import CsvLog, plot_curves
+from learning.seeds import VALIDATION, SeedRanges, spans
 from tamp.errors import SkillError, require
 
 LR_SCHEDULES = ("constant", "cosine")
@@ -76,7 +77,9 @@ class BCConfig:
     eval_episodes: int = 0
     """Episodes per evaluation (0: no evaluation); the task's other learned actions run their
     scripted experts."""
-    eval_seed: int = 1000
+    eval_seed: int = VALIDATION.first
+    """The first seed of the evaluations while training: validation seeds, since a curve
+    looked at while training is a choice made on it (`learning.seeds`)."""
     eval_workers: int = 1
     seed: int = 0
     """Seeds the network's initialisation and the batch sampler."""
@@ -95,7 +98,7 @@ class BCConfig:
     (benchmarks/results/history/bc-coffee-noise/)."""
     select_episodes: int = 50
     """Validation rollouts per candidate."""
-    select_seed: int = 2000
+    select_seed: int = VALIDATION.first
     """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
     rollouts that choose the policy are not the ones that then measure it."""
 
@@ -107,6 +110,13 @@ class BCConfig:
             require(getattr(self, option) >= 0, self, option, "not negative")
         require(self.lr > 0, self, "lr", "positive")
         require(bool(self.data), self, "data", "at least one demo file")
+        for option, count in (
+            ("select_seed", self.select_episodes),
+            ("eval_seed", self.eval_episodes),
+        ):
+            first = getattr(self, option)
+            ok = first in VALIDATION and first + max(count, 1) - 1 in VALIDATION
+            require(ok, self, option, f"its episodes among the {VALIDATION} seeds")
         require(
             self.lr_schedule in LR_SCHEDULES,
             self,
@@ -192,6 +202,8 @@ def _select(config: BCConfig, progress: Callable[[int, dict[str, float]], None] 
         _write_atomically(record, json.dumps({"settings": settings, "candidates": rows}, indent=2))
     best = max(range(len(rows)), key=lambda k: (rows[k]["success"], -k))
     chosen = results[best].policy
+    validated = VALIDATION.episodes(config.select_seed, config.select_episodes)
+    chosen.seeds = chosen.seeds.merged(SeedRanges(selected=(validated,)))
     chosen.save(policy_path)
     return replace(
         results[best], policy=chosen, seconds=time.perf_counter() - start, selection=tuple(rows)
@@ -225,6 +237,7 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         config.network,
         config.history,
     )
+    policy.seeds = SeedRanges(trained=spans(data.seeds))
     network = policy.network
     optimiser = torch.optim.Adam(network.parameters(), config.lr, weight_decay=config.weight_decay)
     sampler = torch.Generator().manual_seed(config.seed)

@@ -14,11 +14,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from learning.datasets.hdf5 import Demo, DemoWriter
+from learning.seeds import DEMONSTRATIONS
 from skills.episode import EpisodeConfig, run_task
 from skills.experts import ExpertConfig
 from skills.observation import Observation
 from skills.section import Section
 from skills.skill import SectionResult, Step
+from tamp.errors import require
 from tamp.execution import RunConfig
 
 
@@ -32,10 +34,19 @@ class CollectConfig:
     source: str = "scripted"
     """``scripted`` experts or a person at the ``keyboard``."""
     variant: str = "default"
-    seed: int = 0
-    """The first episode's seed; episode k uses seed + k."""
+    seed: int = DEMONSTRATIONS.first
+    """The first episode's seed; episode k uses seed + k, each a demonstration seed
+    (`learning.seeds`): what BC trains on is never what evaluates it."""
     experts: ExpertConfig = field(default_factory=ExpertConfig)
     run: RunConfig = field(default_factory=RunConfig)
+
+    def __post_init__(self) -> None:
+        require(self.episodes >= 1, self, "episodes", "at least 1")
+        last = self.seed + self.episodes - 1
+        ok = self.seed in DEMONSTRATIONS and last in DEMONSTRATIONS
+        require(
+            ok, self, "seed", f"its episodes ({self.seed}-{last}) among the {DEMONSTRATIONS} seeds"
+        )
 
 
 class DemoRecorder:

@@ -10,11 +10,13 @@ from __future__ import annotations
 import multiprocessing
 import time
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from learning.seeds import EVALUATION, SeedRange, SeedRanges, check_disjoint
 from skills.episode import EpisodeConfig, report_json, run_task
 from tamp.errors import require
 from tamp.execution import RunConfig
@@ -28,8 +30,9 @@ class EvalConfig:
     episodes: int = 50
     workers: int = 1
     """Processes the episodes are shared among."""
-    seed: int = 1000
-    """Episode k runs seed + k (away from the seeds demos are usually collected on)."""
+    seed: int = EVALUATION.first
+    """Episode k runs seed + k. Seeds a policy was trained or selected on are refused
+    (`learning.seeds`)."""
     variant: str = "default"
     fill_scripted: bool = False
     """Learned actions without a trained policy run their scripted expert (else an error)."""
@@ -44,6 +47,11 @@ class EvalConfig:
     def __post_init__(self) -> None:
         for option in ("episodes", "workers"):
             require(getattr(self, option) >= 1, self, option, "at least 1")
+
+    @property
+    def seeds(self) -> SeedRange:
+        """The episodes' seeds."""
+        return SeedRange(self.seed, self.seed + self.episodes - 1, "evaluated")
 
 
 @dataclass(frozen=True)
@@ -70,6 +78,9 @@ class EvalResult:
     runs: list[dict[str, Any]]
     """Each episode's `report_json`, in seed order."""
     seconds: float
+    seeds: dict[str, Any] = field(default_factory=dict)
+    """The seed ranges: those evaluated, and per policy file those it was trained and selected
+    on (`learning.seeds`)."""
 
     @property
     def success_rate(self) -> float:
@@ -101,6 +112,7 @@ class EvalResult:
                 for name, s in self.sections.items()
             },
             "seconds": round(self.seconds, 1),
+            "seeds": self.seeds,
             "runs": self.runs,
         }
 
@@ -119,6 +131,7 @@ class EvalResult:
             sections,
             payload.get("runs", []),
             payload["seconds"],
+            payload.get("seeds", {}),
         )
 
 
@@ -152,6 +165,7 @@ def evaluate(
     ]
     from skills.episode import load_registry
 
+    seen = policy_seeds(config)  # refused before any episode: a training score is no figure
     load_registry(episodes[0])  # bad skills fail here, once, not in every worker
     runs: list[dict[str, Any]] = []
     if config.workers == 1:
@@ -166,7 +180,24 @@ def evaluate(
                 runs.append(run)
                 if progress is not None:
                     progress(run)
-    return summarize(config.task, config.skills, runs, time.perf_counter() - start)
+    result = summarize(config.task, config.skills, runs, time.perf_counter() - start)
+    ranges = {name: seeds.to_json() for name, seeds in seen.items()}
+    return replace(result, seeds={"evaluated": config.seeds.to_json(), "policies": ranges})
+
+
+def policy_seeds(config: EvalConfig) -> dict[str, SeedRanges]:
+    """The seeds each policy file of `config.skills` was trained and selected on; `SeedError`
+    if the evaluation's seeds overlap any of them."""
+    if config.skills == "scripted" or not Path(config.skills).is_dir():
+        return {}
+    from learning.bc.policy import TrainedPolicy
+
+    seen = {}
+    for path in sorted(Path(config.skills).glob("*.pt")):
+        seeds = TrainedPolicy.load(path, task=config.task).seeds
+        check_disjoint(config.seeds, seeds, str(path))
+        seen[path.stem] = seeds
+    return seen
 
 
 def summarize(

@@ -190,6 +190,8 @@ class Agent:
         self.policy = TrainedPolicy(
             task, action, spec, observations, actions, self._deployed_network(), history
         )
+        if reference is not None:  # what it was trained and selected on stays on record
+            self.policy.seeds = reference.seeds
         self.action_mean = torch.from_numpy(actions.mean)
         self.action_scale = torch.from_numpy(actions.std)
         self.actor_optimiser = torch.optim.Adam(self.actor.parameters(), config.lr)

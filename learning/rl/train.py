@@ -38,6 +38,7 @@ from learning.rl.agent import Agent, AgentConfig
 from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import BACKENDS, STRATEGIES, SchedulerConfig, TampScheduler
+from learning.seeds import VALIDATION, SeedRange, SeedRanges, spans
 from skills.observation import Observation
 from tamp.errors import SkillError, mismatches, require
 from worlds.tasks import TASKS, VARIANTS
@@ -111,7 +112,9 @@ class RLConfig:
     """Frames between whole-task evaluations of the policy (0: only at the end, if
     `eval_episodes`)."""
     eval_episodes: int = 0
-    eval_seed: int = 1000
+    eval_seed: int = VALIDATION.first
+    """The first seed of the evaluations while training: validation seeds, since a curve
+    looked at while training is a choice made on it (`learning.seeds`)."""
     select_every: int = 0
     """Frames between validations of the deployable policy on `select_episodes` whole-task
     rollouts, the starting policy's (BC's, warm started) among them. The one whose section
@@ -120,7 +123,7 @@ class RLConfig:
     success ended at 90 % and its deployed policy scored 72 %). Validating leaves the
     training bit-identical. 0: the last is deployed."""
     select_episodes: int = 20
-    select_seed: int = 2000
+    select_seed: int = VALIDATION.first
     """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
     rollouts that choose the policy are not the ones that then measure it."""
     window: int = 20
@@ -152,6 +155,13 @@ class RLConfig:
             "select_episodes",
             "at least 1 when select_every is set",
         )
+        for option, count in (
+            ("select_seed", self.select_episodes),
+            ("eval_seed", self.eval_episodes),
+        ):
+            first = getattr(self, option)
+            ok = first in VALIDATION and first + max(count, 1) - 1 in VALIDATION
+            require(ok, self, option, f"its episodes among the {VALIDATION} seeds")
 
 
 @dataclass(frozen=True)
@@ -210,6 +220,8 @@ class TrainingState:
     best: Selection | None = None
     setting: dict[str, Any] = field(default_factory=dict)
     """What the run is of (`_setting`): a checkpoint of another is not resumed."""
+    played: set[int] = field(default_factory=set)
+    """The seeds of the episodes whose sections were played (RL training seeds)."""
     started: float = field(default_factory=time.perf_counter)
     """`time.perf_counter()` when training began, moved back on a resume by the seconds the
     checkpoint had trained: the log's seconds run on across resumes."""
@@ -246,6 +258,7 @@ class TrainingState:
                 "best": None if self.best is None else vars(self.best),
                 "seconds": self.seconds,
                 "setting": self.setting,
+                "played": [r.to_json() for r in spans(self.played)],
             },
             partial,
         )
@@ -264,6 +277,18 @@ class TrainingState:
         self.validations = list(saved.get("validations", []))
         self.best = Selection(**saved["best"]) if saved.get("best") else None
         self.started -= float(saved.get("seconds", 0.0))
+        self.played = {s for r in saved.get("played", ()) for s in SeedRange.from_json(r)}
+
+    def deployable(self, config: RLConfig) -> TrainedPolicy:
+        """The agent's deployable policy, recording the seeds it has seen: its BC policy's,
+        the episodes played, and the validations (`RLConfig.select_every`)."""
+        policy = self.agent.deployable()
+        selected: tuple[SeedRange, ...] = ()
+        if config.select_every:
+            selected = (VALIDATION.episodes(config.select_seed, config.select_episodes),)
+        seen = SeedRanges(trained=spans(self.played), selected=selected)
+        policy.seeds = policy.seeds.merged(seen)
+        return policy
 
 
 def train_rl(
@@ -332,7 +357,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
         backend=config.backend,
         strategy=config.strategy,
         fill=fill,
-        seed=config.seed + frame,
+        first_episode=frame,
         step_limit=config.step_limit,
         repeats=config.repeats,
     )
@@ -347,7 +372,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
                 state.demos.add(demo)
         if saved is not None:
             state.restore(saved)
-        agent, buffer, successes = state.agent, state.buffer, state.successes
+        buffer, successes = state.buffer, state.successes
         resumed_from = frame
         log = CsvLog(folder / "log.csv", COLUMNS, resume_step=frame if saved else None)
         deployed = config.out / f"{action}.pt"
@@ -384,11 +409,11 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
                 row["validation_success"] = _validate(config, action, fill, state, deployed)
             if frame >= next_checkpoint or last or validate:  # the best is saved with it
                 next_checkpoint = frame + config.checkpoint_every
-                agent.deployable().save(latest)
+                state.deployable(config).save(latest)
                 state.save(checkpoint)
             if config.eval_episodes and (frame >= next_eval or last):
                 next_eval = frame + config.eval_every if config.eval_every else config.frames
-                row["eval_success"] = _evaluate(config, action, fill, agent.deployable())[0]
+                row["eval_success"] = _evaluate(config, action, fill, state.deployable(config))[0]
                 evaluations.append(dict(row))
             row["seconds"] = round(state.seconds, 2)
             log.write(row)
@@ -420,7 +445,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     )
     best = state.best
     return RLResult(
-        agent.deployable() if best is None else TrainedPolicy.from_state(best.policy),
+        state.deployable(config) if best is None else TrainedPolicy.from_state(best.policy),
         frame,
         resumed_from,
         state.episodes,
@@ -443,7 +468,8 @@ def _play_section(
     """One section, acting and updating as it goes: the episode (None if its worker failed),
     the frame count after it, and the last update's metrics."""
     agent, rng = state.agent, state.rng
-    observation, _ = env.reset()
+    observation, info = env.reset()
+    state.played.add(int(info["seed"]))
     recent = [observation]
     features = [_features(agent, recent)]
     actions: list[np.ndarray[Any, Any]] = []
@@ -551,7 +577,7 @@ def _validate(
 ) -> float:
     """Validate the agent's deployable policy (`RLConfig.select_every`) and deploy it to
     `deployed` if it is the best so far; its success rate."""
-    policy = state.agent.deployable()
+    policy = state.deployable(config)
     success, steps = _evaluate(
         config, action, fill, policy, config.select_episodes, config.select_seed
     )

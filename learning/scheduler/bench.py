@@ -50,6 +50,7 @@ class SchedulerBenchConfig:
     slow_sections: int = 8
     backend: str = "local"
     seed: int = 0
+    """Seeds the random actions (the episodes are RL training seeds, `SchedulerConfig`)."""
 
 
 def measure(config: SchedulerConfig, sections: int, seed: int = 0) -> dict[str, Any]:
@@ -114,9 +115,7 @@ def _series(
 
 def scheduler_benchmark(config: SchedulerBenchConfig | None = None) -> dict[str, Any]:
     config = config or SchedulerBenchConfig()
-    base = SchedulerConfig(
-        task=config.task, backend=config.backend, seed=config.seed, step_limit=config.step_limit
-    )
+    base = SchedulerConfig(task=config.task, backend=config.backend, step_limit=config.step_limit)
     start = time.perf_counter()
     result: dict[str, Any] = {
         "benchmark": "scheduler",

@@ -31,8 +31,9 @@ class SchedulerConfig:
     """What runs the other learned actions' sections: ``scripted`` experts or a folder of
     trained policies (``tamp train bc``), the scripted expert standing in for a missing one."""
     variant: str = "default"
-    seed: int = 0
-    """Worker w's episode k runs seed + 100000 w + k."""
+    first_episode: int = 0
+    """Worker w's episode k runs seed `learning.seeds.rl_worker_seed(w, first_episode + k)`:
+    RL training seeds, each worker in its own range, none an evaluation's or a validation's."""
     step_limit: int = 0
     """Control steps per section; 0: the task's (100, or 200 for Tool Hang broad)."""
     repeats: int = 1
@@ -59,7 +60,7 @@ class SchedulerConfig:
         for option in ("workers", "repeats", "window"):
             require(getattr(self, option) >= 1, self, option, "at least 1")
         require(0.0 <= self.threshold <= 1.0, self, "threshold", "a success rate in [0, 1]")
-        for option in ("step_limit", "planning_delay", "max_restarts"):
+        for option in ("step_limit", "planning_delay", "max_restarts", "first_episode"):
             require(getattr(self, option) >= 0, self, option, "not negative")
         for option in ("step_timeout", "section_timeout"):
             require(getattr(self, option) > 0, self, option, "positive")

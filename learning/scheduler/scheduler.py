@@ -152,7 +152,7 @@ class TampScheduler(gymnasium.Env[dict[str, Any], NDArray[np.float32]]):
     ) -> tuple[Observation, dict[str, Any]]:
         """The next accepted section's first observation. A section in progress is abandoned
         (its worker starts a new episode). `seed` is ignored: the workers' episodes are seeded
-        by `SchedulerConfig.seed`."""
+        from the RL training range (`SchedulerConfig.first_episode`)."""
         if self._current is not None:
             self._command(self._current.worker, Abandon())
             self._current = None

@@ -31,6 +31,7 @@ from learning.scheduler.messages import (
     Transition,
     WorkerError,
 )
+from learning.seeds import rl_worker_seed
 from skills.episode import EpisodeConfig, load_registry
 from skills.observation import Observation, ObservationSpec, observe
 from skills.section import Section
@@ -84,7 +85,7 @@ class _Worker:
 
     def serve(self) -> None:
         for k in itertools.count():
-            seed = self.config.seed + 100_000 * self.number + k
+            seed = rl_worker_seed(self.number, self.config.first_episode + k)
             instance = sample_task(TASKS[self.config.task], seed, self.config.variant)
             with contextlib.suppress(_EndEpisode):
                 self._episode(instance, k)

@@ -12,6 +12,7 @@ import torch
 
 from learning.bc import BCConfig, NetworkConfig, TrainedPolicy, load_sections, load_skills, train_bc
 from learning.datasets import DemoWriter
+from learning.seeds import SeedRange, SeedRanges, spans
 from skills.observation import ObservationSpec
 from skills.registry import SkillRegistry
 from tamp.errors import DatasetError, SkillError
@@ -81,6 +82,9 @@ def test_training_reduces_the_loss_and_writes_its_log(demos: Path, tmp_path: Pat
     assert (folder / "curves.png").stat().st_size > 1000
     rows = (folder / "log.csv").read_text().splitlines()
     assert rows[0].startswith("step,loss") and len(rows) == 1 + 200 // 50
+    # The policy file records the seeds it was trained on: its sections' episodes.
+    deployed = TrainedPolicy.load(config.out / "insert.pt")
+    assert deployed.seeds == SeedRanges(trained=spans(data.seeds)) and data.seeds
 
 
 def _norms(data):  # type: ignore[no-untyped-def]
@@ -271,6 +275,7 @@ def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
     folder = config.out / "insert"
     assert validated == [(folder / f"seed-{k}", 7, 2000) for k in range(3)]
     assert [row["success"] for row in result.selection] == [0.5, 0.9, 0.9]
+    assert result.policy.seeds.selected == (SeedRange(2000, 2006, "validation"),)
     chosen = TrainedPolicy.load(folder / "seed-1" / "insert.pt")  # the first of the tie
     deployed = TrainedPolicy.load(config.out / "insert.pt")
     for a, b in zip(
@@ -281,10 +286,10 @@ def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
     again = train_bc(config)
     assert validated == [] and again.selection == result.selection
     # Other validation settings validate again, and so does another policy beside it.
-    train_bc(dataclasses.replace(config, select_seed=3000))
-    assert [seed for _, _, seed in validated] == [3000] * 3
+    train_bc(dataclasses.replace(config, select_seed=2100))
+    assert [seed for _, _, seed in validated] == [2100] * 3
     sibling.write_bytes(b"second")
-    train_bc(dataclasses.replace(config, select_seed=3000))
+    train_bc(dataclasses.replace(config, select_seed=2100))
     assert len(validated) == 6
 
 

@@ -27,6 +27,7 @@ from learning.rl import (
 from learning.rl.demos import demo_episodes, mixed_batch
 from learning.scheduler.messages import Act, Transition
 from learning.scheduler.worker import LearnerLink
+from learning.seeds import RL_TRAINING, SeedRange, SeedRanges
 from skills.experts.scripted import scripted_skills
 from skills.observation import ObservationSpec
 from skills.section import Section
@@ -400,6 +401,9 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
         demos=(_demo_file(tmp_path / "demos.hdf5"),),  # half of each batch
         max_demos=2,
     )
+    bc = _bc()  # trained, as far as the seeds go, on demonstrations 0-9
+    bc.seeds = SeedRanges(trained=(SeedRange(0, 9, "demonstrations"),))
+    bc.save(tmp_path / "bc" / "insert.pt")
     result = train_rl(config)
     assert result.frames >= 24 and result.resumed_from == 0 and result.episodes >= 3
     assert result.scheduler["crashed"] == 0 and result.scheduler["discarded"] == 0
@@ -409,6 +413,11 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     assert rows[0].startswith("frame,episode,success_rate") and len(rows) == result.episodes + 1
     policy = TrainedPolicy.load(tmp_path / "rl" / "insert.pt", action="insert", task="square")
     assert policy.residual is not None and policy.action_std == 0.0
+    # It records the seeds it has seen: its BC policy's demonstrations and its RL episodes.
+    uses = {seeds.use for seeds in policy.seeds.trained}
+    assert uses == {"demonstrations", "RL training"} and not policy.seeds.selected
+    played = [s for seeds in policy.seeds.trained if seeds.use == "RL training" for s in seeds]
+    assert len(played) == result.episodes and all(s in RL_TRAINING for s in played)
 
     longer = train_rl(dataclasses.replace(config, frames=40))
     assert longer.resumed_from == result.frames and longer.frames >= 40

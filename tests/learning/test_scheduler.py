@@ -22,6 +22,7 @@ from learning.scheduler import (
     run_frames,
 )
 from learning.scheduler.messages import WorkerError
+from learning.seeds import RL_TRAINING, WORKER_SPAN
 from tamp.errors import SchedulerError
 
 STEPS = 8
@@ -138,6 +139,9 @@ def test_sections_from_two_workers_through_the_gymnasium_interface() -> None:
     assert workers <= {0, 1}
     seeds = [episode.info["seed"] for episode in store.episodes]
     assert len(set(seeds)) == len(seeds)  # a rejected or played episode is never replayed
+    for episode in store.episodes:  # RL training seeds, each worker in its own range
+        worker, seed = episode.info["worker"], episode.info["seed"]
+        assert seed in RL_TRAINING and (seed - RL_TRAINING.first) // WORKER_SPAN == worker
     for episode in store.episodes:
         _assert_complete(episode)
         assert episode.info["planning_seconds"] > 0
