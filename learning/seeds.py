@@ -21,7 +21,7 @@ from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from tamp.errors import SeedError
+from tamp.errors import SeedError, require
 
 
 @dataclass(frozen=True, order=True)
@@ -89,6 +89,15 @@ def rl_worker_seed(worker: int, episode: int) -> int:
     if worker < 0 or not 0 <= episode < WORKER_SPAN:
         raise ValueError(f"worker {worker}, episode {episode}: out of the workers' ranges")
     return RL_TRAINING.first + worker * WORKER_SPAN + episode
+
+
+def require_seeds(config: object, option: str, count: int, seeds: SeedRange) -> None:
+    """`ConfigError` for `config`'s `option` (a first seed) unless its `count` episodes (at
+    least one) all lie in `seeds`: one line per seed option in a config's ``__post_init__``."""
+    first = getattr(config, option)
+    last = first + max(count, 1) - 1
+    ok = first in seeds and last in seeds
+    require(ok, config, option, f"its episodes ({first}-{last}) among the {seeds} seeds")
 
 
 def use_of(seed: int) -> SeedRange:

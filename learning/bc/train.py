@@ -35,7 +35,7 @@ from learning.bc.data import Normalizer, load_sections
 from learning.bc.network import NetworkConfig
 from learning.bc.policy import INPUT_CLIP, TrainedPolicy
 from learning.curves import CsvLog, plot_curves
-from learning.seeds import VALIDATION, SeedRanges, spans
+from learning.seeds import VALIDATION, SeedRanges, require_seeds, spans
 from tamp.errors import SkillError, require
 
 LR_SCHEDULES = ("constant", "cosine")
@@ -110,13 +110,8 @@ class BCConfig:
             require(getattr(self, option) >= 0, self, option, "not negative")
         require(self.lr > 0, self, "lr", "positive")
         require(bool(self.data), self, "data", "at least one demo file")
-        for option, count in (
-            ("select_seed", self.select_episodes),
-            ("eval_seed", self.eval_episodes),
-        ):
-            first = getattr(self, option)
-            ok = first in VALIDATION and first + max(count, 1) - 1 in VALIDATION
-            require(ok, self, option, f"its episodes among the {VALIDATION} seeds")
+        require_seeds(self, "select_seed", self.select_episodes, VALIDATION)
+        require_seeds(self, "eval_seed", self.eval_episodes, VALIDATION)
         require(
             self.lr_schedule in LR_SCHEDULES,
             self,

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from learning.datasets.hdf5 import Demo, DemoWriter
-from learning.seeds import DEMONSTRATIONS
+from learning.seeds import DEMONSTRATIONS, require_seeds
 from skills.episode import EpisodeConfig, run_task
 from skills.experts import ExpertConfig
 from skills.observation import Observation
@@ -42,11 +42,7 @@ class CollectConfig:
 
     def __post_init__(self) -> None:
         require(self.episodes >= 1, self, "episodes", "at least 1")
-        last = self.seed + self.episodes - 1
-        ok = self.seed in DEMONSTRATIONS and last in DEMONSTRATIONS
-        require(
-            ok, self, "seed", f"its episodes ({self.seed}-{last}) among the {DEMONSTRATIONS} seeds"
-        )
+        require_seeds(self, "seed", self.episodes, DEMONSTRATIONS)
 
 
 class DemoRecorder:

@@ -38,7 +38,7 @@ from learning.rl.agent import Agent, AgentConfig
 from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import BACKENDS, STRATEGIES, SchedulerConfig, TampScheduler
-from learning.seeds import VALIDATION, SeedRange, SeedRanges, spans
+from learning.seeds import VALIDATION, SeedRange, SeedRanges, require_seeds, spans
 from skills.observation import Observation
 from tamp.errors import SkillError, mismatches, require
 from worlds.tasks import TASKS, VARIANTS
@@ -155,13 +155,8 @@ class RLConfig:
             "select_episodes",
             "at least 1 when select_every is set",
         )
-        for option, count in (
-            ("select_seed", self.select_episodes),
-            ("eval_seed", self.eval_episodes),
-        ):
-            first = getattr(self, option)
-            ok = first in VALIDATION and first + max(count, 1) - 1 in VALIDATION
-            require(ok, self, option, f"its episodes among the {VALIDATION} seeds")
+        require_seeds(self, "select_seed", self.select_episodes, VALIDATION)
+        require_seeds(self, "eval_seed", self.eval_episodes, VALIDATION)
 
 
 @dataclass(frozen=True)
