@@ -93,7 +93,7 @@ def main() -> None:
                 )
                 start = time.perf_counter()
                 result = solve(
-                    problem, SolveConfig(algorithm=algorithm, max_time=args.max_time, seed=seed)
+                    problem, SolveConfig(algorithm=algorithm, timeout=args.timeout, seed=seed)
                 )
                 seconds = time.perf_counter() - start
                 problem_found = check_geometry(world, values, result) if result.solved else ""
@@ -141,7 +141,7 @@ def main() -> None:
             adaptive.get("8", {}).get("success_rate") or 0
         )
         >= 0.95
-        and args.max_time <= 30,
+        and args.timeout <= 30,
     }
     output = {
         "benchmark": "stream_planning",
@@ -150,7 +150,7 @@ def main() -> None:
             "cpus": os.cpu_count(),
             "platform": platform.platform(),
         },
-        "max_time": args.max_time,
+        "timeout": args.timeout,
         "seeds": args.seeds,
         "goals": goals,
         "summary": summary,

@@ -43,7 +43,7 @@ def main() -> None:
                 start = time.perf_counter()
                 result = solve(
                     instance.stream_problem(instance.scene()),
-                    SolveConfig(max_time=args.max_time, seed=seed),
+                    SolveConfig(timeout=args.timeout, seed=seed),
                 )
                 seconds = time.perf_counter() - start
                 times.append(seconds)
@@ -74,7 +74,7 @@ def main() -> None:
     output = {
         "benchmark": "task_planning",
         "machine": {"python": platform.python_version()},
-        "max_time": args.max_time,
+        "timeout": args.timeout,
         "goals": goals,
         "summary": summary,
         "runs": rows,

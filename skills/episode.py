@@ -26,6 +26,7 @@ class EpisodeConfig:
     seed: int = 0
     """Seeds the initial state and the skills' noise."""
     variant: str = "default"
+    """The task's placement ranges: ``default``, or ``broad``'s wider ones."""
     skills: str = "scripted"
     """``scripted`` experts, ``keyboard`` teleoperation, or a folder of trained policies
     (``<action>.pt``, from ``tamp train bc``)."""

@@ -33,7 +33,7 @@ def insert(square: TaskInstance) -> PlanAction:
     """The insert action of a plan for `square`."""
     from tamp.streams import SolveConfig, solve
 
-    result = solve(square.stream_problem(square.scene()), SolveConfig(max_time=60, seed=0))
+    result = solve(square.stream_problem(square.scene()), SolveConfig(timeout=60, seed=0))
     assert result.solved, result.reason
     return next(a for a in result.plan if a.name == "insert")
 

@@ -1,6 +1,8 @@
 from __future__ import annotations
 
+import argparse
 import json
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -216,15 +218,14 @@ RL = ("train", "rl", "square", "--action", "insert", "--out", "o")
     ("args", "message"),
     [
         (("motion", "--tasks", "sqaure"), "no task 'sqaure'"),
-        (("motion", "--queries", "0"), "--queries must be at least 1"),
+        (("motion", "--queries", "0"), "--queries 0: at least 1"),
         (("motion", "--planners", "nonsense"), "nonsense"),
-        (("execution", "--seeds", "0"), "--seeds must be at least 1"),
-        (("motion", "--time-limit", "-1"), "--time-limit must be positive"),
-        (("scheduler", "--workers", "1,x"), "--workers '1,x': comma-separated whole numbers"),
-        (("scheduler", "--workers", "0,2"), "--workers must be at least 1"),
-        (("scheduler", "--tasks", "square,coffee"), "the scheduler benchmark runs one task"),
-        (("scheduler", "--slow-delay", "-1"), "--slow-delay must be 0 or more"),
-        (("execution", "--workers", "1,2"), "--workers: one process count for execution"),
+        (("execution", "--seeds", "0"), "--seeds 0: at least 1"),
+        (("motion", "--timeout", "-1"), "--timeout -1.0: positive"),
+        (("scheduler", "--workers", "0,2"), "--workers 0,2: whole numbers, each at least 1"),
+        (("scheduler", "--task", "sqaure"), "no task 'sqaure'"),
+        (("scheduler", "--slow-delay", "-1"), "--slow-delay -1.0: 0 or more"),
+        (("execution", "--workers", "0"), "--workers 0: at least 1"),
     ],
 )
 def test_bench_bad_input_exits_2(
@@ -254,17 +255,17 @@ def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_
     "args", [("run", "square"), ("collect", "square", "--episodes", "1", "--out", "d.hdf5")]
 )
 def test_counted_budgets_are_one_flag_on_run_and_collect(args: tuple[str, ...]) -> None:
-    from tamp.cli import _budgets, _parser
+    from tamp.cli import parser
+    from tamp.cli.run import budgets
     from tamp.execution import RunConfig
 
-    assert (
-        _budgets(RunConfig(), _parser().parse_args([*args, "--counted"])) == RunConfig().counted()
-    )
-    assert _budgets(RunConfig(), _parser().parse_args(list(args))) == RunConfig()
+    counted = parser(args).parse_args([*args, "--counted"])
+    assert budgets(RunConfig(), counted) == RunConfig().counted()
+    assert budgets(RunConfig(), parser(args).parse_args(list(args))) == RunConfig()
 
 
 def test_run_lists_each_plans_handoffs_under_it() -> None:
-    from tamp.cli import _first_section
+    from tamp.cli.run import first_section as _first_section
 
     # Coffee Preparation's first plan hands off place-on only: the loop replans after it.
     plan = ("move", "pick", "move_holding", "place-on", "move", "open-drawer", "open-lid")
@@ -295,9 +296,9 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
             (*BC, "--candidates", "0"),
             "--candidates 0: at least 1",
         ),
-        (("run", "square", "--max-plans", "0"), "--max-plans must be at least 1"),
-        (("show", "square", "--width", "-5", "--out", "s.png"), "--width -5: at least 1"),
-        (("show", "square", "--height", "0", "--out", "s.png"), "--height 0: at least 1"),
+        (("run", "square", "--max-plans", "0"), "--max-plans 0: at least 1"),
+        (("show", "square", "--width", "-5", "--out", "s.png"), "--width -5: from 1 to 4096"),
+        (("show", "square", "--height", "0", "--out", "s.png"), "--height 0: from 1 to 4096"),
         (RL, "--bc: a BC policy folder, which mode 'init' starts from"),
         (
             (*RL, "--scratch", "--residual"),
@@ -331,7 +332,7 @@ BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out"
             (*RL, "--bc", "b", "--select-every", "4000", "--select-episodes", "0"),
             "--select-episodes 0: at least 1 when select_every is set",
         ),
-        (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes must be"),
+        (("collect", "square", "--episodes", "0", "--out", "x.hdf5"), "--episodes 0: at least 1"),
     ],
 )
 def test_run_collect_train_and_eval_bad_input_exits_2(
@@ -475,3 +476,54 @@ def test_train_bc_without_the_relative_pose(
     args = ("train", "bc", "square", "--data", data, "--action", "insert", "--out", out)
     assert run(capsys, *args, "--steps", "5", "--hidden", "16", "--no-relative")[0] == 0
     assert not TrainedPolicy.load(out / "insert.pt", action="insert").spec.relative
+
+
+def _command_parser(tokens: list[str]) -> argparse.ArgumentParser:
+    """The (sub)parser that the command line `tokens` (after ``tamp``) ends up in."""
+    from tamp.cli import parser
+
+    current = parser(tokens)
+    for token in tokens:
+        commands = [a for a in current._actions if isinstance(a, argparse._SubParsersAction)]
+        if not commands or token not in commands[0].choices:
+            break
+        current = commands[0].choices[token]
+    return current
+
+
+def _every_command() -> list[list[str]]:
+    from tamp.cli import COMMANDS
+
+    lines = [[name] for name in COMMANDS if name not in ("train", "bench")]
+    return (
+        lines
+        + [["train", "bc"], ["train", "rl"]]
+        + [["bench", b] for b in ("motion", "execution", "scheduler")]
+    )
+
+
+@pytest.mark.parametrize("tokens", _every_command(), ids=" ".join)
+def test_every_flag_has_its_help(tokens: list[str]) -> None:
+    actions = _command_parser(tokens)._actions
+    for action in actions:
+        assert action.help and action.help != argparse.SUPPRESS, (tokens, action.dest)
+
+
+def test_the_readmes_command_lines_name_flags_the_commands_have() -> None:
+    """Every ``tamp ...`` line of the README's code blocks: its command exists and takes every
+    flag the line gives it."""
+    readme = (Path(__file__).parent.parent / "README.md").read_text()
+    blocks = re.findall(r"```sh\n(.*?)```", readme, flags=re.S)
+    lines = [
+        line.split("#")[0] for block in blocks for line in block.replace("\\\n", " ").splitlines()
+    ]
+    checked = 0
+    for line in lines:
+        tokens = line.split()
+        if not tokens or not tokens[0].endswith("tamp"):
+            continue
+        known = {o for a in _command_parser(tokens[1:])._actions for o in a.option_strings}
+        for flag in (t for t in tokens if t.startswith("--")):
+            assert flag in known, f"{line.strip()}: {flag}"
+        checked += 1
+    assert checked >= 20

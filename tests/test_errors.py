@@ -15,10 +15,10 @@ from tamp.motion import MotionConfig
 
 def test_a_refused_option_names_its_config_option_and_value() -> None:
     with pytest.raises(ConfigError) as caught:
-        MotionConfig(time_limit=-2.0)
+        MotionConfig(timeout=-2.0)
     error = caught.value
-    assert (error.config, error.option, error.value) == ("MotionConfig", "time_limit", -2.0)
-    assert str(error) == "MotionConfig.time_limit = -2.0: positive"
+    assert (error.config, error.option, error.value) == ("MotionConfig", "timeout", -2.0)
+    assert str(error) == "MotionConfig.timeout = -2.0: positive"
     assert isinstance(error, TampError) and isinstance(error, ValueError)
     copy = pickle.loads(pickle.dumps(error))  # as from an evaluation's worker process
     assert (type(copy), vars(copy), str(copy)) == (ConfigError, vars(error), str(error))

@@ -50,12 +50,15 @@ class BCConfig:
     data: tuple[Path, ...] = ()
     """Demo files (robomimic layout, from `tamp collect`)."""
     out: Path = Path("runs/bc")
+    """The folder of the task's policies: ``<action>.pt`` and the run's ``<action>/``."""
     max_demos: int | None = None
     """Train on the first this many successful sections only (demo-efficiency sweeps)."""
     steps: int = 10000
     """Gradient steps (Square's insert: 40 % success after 3000, 90 % after 10000)."""
     batch_size: int = 256
+    """Samples per gradient step."""
     lr: float = 1e-3
+    """Adam's learning rate (the schedule's first)."""
     lr_schedule: str = "cosine"
     """``cosine``: the rate falls from `lr` to zero over `steps` along a half cosine, so the
     last steps settle instead of jumping between minibatches' optima; or ``constant``. On

@@ -34,6 +34,7 @@ class CollectConfig:
     source: str = "scripted"
     """``scripted`` experts or a person at the ``keyboard``."""
     variant: str = "default"
+    """The task's placement ranges: ``default``, or ``broad``'s wider ones."""
     seed: int = DEMONSTRATIONS.first
     """The first episode's seed; episode k uses seed + k, each a demonstration seed
     (`learning.seeds`): what BC trains on is never what evaluates it."""

@@ -28,12 +28,14 @@ class EvalConfig:
     skills: str = "scripted"
     """``scripted`` experts or a folder of trained policies (``<action>.pt``)."""
     episodes: int = 50
+    """Episodes, from `seed` on."""
     workers: int = 1
     """Processes the episodes are shared among."""
     seed: int = EVALUATION.first
     """Episode k runs seed + k. Seeds a policy was trained or selected on are refused
     (`learning.seeds`)."""
     variant: str = "default"
+    """The task's placement ranges: ``default``, or ``broad``'s wider ones."""
     fill_scripted: bool = False
     """Learned actions without a trained policy run their scripted expert (else an error)."""
     run: RunConfig = field(default_factory=lambda: RunConfig(retry_learned=False))

@@ -51,12 +51,15 @@ class AgentConfig:
     kl_alpha: float = 0.05
     """Weight of KL(pi_theta || pi_BC) in the actor loss (0: no anchor)."""
     lr: float = 1e-4
+    """Adam's learning rate, of the actor and of the critics."""
     discount: float = 0.95
     """The paper's is 0.99. Under the sparse reward a step saved is worth 1 - discount of the
     return: at 0.99 the finetuned Square policy stayed at BC's 18 steps in 20,000 frames, at
     0.95 it fell to 14.5 (`benchmarks/results/history/rl-square-discount/`)."""
     nstep: int = 3
+    """Steps of the returns the critics learn from."""
     batch_size: int = 256
+    """Transitions per update."""
     critic_hidden: int = 256
     """Units of the critics' two hidden layers (the paper's 1024 is for image features on a
     GPU; 256 serves low-dimensional observations on a CPU)."""

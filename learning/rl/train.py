@@ -73,6 +73,7 @@ class RLConfig:
     """The folder of BC policies (``<action>.pt``) to start from and stay near; None with
     ``agent.mode = "scratch"``."""
     out: Path = Path("policies/rl")
+    """The folder of the finetuned policies: ``<action>.pt`` and the run's ``<action>/``."""
     agent: AgentConfig = field(default_factory=AgentConfig)
     frames: int = 20_000
     """Environment steps (learner-side frames) in all, those before a resume included."""
@@ -90,6 +91,7 @@ class RLConfig:
     max_demos: int | None = None
     """The first this many sections of `demos` (those the BC policy was trained on)."""
     demo_fraction: float = 0.5
+    """Of each batch, with `demos`: the share drawn from the demonstrations."""
     repeats: int = 1
     """Plays of each section start TAMP delivers (`SchedulerConfig.repeats`): with short
     sections planning dominates, and each repeat is a section at the price of its steps."""
@@ -97,7 +99,9 @@ class RLConfig:
     """The TAMP workers count their planning budgets in work (`RunConfig.counted`): with one
     worker, a run then delivers the same section starts however loaded the machine is."""
     backend: str = "local"
+    """Where the TAMP workers run: ``local`` processes or ``ray``."""
     strategy: str = "permissive"
+    """Which sections the learner accepts (`SchedulerConfig.strategy`)."""
     fill: str = ""
     """What runs the task's other learned actions: empty for the BC folder's policies (with
     scripted experts for any missing), ``scripted``, or another folder."""
@@ -112,6 +116,7 @@ class RLConfig:
     """Frames between whole-task evaluations of the policy (0: only at the end, if
     `eval_episodes`)."""
     eval_episodes: int = 0
+    """Whole-task episodes per evaluation (0: none)."""
     eval_seed: int = VALIDATION.first
     """The first seed of the evaluations while training: validation seeds, since a curve
     looked at while training is a choice made on it (`learning.seeds`)."""
@@ -123,12 +128,14 @@ class RLConfig:
     success ended at 90 % and its deployed policy scored 72 %). Validating leaves the
     training bit-identical. 0: the last is deployed."""
     select_episodes: int = 20
+    """Whole-task rollouts per validation."""
     select_seed: int = VALIDATION.first
     """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
     rollouts that choose the policy are not the ones that then measure it."""
     window: int = 20
     """Sections the logged success rate is taken over."""
     seed: int = 0
+    """The training seed: the agent's initialisation, exploration and batches."""
     threads: int = 1
     """Torch threads of the learner (the workers have the other cores)."""
 

@@ -24,9 +24,11 @@ from typing import Any
 
 import numpy as np
 
+from learning.scheduler.backend import BACKENDS
 from learning.scheduler.config import SchedulerConfig
 from learning.scheduler.rollout import run_frames
 from learning.scheduler.scheduler import TampScheduler
+from tamp.errors import require
 
 POLICY = "random arm motions, the gripper kept closed: every section runs its H steps unsolved"
 
@@ -34,6 +36,7 @@ POLICY = "random arm motions, the gripper kept closed: every section runs its H 
 @dataclass(frozen=True)
 class SchedulerBenchConfig:
     task: str = "square"
+    """The task whose first learned action the workers plan to."""
     workers: tuple[int, ...] = (1, 2, 4)
     """Worker counts, measured one after another."""
     sections: int = 24
@@ -47,10 +50,21 @@ class SchedulerBenchConfig:
     """H of the `slow` measurement: sections long enough that the real planning's CPU (about
     1.2 s a plan on Square) fits beside the stepping on two cores."""
     slow_workers: tuple[int, ...] = (1, 4)
+    """Worker counts of the `slow` measurement."""
     slow_sections: int = 8
+    """Sections measured per worker count in the `slow` measurement."""
     backend: str = "local"
+    """``local`` processes or ``ray``."""
     seed: int = 0
     """Seeds the random actions (the episodes are RL training seeds, `SchedulerConfig`)."""
+
+    def __post_init__(self) -> None:
+        ok = bool(self.workers) and all(w >= 1 for w in self.workers)
+        require(ok, self, "workers", "whole numbers, each at least 1")
+        for option in ("sections", "step_limit", "slow_step_limit", "slow_sections"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
+        require(self.slow_delay >= 0, self, "slow_delay", "0 or more")
+        require(self.backend in BACKENDS, self, "backend", f"one of {', '.join(BACKENDS)}")
 
 
 def measure(config: SchedulerConfig, sections: int, seed: int = 0) -> dict[str, Any]:

@@ -17,6 +17,7 @@ from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, field
 from typing import Any
 
+from tamp.errors import require
 from tamp.execution import RunConfig
 
 
@@ -32,6 +33,10 @@ class ExecutionBenchConfig:
     """Processes running episodes side by side."""
     run: RunConfig = field(default_factory=lambda: RunConfig(replan_after_failure=False))
     """Each episode's options: open loop, a failed classical action ends the episode."""
+
+    def __post_init__(self) -> None:
+        for option in ("seeds", "workers"):
+            require(getattr(self, option) >= 1, self, option, "at least 1")
 
 
 def run_one(task: str, seed: int, variant: str, run: RunConfig) -> dict[str, Any]:

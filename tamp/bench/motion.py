@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from tamp.errors import require
 from tamp.kinematics import Attachment
 from tamp.kinematics._motion import arm_motion_problem, end_clearance
 from tamp.kinematics._streams import Conf, RobotStreams, Scene
@@ -42,6 +43,13 @@ class MotionBenchConfig:
     tasks: tuple[str, ...] = ()
     """Task names to draw from (all when empty)."""
     seed: int = 0
+    """Seeds the queries' sampler."""
+
+    def __post_init__(self) -> None:
+        require(self.queries >= 1, self, "queries", "at least 1")
+        require(bool(self.planners), self, "planners", "at least one planner")
+        for planner in self.planners:
+            MotionConfig(planner=planner)  # a name no backend has is refused there
 
 
 @dataclass(frozen=True)
@@ -152,14 +160,14 @@ def _median(values: list[float]) -> float | None:
     return statistics.median(values) if values else None
 
 
-def _summary(runs: list[dict[str, Any]], time_limit: float) -> dict[str, Any]:
+def _summary(runs: list[dict[str, Any]], timeout: float) -> dict[str, Any]:
     solved = [r for r in runs if r["solved"]]
     seconds = [r["seconds"] for r in runs]
     checks = sum(r["checks"] for r in runs)
     return {
         "queries": len(runs),
         "solved": len(solved),
-        "solved_within_limit": sum(r["seconds"] <= time_limit for r in solved),
+        "solved_within_limit": sum(r["seconds"] <= timeout for r in solved),
         "median_seconds": _median(seconds),
         "max_seconds": max(seconds) if seconds else None,
         "median_raw_length": _median([r["raw_length"] for r in solved]),
@@ -189,16 +197,14 @@ def motion_benchmark(config: MotionBenchConfig | None = None) -> dict[str, Any]:
     planners = {}
     for planner, rows in runs.items():
         planners[planner] = {
-            "all": _summary(rows, config.motion.time_limit),
-            "free": _summary([r for r in rows if r["kind"] == "free"], config.motion.time_limit),
-            "holding": _summary(
-                [r for r in rows if r["kind"] == "holding"], config.motion.time_limit
-            ),
+            "all": _summary(rows, config.motion.timeout),
+            "free": _summary([r for r in rows if r["kind"] == "free"], config.motion.timeout),
+            "holding": _summary([r for r in rows if r["kind"] == "holding"], config.motion.timeout),
         }
     return {
         "benchmark": "motion",
         "queries_per_kind": config.queries,
-        "time_limit": config.motion.time_limit,
+        "timeout": config.motion.timeout,
         "verify_resolution": config.motion.verify_resolution,
         "recheck_resolution": config.recheck_resolution,
         "holding_clearance": config.holding_clearance,

@@ -12,6 +12,7 @@ from typing import Protocol
 
 import numpy as np
 
+from tamp.errors import require
 from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
 from tamp.execution._effects import ground_effects
@@ -40,7 +41,7 @@ class Outcome(enum.Enum):
 
 @dataclass(frozen=True)
 class RunConfig:
-    solve: SolveConfig = field(default_factory=lambda: SolveConfig(max_time=120.0))
+    solve: SolveConfig = field(default_factory=lambda: SolveConfig(timeout=120.0))
     """Each (re)plan's options; each plan's sampler seed mixes `solve.seed` with the episode's
     seed and the plan's index (`plan_seed`)."""
     execution: ExecutionConfig = field(default_factory=ExecutionConfig)
@@ -66,6 +67,10 @@ class RunConfig:
     motion: MotionConfig | None = None
     """Motion planning inside the streams; None for the scene's default (`Scene.motion`)."""
 
+    def __post_init__(self) -> None:
+        require(self.max_plans >= 1, self, "max_plans", "at least 1")
+        require(self.max_seconds > 0, self, "max_seconds", "positive")
+
     @property
     def is_counted(self) -> bool:
         """Whether the plan search's budget is counted in searches, as `counted` sets it, rather
@@ -81,7 +86,7 @@ class RunConfig:
         (`SolveConfig.round_attempts`), and a plan not found after `searches` optimistic
         searches (`SolveConfig.max_searches`). A seeded episode then plays the same on any
         machine under any load, so two evaluations of one policy differ only when the policy does.
-        `max_seconds` and `solve.max_time` stay as safety stops, stretched `SAFETY` times so
+        `max_seconds` and `solve.timeout` stay as safety stops, stretched `SAFETY` times so
         that a loaded machine does not reach them first (once: counting counted options again
         changes nothing). The defaults match the timed budgets: 20,000 checks take 0.6 s of
         free motion and 3.4 s holding an object (`benchmarks/results/motion.json`: 36k and
@@ -98,7 +103,7 @@ class RunConfig:
                 self.solve,
                 round_attempts=round_attempts,
                 max_searches=searches,
-                max_time=self.solve.max_time * stretch,
+                timeout=self.solve.timeout * stretch,
             ),
             max_seconds=self.max_seconds * stretch,
         )
@@ -204,7 +209,7 @@ def run_episode(
         solve_config = replace(
             config.solve,
             seed=plan_seed(config.solve.seed, instance.seed, len(report.planning_seconds)),
-            max_time=min(config.solve.max_time, remaining),
+            timeout=min(config.solve.timeout, remaining),
             deferred_streams=deferred,
             replan_after=handed_off,
         )
@@ -218,7 +223,7 @@ def run_episode(
             # the base and inserted again, 7 or 8 times, while piece 2 lay where no plan could
             # take it). Made again with every step checked, it is the plan or there is none.
             left = config.max_seconds - (time.perf_counter() - start)
-            whole = replace(solve_config, deferred_streams=frozenset(), max_time=max(left, 1.0))
+            whole = replace(solve_config, deferred_streams=frozenset(), timeout=max(left, 1.0))
             result = solve(instance.stream_problem(scene, state), whole)
         report.planning_seconds.append(time.perf_counter() - planning)
         if not result.solved:

@@ -84,7 +84,7 @@ class PreActionSpec:
         require(ok, self, "standoff", "at least 0, and 0 when holding")
 
 
-STREAM_MOTION = MotionConfig(time_limit=2.0)
+STREAM_MOTION = MotionConfig(timeout=2.0)
 """Motion planning inside streams: a failed call costs its whole budget, so it is short."""
 
 

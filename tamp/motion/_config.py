@@ -34,10 +34,10 @@ _THREADED = ("prm", "prm-star")
 class MotionConfig:
     planner: str = "rrt-connect"
     """One of `PLANNERS`."""
-    time_limit: float = 5.0
+    timeout: float = 5.0
     """Seconds for the whole query, planning and post-processing (unless `max_checks` is set)."""
     max_checks: int | None = None
-    """Validity checks for the whole query in place of `time_limit`'s seconds: the budget then
+    """Validity checks for the whole query in place of `timeout`'s seconds: the budget then
     runs out at the same point of the same query however loaded the machine is, so a seeded
     query returns the same path (or the same failure) on every run. None to count seconds."""
     range: float | None = 0.5
@@ -86,6 +86,6 @@ class MotionConfig:
             f"cannot stop {self.planner}: OMPL asks its termination from a second thread, which"
             " cannot call Python while solve() holds the GIL",
         )
-        for option in ("time_limit", "resolution", "verify_resolution"):
+        for option in ("timeout", "resolution", "verify_resolution"):
             require(getattr(self, option) > 0, self, option, "positive")
         require(self.range is None or self.range > 0, self, "range", "positive, or None")

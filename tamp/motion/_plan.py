@@ -4,7 +4,7 @@ The pipeline: check the query (bounds, start and goal free; a start in collision
 for a free configuration nearby, if there is one), try the straight segment, else run
 the configured planner; shortcut the raw path; re-validate the whole path at the fine
 resolution. A path that fails re-validation is never returned: the planner is run again at the
-fine resolution with the budget that is left. The budget is `MotionConfig.time_limit` seconds,
+fine resolution with the budget that is left. The budget is `MotionConfig.timeout` seconds,
 or `MotionConfig.max_checks` validity checks, which end a query at the same point on every run.
 """
 
@@ -71,7 +71,7 @@ def plan_motion(
 ) -> MotionResult:
     config = config or MotionConfig()
     begin = time.perf_counter()
-    budget = Budget.of(problem, config.time_limit, config.max_checks)
+    budget = Budget.of(problem, config.timeout, config.max_checks)
     checks_before = problem.checks
     q_start, q_goal = np.asarray(start, dtype=float), np.asarray(goal, dtype=float)
 
@@ -157,7 +157,7 @@ def plan_motion(
 def _budget_text(config: MotionConfig) -> str:
     if config.max_checks is not None:
         return f"{config.max_checks} checks"
-    return f"{config.time_limit:g} s"
+    return f"{config.timeout:g} s"
 
 
 def _escape(

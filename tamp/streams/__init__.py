@@ -1,7 +1,7 @@
 """Stream planning: PDDL actions whose continuous arguments come from Python samplers.
 
     problem = load_task_directory("examples/continuous_2d")
-    result = solve(problem, SolveConfig(algorithm="adaptive", max_time=10, seed=0))
+    result = solve(problem, SolveConfig(algorithm="adaptive", timeout=10, seed=0))
     for action in result.plan:
         print(action, action.values)
 

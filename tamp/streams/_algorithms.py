@@ -149,7 +149,7 @@ def _no_plan(
 
 def _timed_out(context: SolveContext, config: SolveConfig) -> _Outcome:
     """The best plan found, if any, once the time limit is reached."""
-    reason = f"the time limit of {config.max_time:g} s was reached"
+    reason = f"the time limit of {config.timeout:g} s was reached"
     return _no_plan(context.best, SolveStatus.TIMEOUT, reason)
 
 
@@ -398,7 +398,7 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
     config = config or SolveConfig()
     _check_names(problem, config)
     start = time.perf_counter()
-    context = SolveContext(problem, config.seed, Deadline.after(config.max_time))
+    context = SolveContext(problem, config.seed, Deadline.after(config.timeout))
     try:
         outcome = _ALGORITHMS[config.algorithm](context, config)
     except DeadlineExceeded:

@@ -17,7 +17,7 @@ class SolveConfig:
     """``adaptive`` (a queue of skeletons, search and sampling interleaved), ``focused`` (bind
     each optimistic plan once, then replan) or ``incremental`` (sample everything level by level,
     then plan on real values only)."""
-    max_time: float = 60.0
+    timeout: float = 60.0
     """Seconds for the whole solve."""
     max_skeletons: int | None = None
     """Most skeletons kept in the adaptive queue (the oldest are dropped); None for no limit."""
@@ -28,12 +28,12 @@ class SolveConfig:
     """Binding attempts per round of sampling in place of `search_sample_ratio`'s seconds
     (adaptive): the rounds then end at the same points on every run, so a seeded solve whose
     streams are deterministic (motion budgets in checks, `MotionConfig.max_checks`) gives the
-    same plan however loaded the machine is; `max_time` stays a safety stop. None to time them."""
+    same plan however loaded the machine is; `timeout` stays a safety stop. None to time them."""
     max_searches: int | None = None
-    """Optimistic searches for the whole solve, the counted counterpart of `max_time`: a solve
+    """Optimistic searches for the whole solve, the counted counterpart of `timeout`: a solve
     that finds no plan stops after the same work on every run, however loaded the machine is
     (a solve that fails spends its time searching at ever higher complexities, a few binding
-    attempts between searches). None to stop on `max_time` alone."""
+    attempts between searches). None to stop on `timeout` alone."""
     stall_attempts_per_stream: int = 20
     """Adaptive sets a skeleton aside after this many attempts per stream plan entry without any
     of its bindings getting further than before."""
@@ -64,7 +64,7 @@ class SolveConfig:
 
     def __post_init__(self) -> None:
         require(self.algorithm in ALGORITHMS, self, "algorithm", f"one of {', '.join(ALGORITHMS)}")
-        require(self.max_time > 0, self, "max_time", "positive")
+        require(self.timeout > 0, self, "timeout", "positive")
         require(self.search_sample_ratio >= 0, self, "search_sample_ratio", "not negative")
         for option in ("round_attempts", "max_searches", "max_skeletons"):
             value = getattr(self, option)

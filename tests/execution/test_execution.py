@@ -31,7 +31,7 @@ from worlds.tasks._success import pinched
 
 @pytest.fixture(scope="module")
 def plan(square: TaskInstance) -> tuple[PlanAction, ...]:
-    result = solve(square.stream_problem(square.scene()), SolveConfig(max_time=60, seed=0))
+    result = solve(square.stream_problem(square.scene()), SolveConfig(timeout=60, seed=0))
     assert result.solved, result.reason
     return result.plan
 
@@ -179,7 +179,7 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
         return Handoff(action.name, action.args, False, 0, "failed on purpose")
 
     monkeypatch.setattr(_loop, "solve", recording)
-    config = RunConfig(solve=SolveConfig(max_time=60, seed=7), max_plans=3)
+    config = RunConfig(solve=SolveConfig(timeout=60, seed=7), max_plans=3)
     report = run_episode(world, square, failing, config)
     assert report.outcome is Outcome.REPLAN_LIMIT, report.reason
     assert seeds == [_loop.plan_seed(7, square.seed, k) for k in range(3)]

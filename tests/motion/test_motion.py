@@ -80,7 +80,7 @@ def test_a_finer_check_within_a_coarser_one_checks_only_the_steps_in_between() -
 def test_the_path_around_a_thin_wall_never_crosses_it(planner: str) -> None:
     problem = wall(0.02)
     # A coarse planning step lets the planner tunnel; the verification must catch it.
-    config = MotionConfig(planner=planner, resolution=0.1, range=0.2, time_limit=5.0)
+    config = MotionConfig(planner=planner, resolution=0.1, range=0.2, timeout=5.0)
     for seed in range(5):
         result = plan_motion(problem, (0.1, 0.5), (0.9, 0.5), np.random.default_rng(seed), config)
         assert result.status is MotionStatus.SOLVED, result.reason
@@ -160,13 +160,13 @@ def test_an_enclosed_goal_is_no_motion_within_the_time_limit(planner: str) -> No
     def free(q: np.ndarray) -> bool:  # a closed box around the goal
         return not (0.05 >= max(abs(q[0] - 0.8), abs(q[1] - 0.8)) >= 0.03)
 
-    config = MotionConfig(planner=planner, time_limit=0.5)
+    config = MotionConfig(planner=planner, timeout=0.5)
     result = plan_motion(
         MotionProblem(SPACE, free), (0.1, 0.1), (0.8, 0.8), np.random.default_rng(0), config
     )
     assert result.status is MotionStatus.NO_MOTION
     assert "no verified path" in result.reason
-    assert result.seconds < config.time_limit + 1.0  # gives up, never hangs
+    assert result.seconds < config.timeout + 1.0  # gives up, never hangs
 
 
 def test_outside_the_limits_is_no_motion_and_a_wrong_shape_is_an_error() -> None:
@@ -180,8 +180,8 @@ def test_outside_the_limits_is_no_motion_and_a_wrong_shape_is_an_error() -> None
 def test_bad_options_are_rejected() -> None:
     with pytest.raises(ValueError, match=r"MotionConfig\.planner = 'a-star': one of"):
         MotionConfig(planner="a-star")
-    with pytest.raises(ValueError, match=r"MotionConfig\.time_limit = 0: positive"):
-        MotionConfig(time_limit=0)
+    with pytest.raises(ValueError, match=r"MotionConfig\.timeout = 0: positive"):
+        MotionConfig(timeout=0)
     with pytest.raises(ValueError, match=r"MotionConfig\.max_checks = 0: at least 1"):
         MotionConfig(max_checks=0)
     with pytest.raises(ValueError, match="second thread"):
@@ -192,7 +192,7 @@ def test_bad_options_are_rejected() -> None:
 
 @pytest.mark.parametrize("planner", [p for p in PLANNERS if p != "plain-rrt-connect"])
 def test_every_ompl_planner_runs(planner: str) -> None:
-    config = MotionConfig(planner=planner, time_limit=1.0, try_direct=False, resolution=0.01)
+    config = MotionConfig(planner=planner, timeout=1.0, try_direct=False, resolution=0.01)
     result = plan_motion(wall(0.02), (0.1, 0.5), (0.9, 0.5), np.random.default_rng(0), config)
     if result.solved:  # an optimising planner may use its whole budget; none may cross the wall
         assert not crosses_wall(result.path, 0.02)

@@ -281,7 +281,7 @@ def test_a_counted_episode_plays_the_same_on_a_slow_machine(
     assert counted.motion == replace(STREAM_MOTION, max_checks=20_000)
     assert (counted.solve.round_attempts, counted.solve.max_searches) == (4, 40)
     # The clock's limits stay only as safety stops, beyond where a loaded machine gets.
-    assert counted.solve.max_time == 10 * RunConfig().solve.max_time
+    assert counted.solve.timeout == 10 * RunConfig().solve.timeout
     assert counted.max_seconds == 10 * RunConfig().max_seconds
     assert counted.counted() == counted
 

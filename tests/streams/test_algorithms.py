@@ -87,7 +87,7 @@ CHECKS = {"continuous_1d": check_line_world, "continuous_2d": check_kitchen, "di
 @pytest.mark.parametrize("example", sorted(CHECKS))
 def test_examples_solve_with_valid_values(example: str, algorithm: str) -> None:
     problem = load_task_directory(EXAMPLES / example)
-    result = solve(problem, SolveConfig(algorithm=algorithm, max_time=30))
+    result = solve(problem, SolveConfig(algorithm=algorithm, timeout=30))
     assert result.status is SolveStatus.SOLVED, result.reason
     CHECKS[example](problem, result)
     assert result.cost is not None and result.cost > 0
@@ -134,19 +134,19 @@ def spots_problem(
 
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_algorithms_agree_on_small_problems(algorithm: str) -> None:
-    feasible = solve(spots_problem({}), SolveConfig(algorithm=algorithm, max_time=10))
+    feasible = solve(spots_problem({}), SolveConfig(algorithm=algorithm, timeout=10))
     assert feasible.solved and feasible.plan[0].values[1] > 0.5
     # Nothing can ever be good: the test never certifies, so the run ends within its limit.
     never = spots_problem({"test-good": from_test(lambda s: False)})
-    result = solve(never, SolveConfig(algorithm=algorithm, max_time=2))
+    result = solve(never, SolveConfig(algorithm=algorithm, timeout=2))
     assert result.status in (SolveStatus.INFEASIBLE, SolveStatus.TIMEOUT)
     assert result.trace.seconds["total"] < 5
     done = spots_problem({}, goal="(Done box)")
-    assert solve(done, SolveConfig(algorithm=algorithm, max_time=10)).solved, algorithm
+    assert solve(done, SolveConfig(algorithm=algorithm, timeout=10)).solved, algorithm
     # A goal no action can reach: the optimistic algorithms see it at once; incremental cannot
     # tell more samples would not help, and stops at its limit.
     impossible = spots_problem({}, goal="(and (Done box) (not (Done box)))")
-    result = solve(impossible, SolveConfig(algorithm=algorithm, max_time=2))
+    result = solve(impossible, SolveConfig(algorithm=algorithm, timeout=2))
     expected = SolveStatus.TIMEOUT if algorithm == "incremental" else SolveStatus.INFEASIBLE
     assert result.status is expected and result.trace.seconds["total"] < 4
 
@@ -166,7 +166,7 @@ def test_adaptive_binds_a_progressing_skeleton_before_searching_again() -> None:
             "test-good": from_test(lambda s: True),
         }
     )
-    result = solve(problem, SolveConfig(max_time=10))
+    result = solve(problem, SolveConfig(timeout=10))
     assert result.solved
     assert sum(it.optimistic_plan is not None for it in result.trace.iterations) == 1
     assert len(result.trace.skeletons) == 1
@@ -181,7 +181,7 @@ def test_streams_that_never_certify_end_within_the_limit() -> None:
         {"sample-left": from_sampler(lambda item: None), "sample-right": nothing}
     )
     for algorithm in ALGORITHMS:
-        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=1.5))
+        result = solve(problem, SolveConfig(algorithm=algorithm, timeout=1.5))
         assert result.status in (SolveStatus.INFEASIBLE, SolveStatus.TIMEOUT), algorithm
         assert result.trace.seconds["total"] < 4
 
@@ -208,7 +208,7 @@ def test_a_solve_without_a_plan_stops_after_its_searches_whatever_the_clock(
         return [(c.stream, c.inputs) for c in result.trace.calls]
 
     for algorithm in ALGORITHMS:
-        config = SolveConfig(algorithm=algorithm, max_time=600, max_searches=3, round_attempts=2)
+        config = SolveConfig(algorithm=algorithm, timeout=600, max_searches=3, round_attempts=2)
         quiet = calls(config)
         with monkeypatch.context() as patch:
             patch.setattr(algorithms, "time", _late_clock())
@@ -227,7 +227,7 @@ def test_a_stream_that_raises_is_reported_and_the_planner_goes_on() -> None:
 
     problem = spots_problem({"sample-left": from_sampler(broken)})
     for algorithm in ALGORITHMS:
-        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=10))
+        result = solve(problem, SolveConfig(algorithm=algorithm, timeout=10))
         assert result.solved, algorithm
         errors = [c for c in result.trace.calls if c.error]
         assert errors and errors[0].stream == "sample-left" and errors[0].inputs == ("box",)
@@ -236,7 +236,7 @@ def test_a_stream_that_raises_is_reported_and_the_planner_goes_on() -> None:
 
 def test_wrong_outputs_are_reported_like_errors() -> None:
     problem = spots_problem({"sample-right": from_sampler(lambda item: 0.7)})
-    result = solve(problem, SolveConfig(max_time=3))
+    result = solve(problem, SolveConfig(timeout=3))
     errors = [c for c in result.trace.calls if c.stream == "sample-right" and c.error]
     assert errors and "expected a tuple of 1 value(s)" in errors[0].error
 
@@ -244,7 +244,7 @@ def test_wrong_outputs_are_reported_like_errors() -> None:
 def test_external_predicates_are_checked_on_real_values() -> None:
     problem = spots_problem({"blocked": from_test(lambda s: s < 0.9)})
     for algorithm in ALGORITHMS:
-        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=10))
+        result = solve(problem, SolveConfig(algorithm=algorithm, timeout=10))
         assert result.solved and result.plan[0].values[1] >= 0.9, algorithm
 
 
@@ -298,7 +298,7 @@ def test_fluent_streams_see_the_state_they_are_used_in() -> None:
     )
     for algorithm in ("adaptive", "focused"):
         seen.clear()
-        result = solve(stream_problem, SolveConfig(algorithm=algorithm, max_time=10))
+        result = solve(stream_problem, SolveConfig(algorithm=algorithm, timeout=10))
         assert result.solved, (algorithm, result.reason)
         assert [a.name for a in result.plan] == ["flip", "finish"]
         assert [("on", "a"), ("on", "b")] in seen
@@ -332,7 +332,7 @@ def test_a_fluent_stream_that_keeps_failing_makes_way_for_a_longer_plan() -> Non
     }
     stream_problem = StreamProblem.create(Task(domain, problem), streams, bindings)
     for algorithm in ("adaptive", "focused"):
-        result = solve(stream_problem, SolveConfig(algorithm=algorithm, max_time=5))
+        result = solve(stream_problem, SolveConfig(algorithm=algorithm, timeout=5))
         assert result.solved, (algorithm, result.reason)
         assert [a.name for a in result.plan] == ["walk", "arrive"]
         assert len(result.trace.iterations) < 10  # not one short plan after another
@@ -340,10 +340,10 @@ def test_a_fluent_stream_that_keeps_failing_makes_way_for_a_longer_plan() -> Non
 
 def test_anytime_improvement_keeps_the_best_plan() -> None:
     problem = load_task_directory(EXAMPLES / "continuous_2d")
-    first = solve(problem, SolveConfig(max_time=20))
+    first = solve(problem, SolveConfig(timeout=20))
     assert first.solved and [c for _, c in first.trace.solutions] == [first.cost]
     # Anytime: it keeps improving until the time runs out (6 s: room for a loaded machine).
-    anytime = solve(problem, SolveConfig(algorithm="focused", max_time=6, success_cost=0))
+    anytime = solve(problem, SolveConfig(algorithm="focused", timeout=6, success_cost=0))
     costs = [c for _, c in anytime.trace.solutions]
     assert anytime.solved and costs and anytime.cost == costs[-1]
     assert all(later < earlier for earlier, later in itertools.pairwise(costs))
@@ -354,7 +354,7 @@ def test_counted_rounds_do_not_depend_on_the_clock(monkeypatch: pytest.MonkeyPat
     """A loaded machine, as the planner sees it: every reading of the clock is a second later.
     Timed rounds would then make one attempt each; counted ones make the same calls."""
     problem = load_task_directory(EXAMPLES / "continuous_2d")
-    config = SolveConfig(max_time=30, seed=1, round_attempts=2)
+    config = SolveConfig(timeout=30, seed=1, round_attempts=2)
 
     def calls() -> list[tuple[str, tuple[str, ...], tuple[tuple[str, ...], ...]]]:
         result = solve(problem, config)
@@ -371,7 +371,7 @@ def test_config_rejects_bad_options() -> None:
     with pytest.raises(ValueError, match=r"SolveConfig\.algorithm = 'binding': one of"):
         SolveConfig(algorithm="binding")
     with pytest.raises(ValueError):
-        SolveConfig(max_time=0)
+        SolveConfig(timeout=0)
     with pytest.raises(ValueError, match="round_attempts"):
         SolveConfig(round_attempts=0)
     with pytest.raises(ValueError, match="max_searches"):
@@ -392,7 +392,7 @@ def test_function_values_from_bindings_set_the_cost() -> None:
 @pytest.mark.parametrize("algorithm", ALGORITHMS)
 def test_a_goal_that_holds_gives_an_empty_plan(algorithm: str) -> None:
     problem = spots_problem({}, goal="(Item box)")
-    result = solve(problem, SolveConfig(algorithm=algorithm, max_time=5))
+    result = solve(problem, SolveConfig(algorithm=algorithm, timeout=5))
     assert result.solved and result.plan == () and result.cost == 0
 
 
@@ -412,7 +412,7 @@ def test_a_deadline_inside_a_later_search_keeps_the_plan_found(
     monkeypatch.setattr(_algorithms, "instantiate", interrupted)
     problem = load_task_directory(EXAMPLES / "continuous_2d")
     for algorithm in ("adaptive", "focused"):
-        result = solve(problem, SolveConfig(algorithm=algorithm, max_time=20, success_cost=0))
+        result = solve(problem, SolveConfig(algorithm=algorithm, timeout=20, success_cost=0))
         assert result.solved and result.plan, (algorithm, result.reason)
         assert result.cost == result.trace.solutions[-1][1]
         assert "best plan found" in result.reason
@@ -462,7 +462,7 @@ def relay_problem(smooth: bool, planned: list[tuple[Any, Any]]) -> StreamProblem
 def test_a_deferred_stream_is_not_called_after_the_first_replan_step(algorithm: str) -> None:
     deferring = SolveConfig(
         algorithm=algorithm,
-        max_time=10,
+        timeout=10,
         deferred_streams=frozenset({"plan-motion"}),
         replan_after=frozenset({"toss"}),
     )
@@ -498,7 +498,7 @@ def test_a_stream_read_only_by_deferred_streams_is_deferred_with_them() -> None:
 
     problem.bindings["test-smooth"] = from_test(smooth)
     config = SolveConfig(
-        max_time=10,
+        timeout=10,
         deferred_streams=frozenset({"plan-motion", "test-smooth"}),
         replan_after=frozenset({"toss"}),
     )

@@ -40,7 +40,7 @@ def kitchen() -> tuple[StreamProblem, SolveResult]:
 def square_plan(square: TaskInstance) -> tuple[object, StreamProblem, SolveResult]:
     scene = square.scene()
     problem = square.stream_problem(scene)
-    result = solve(problem, SolveConfig(max_time=60, seed=0))
+    result = solve(problem, SolveConfig(timeout=60, seed=0))
     assert result.solved, result.reason
     return scene, problem, result
 
@@ -93,7 +93,7 @@ def test_a_long_trace_shows_its_last_iterations(kitchen: tuple[StreamProblem, So
 
 def test_draw_trace_of_a_failed_solve_says_so(kitchen: tuple[StreamProblem, SolveResult]) -> None:
     problem, _ = kitchen
-    result = solve(problem, SolveConfig(seed=0, max_time=1e-4))
+    result = solve(problem, SolveConfig(seed=0, timeout=1e-4))
     assert not result.solved
     figure = draw_trace(result)
     assert figure.get_suptitle().startswith(result.status.value)

@@ -71,7 +71,7 @@ def test_every_task_plans_with_real_grasps_configurations_and_poses(
     name: str, variant: str
 ) -> None:
     instance = sample_task(TASKS[name], 0, variant)
-    result = solve(instance.stream_problem(instance.scene()), SolveConfig(max_time=60, seed=0))
+    result = solve(instance.stream_problem(instance.scene()), SolveConfig(timeout=60, seed=0))
     assert result.solved, result.reason
     names = [a.name for a in result.plan]
     for learned in TASKS[name].learned:
@@ -151,14 +151,14 @@ def test_the_symbolic_state_is_read_back_from_physics(name: str) -> None:
         done = instance.observe(world)
         assert set(done.achieved) >= {f for f in TASKS[name].achievements if f in TASKS[name].goal}
     # From the goal state the plan is empty: the goal already holds.
-    result = solve(instance.stream_problem(instance.scene(), done), SolveConfig(max_time=10))
+    result = solve(instance.stream_problem(instance.scene(), done), SolveConfig(timeout=10))
     assert result.solved and result.plan == ()
 
 
 def test_a_held_object_is_read_as_a_grasp() -> None:
     instance = sample_task(TASKS["square"], 0)
     scene = instance.scene()
-    plan = solve(instance.stream_problem(scene), SolveConfig(max_time=30)).plan
+    plan = solve(instance.stream_problem(scene), SolveConfig(timeout=30)).plan
     pick = next(a for a in plan if a.name == "pick")
     _, _, grasp, q, _ = pick.values
     # As a pick leaves it: lifted back to the approach configuration, the nut in hand.
@@ -169,7 +169,7 @@ def test_a_held_object_is_read_as_a_grasp() -> None:
         state = instance.observe(world)
     assert state.held is not None and state.held[0] == "nut"
     assert state.held[1].X_GO.distance_to(grasp.X_GO) < 2e-3
-    replanned = solve(instance.stream_problem(instance.scene(), state), SolveConfig(max_time=30))
+    replanned = solve(instance.stream_problem(instance.scene(), state), SolveConfig(timeout=30))
     assert replanned.solved and replanned.plan[0].name == "move_holding"
 
 

@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import pybullet as p
-
-from worlds.pybullet_world import PyBulletWorld
+from worlds.pybullet_world import PyBulletWorld, p
 from worlds.robot import FINGER_LINKS
 
 

@@ -1,0 +1,22 @@
+"""``tamp tasks``: the robot tasks, with their learned actions and variants."""
+
+from __future__ import annotations
+
+import argparse
+
+
+def add_arguments(parser: argparse.ArgumentParser) -> None:
+    parser.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    from worlds.tasks import TASKS, VARIANTS
+
+    width = max(len(name) for name in TASKS)
+    for name, definition in TASKS.items():
+        learned = ", ".join(definition.learned)
+        variants = ", ".join(VARIANTS)
+        print(
+            f"{name:{width}s}  {definition.description} (learned: {learned}; variants: {variants})"
+        )
+    return 0
