@@ -19,7 +19,7 @@ plan an episode differently when the machine is busy. Demo files reused must hav
 the same way. The evaluation counts its budgets either way (`EvalConfig.counted`).
 `--variant broad` collects and evaluates on the tasks' broad variants (their data under
 benchmarks/data/TASK-broad/, their results keyed TASK-broad).
-Goal: BC at least the paper's BC success (`tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
+Goal: BC at least the paper's BC success (`docs/tasks.md`). Results: benchmarks/results/bc.json, and a Markdown table beside it.
 """
 
 from __future__ import annotations
@@ -45,7 +45,7 @@ PAPER_BC = {
     "coffee-broad": 0.416,
     "three_piece-broad": 0.252,
 }
-"""Mean BC success over 5 seeds in the paper (tasks.md), keyed as the results are; Coffee
+"""Mean BC success over 5 seeds in the paper (docs/tasks.md), keyed as the results are; Coffee
 Preparation and Tool Hang broad give none."""
 
 

@@ -59,7 +59,7 @@ PAPER = {
     "three_piece-broad": (25.2, 78.4),
 }
 """The paper's BC and SPIRE success (%), keyed as the results are: BC the mean over its 5
-seeds (tasks.md); SPIRE the best of its 5 for the default variants (tasks.md gives Tool Hang's
+seeds (docs/tasks.md); SPIRE the best of its 5 for the default variants (docs/tasks.md gives Tool Hang's
 94 %, the paper's text Coffee's 100 %) and their mean for the broad ones."""
 
 

@@ -19,7 +19,7 @@ from typing import Any
 ROOT = Path(__file__).resolve().parent.parent
 HISTORY = ROOT / "benchmarks" / "results" / "history"
 METHODS = ("bc", "scratch", "spire")
-# tasks.md: success (mean over 5 seeds) and steps (best seed), per method; None where the paper
+# docs/tasks.md: success (mean over 5 seeds) and steps (best seed), per method; None where the paper
 # gives none. Keyed as the results are: a broad variant as TASK-broad.
 PAPER: dict[str, dict[str, tuple[float | None, float | None]]] = {
     "square": {"bc": (92.4, 18.1), "scratch": (83.6, 8.3), "spire": (99.2, 11.6)},
@@ -726,7 +726,7 @@ def render() -> str:
         "from seed 1000, one trained policy per action, each method's latest evaluation "
         "(counted planning budgets). "
         "The paper's success: the mean over its 5 seeds; its steps: those of its best seed "
-        "(tasks.md). SPIRE is the defaults "
+        "(docs/tasks.md). SPIRE is the defaults "
         "(`AgentConfig`: the actor initialised from BC, KL weight 0.05) on the learned actions "
         "its source names, the others keeping their BC policies, but on Square, Three Piece "
         "broad, Tool Hang and Tool Hang broad, whose finetuning had the demos in half of "

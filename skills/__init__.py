@@ -6,7 +6,6 @@ from skills.observation import Observation, ObservationSpec, observe
 from skills.registry import SkillRegistry
 from skills.section import Section
 from skills.skill import (
-    ClassicalSkill,
     LearnedSkill,
     Policy,
     Recorder,
@@ -17,7 +16,6 @@ from skills.skill import (
 
 __all__ = [
     "ACTION_DIM",
-    "ClassicalSkill",
     "ControlConfig",
     "LearnedSkill",
     "Observation",

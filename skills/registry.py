@@ -17,9 +17,9 @@ import numpy as np
 from skills.control import ControlConfig, let_go, retreat
 from skills.observation import ObservationSpec
 from skills.section import Section
-from skills.skill import ClassicalSkill, LearnedSkill, Policy, Recorder, SectionResult
+from skills.skill import LearnedSkill, Policy, Recorder, SectionResult
 from tamp.errors import SkillError
-from tamp.execution import CLASSICAL, ExecutionConfig, Handoff, LearnedHandler
+from tamp.execution import CLASSICAL, Handoff, LearnedHandler
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
 from worlds.tasks import TaskInstance
@@ -27,19 +27,12 @@ from worlds.tasks._success import pinched, touching
 
 
 class SkillRegistry:
-    def __init__(
-        self,
-        execution: ExecutionConfig | None = None,
-        retreat: float = 0.05,
-        clearance: float = 0.05,
-    ) -> None:
+    def __init__(self, retreat: float = 0.05, clearance: float = 0.05) -> None:
         """`retreat`: metres the hand rises after a learned section that failed, or backs off
         after one that succeeded from a fixture it still holds or from anything within
         `clearance` metres of it (0: neither; `leave`)."""
-        config = execution or ExecutionConfig()
         self.retreat = retreat
         self.clearance = clearance
-        self._classical = {name: ClassicalSkill(name, config) for name in CLASSICAL}
         self._learned: dict[str, LearnedSkill] = {}
 
     def register(
@@ -51,7 +44,7 @@ class SkillRegistry:
     ) -> LearnedSkill:
         """Bind learned action `action` to a policy (made per section). The observation
         defaults to the action's object parameters relative to the gripper."""
-        if action in self._classical:
+        if action in CLASSICAL:
             raise SkillError(f"'{action}' is a classical action: it follows its planned trajectory")
         skill = LearnedSkill(action, policy, observation, control or ControlConfig())
         self._learned[action] = skill
@@ -69,9 +62,6 @@ class SkillRegistry:
                 f"no skill is registered for learned action '{action}' (registered: {known})"
             )
         return skill
-
-    def classical(self, action: str) -> ClassicalSkill:
-        return self._classical[action]
 
     def handler(
         self,

@@ -19,8 +19,6 @@ from numpy.typing import NDArray
 from skills.control import ACTION_DIM, ControlConfig, apply_action
 from skills.observation import Observation, ObservationSpec, observe
 from skills.section import Section
-from tamp.execution import ExecutionConfig, StepReport, execute_classical
-from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
 
 
@@ -142,14 +140,3 @@ class LearnedSkill:
             section.step_limit,
             f"the step limit of {section.step_limit} was reached",
         )
-
-
-@dataclass(frozen=True)
-class ClassicalSkill:
-    """Follows the planned trajectory of a move, move_holding, pick or place."""
-
-    action: str
-    config: ExecutionConfig = field(default_factory=ExecutionConfig)
-
-    def run(self, world: PyBulletWorld, action: PlanAction) -> StepReport:
-        return execute_classical(world, action, self.config)

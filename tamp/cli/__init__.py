@@ -38,7 +38,12 @@ COMMANDS = {
 """Command -> its line in ``tamp --help``; the command's module is ``tamp.cli.<command>``
 (``evaluation`` for eval)."""
 
-EXTRAS = {"pydrake": "robot", "pybullet": "robot", "ompl": "robot", "torch": "learn"}
+EXTRAS = {
+    **dict.fromkeys(("pydrake", "pybullet", "pybullet_data", "ompl", "trimesh", "yaml"), "robot"),
+    **dict.fromkeys(("imageio", "PIL", "matplotlib", "fcl"), "robot"),
+    **dict.fromkeys(("torch", "h5py", "gymnasium", "tqdm"), "learn"),
+    "ray": "ray",
+}
 """A package the command needs -> the extra that installs it."""
 
 
@@ -47,11 +52,11 @@ def _module(command: str) -> str:
 
 
 def parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
-    """The parser, with the flags of every command named in `argv` (all of them when none is):
-    building a command's flags imports its configs, and with them its extra's packages."""
+    """The parser, with the flags of the command `argv` names: building a command's flags
+    imports its configs, and with them its extra's packages, so the others are left empty."""
     top = argparse.ArgumentParser(prog="tamp", description="Task and motion planning.")
     commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
-    named = [a for a in argv if a in COMMANDS][:1] or list(COMMANDS)
+    named = [a for a in argv if a in COMMANDS][:1]
     for command, help_text in COMMANDS.items():
         sub = commands.add_parser(command, help=help_text, description=help_text)
         if command in named:

@@ -5,8 +5,9 @@
 Every error in a user's file is a `tamp.errors.ParseError` that names the file, line and column.
 """
 
+from tamp.language._domain import parse_domain
 from tamp.language._printer import domain_to_pddl, problem_to_pddl
-from tamp.language._reader import parse_domain, parse_problem
+from tamp.language._problem import parse_problem
 from tamp.language._semantics import Semantics, ValidationResult, validate_plan
 from tamp.language._streams import (
     FunctionDeclaration,

@@ -38,8 +38,10 @@ SExpr = Symbol | SList
 def read_sexprs(text: str, file: str = "<string>") -> list[SExpr]:
     """Read every top-level s-expression in `text`.
 
-    Raises `PddlSyntaxError` at the offending parenthesis for unbalanced input.
+    Raises `PddlSyntaxError` at the offending parenthesis for unbalanced input. A UTF-8
+    byte-order mark before the text (some Windows editors write one) is not part of it.
     """
+    text = text.removeprefix("\ufeff")
     line_starts = [0] + [m.end() for m in re.finditer("\n", text)]
 
     def locate(offset: int) -> SourceLocation:

@@ -26,9 +26,8 @@ from tamp.errors import (
     UndeclaredNameError,
 )
 from tamp.language._reader import (
-    _Checks,
-    _Items,
-    _Vocabulary,
+    Checks,
+    Items,
     fail,
     name_of,
     read_top_level,
@@ -45,6 +44,7 @@ from tamp.language._syntax import (
     TypedObject,
 )
 from tamp.language._task import read_text
+from tamp.language._vocabulary import Vocabulary
 
 
 @dataclass(frozen=True)
@@ -112,12 +112,12 @@ def fluent_predicates(domain: Domain) -> frozenset[str]:
 
 
 class _StreamReader:
-    def __init__(self, domain: Domain, checks: _Checks) -> None:
+    def __init__(self, domain: Domain, checks: Checks) -> None:
         self.domain = domain
         self.checks = checks
         self.fluent = fluent_predicates(domain)
         constants: Mapping[str, TypedObject] = {c.name: c for c in domain.constants}
-        self.vocabulary = _Vocabulary(
+        self.vocabulary = Vocabulary(
             checks,
             domain.types,
             domain.predicates_by_name,
@@ -150,7 +150,7 @@ class _StreamReader:
                 fail(f"the {what} cannot mention derived predicate '{atom.predicate}'", source)
 
     def stream(self, section: SList) -> StreamDeclaration:
-        items = _Items(section, "the stream")
+        items = Items(section, "the stream")
         items.next("':stream'")
         name = name_of(items.symbol("the stream name"), "the stream name")
         what = f"stream '{name}'"
@@ -230,7 +230,7 @@ class _StreamReader:
         return tuple(names)
 
     def head(self, section: SList, kind: str) -> tuple[Symbol, tuple[Parameter, ...], SExpr]:
-        items = _Items(section, f"the {kind} declaration")
+        items = Items(section, f"the {kind} declaration")
         items.next(f"':{kind}'")
         head = items.slist(f"the {kind} '(name ?x ...)'")
         domain = (
@@ -295,7 +295,7 @@ class _StreamReader:
 
 
 def _operands(expr: SExpr) -> tuple[SExpr, ...]:
-    """The source of each conjunct of a formula as `_Vocabulary.formula` splits it."""
+    """The source of each conjunct of a formula as `Vocabulary.formula` splits it."""
     if (
         isinstance(expr, SList)
         and expr.items
@@ -315,7 +315,7 @@ def parse_streams(
     text: str, domain: Domain, file: str = "<string>", *, strict: bool = False
 ) -> StreamFile:
     """Read a stream file for `domain`. Raises a `ParseError` subclass naming the location."""
-    checks = _Checks(file, strict)
+    checks = Checks(file, strict)
     name, items = read_top_level(text, file, "stream")
     found = sections(items, _STREAM_SECTIONS, "the stream file")
     reader = _StreamReader(domain, checks)

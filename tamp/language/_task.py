@@ -8,7 +8,8 @@ from functools import cached_property
 from pathlib import Path
 
 from tamp.errors import ParseError, SourceLocation
-from tamp.language._reader import parse_domain, parse_problem
+from tamp.language._domain import parse_domain
+from tamp.language._problem import parse_problem
 from tamp.language._syntax import Diagnostic, Domain, Problem, TypedObject
 
 

@@ -322,6 +322,18 @@ def test_unreadable_files(tmp_path) -> None:  # type: ignore[no-untyped-def]
     assert caught.value.location is not None and caught.value.location.line == 2
 
 
+def test_a_byte_order_mark_before_the_text_is_read_past(tmp_path) -> None:  # type: ignore[no-untyped-def]
+    text = "(define (domain d)\n  (:predicates (p))\n  (:action a :effect (p)))\n"
+    marked = tmp_path / "domain.pddl"
+    marked.write_bytes(b"\xef\xbb\xbf" + text.encode())
+    assert load_domain(marked).actions[0].name == "a"
+    broken = tmp_path / "broken.pddl"
+    broken.write_bytes(b"\xef\xbb\xbf(define (domain d) (:predicates (p) )")
+    with pytest.raises(ParseError) as caught:  # columns count from the first visible character
+        load_domain(broken)
+    assert caught.value.location is not None and caught.value.location.column == 1
+
+
 def test_input_errors_show_as_one_line_in_a_notebook() -> None:
     from tamp.errors import SourceLocation, SpecError, UndeclaredNameError
 

@@ -194,8 +194,11 @@ def test_bad_options_are_rejected() -> None:
 def test_every_ompl_planner_runs(planner: str) -> None:
     config = MotionConfig(planner=planner, timeout=1.0, try_direct=False, resolution=0.01)
     result = plan_motion(wall(0.02), (0.1, 0.5), (0.9, 0.5), np.random.default_rng(0), config)
-    if result.solved:  # an optimising planner may use its whole budget; none may cross the wall
-        assert not crosses_wall(result.path, 0.02)
+    # An optimising planner uses its whole second and returns its best path; each must solve
+    # this one-gap wall, and none may cross it.
+    assert result.solved, (planner, result.status)
+    assert result.path[0] == (0.1, 0.5) and result.path[-1] == (0.9, 0.5)
+    assert not crosses_wall(result.path, 0.02)
 
 
 @pytest.mark.parametrize("planner", ["rrt-connect", "plain-rrt-connect"])

@@ -298,7 +298,7 @@ def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
         world.set_pose("frame", X_WS @ SOCKET)
         assert frame_inserted(world)
         world.set_pose("frame", Pose((0.0, 0.0, 0.038)) @ X_WS @ SOCKET)  # on the rim (seed 12)
-        assert not frame_inserted(world)  # within tasks.md's 5 cm, yet not in the socket
+        assert not frame_inserted(world)  # within docs/tasks.md's 5 cm, yet not in the socket
 
 
 def test_a_tool_hang_frame_leaning_on_its_socket_wall_is_between_the_walls() -> None:

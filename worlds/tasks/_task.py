@@ -46,7 +46,7 @@ class TaskDefinition:
     learned: tuple[str, ...]
     """The learned actions, in the order a plan meets them (the handoff sections)."""
     success: Success
-    """The benchmark's success test, computed from the physics state (tasks.md)."""
+    """The benchmark's success test, computed from the physics state (docs/tasks.md)."""
     static_facts: tuple[str, ...] = ()
     """Task facts for the initial state, e.g. ``(Peg peg)``."""
     pre_actions: Mapping[str, PreActionSpec] = field(default_factory=dict)

@@ -38,7 +38,7 @@ def pod_in_machine(world: PyBulletWorld) -> bool:
 
 
 def success(world: PyBulletWorld) -> bool:
-    """tasks.md: the lid's hinge angle below 15 degrees, and the pod in the holder."""
+    """docs/tasks.md: the lid's hinge angle below 15 degrees, and the pod in the holder."""
     return world.joint("machine", "lid_joint") < math.radians(15) and pod_in_machine(world)
 
 

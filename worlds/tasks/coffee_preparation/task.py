@@ -53,7 +53,7 @@ def lid_closed_on_pod(world: PyBulletWorld) -> bool:
 
 
 def success(world: PyBulletWorld) -> bool:
-    """tasks.md: Coffee's success (lid closed, pod in the holder) and the mug placed."""
+    """docs/tasks.md: Coffee's success (lid closed, pod in the holder) and the mug placed."""
     return (
         world.joint("machine", "lid_joint") < math.radians(15)
         and pod_in_machine(world)

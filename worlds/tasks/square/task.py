@@ -18,7 +18,7 @@ INSERTED = Pose((0.0, 0.0, -0.0899), (0.0, 0.0, 0.0, 1.0))
 
 
 def success(world: PyBulletWorld) -> bool:
-    """tasks.md: the nut's centre within 3 cm of the peg in x and in y, and below table + 0.05."""
+    """docs/tasks.md: the nut's centre within 3 cm of the peg in x and in y, and below table + 0.05."""
     nut, peg = world.pose("nut").xyz, world.pose("peg").xyz
     return abs(nut[0] - peg[0]) < 0.03 and abs(nut[1] - peg[1]) < 0.03 and nut[2] < 0.05
 

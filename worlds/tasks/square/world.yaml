@@ -1,5 +1,5 @@
 # robosuite's NutAssembly with the square nut only. The table top is z = 0; the robot stands at
-# the table's edge. Sizes from tasks.md (metres; boxes by half extents).
+# the table's edge. Sizes from docs/tasks.md (metres; boxes by half extents).
 name: square
 robot:
   # robosuite mounts the Panda on a pedestal 0.56 m behind the table centre; ours stands on

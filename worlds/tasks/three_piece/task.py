@@ -27,7 +27,7 @@ def piece_1_inserted(world: PyBulletWorld) -> bool:
 
 
 def success(world: PyBulletWorld) -> bool:
-    """tasks.md: piece 1 within 2 cm of the base in xy and not grasped; piece 2 within 2 cm of
+    """docs/tasks.md: piece 1 within 2 cm of the base in xy and not grasped; piece 2 within 2 cm of
     piece 1 in xy, |z - (base_z + 4 * 0.02)| < 2 cm, and not grasped."""
     base, one, two = (world.pose(n).xyz for n in ("base", "piece_1", "piece_2"))
 

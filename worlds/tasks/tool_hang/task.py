@@ -57,7 +57,7 @@ hand), and 2 of the 30 that held it nearer (`history/grasp-lever/`)."""
 
 SEATED = 0.01
 """Metres the frame's end may stand above the socket's floor once inserted: 3 of the socket's 4
-cm hold it. `success` allows tasks.md's 5 cm, which a frame resting on the socket's rim, 3.8 cm
+cm hold it. `success` allows docs/tasks.md's 5 cm, which a frame resting on the socket's rim, 3.8 cm
 up, also met; the insert section ended there and the frame fell at the next touch."""
 
 
@@ -111,7 +111,7 @@ def bar_between_walls(world: PyBulletWorld) -> bool:
 
 
 def success(world: PyBulletWorld) -> bool:
-    """tasks.md, as robosuite tests it: the stand tilted less than 10 degrees; the frame's end
+    """docs/tasks.md, as robosuite tests it: the stand tilted less than 10 degrees; the frame's end
     within 5 cm of the stand base; its bar between the socket's walls (`bar_between_walls`); the
     tool not touching the gripper, its hole touching the arm, its centre within
     (r_inner - t/2) of the arm's line, 5-100 % of the way along it."""
