@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 CHROMIUM := /usr/bin/chromium
 SUDO := $(shell [ "$$(id -u)" = 0 ] || echo sudo)
 
-.PHONY: run test lint bench clean
+.PHONY: run test test-fast lint bench clean
 
 $(STAMP): pyproject.toml constraints.txt
 	$(PYTHON) -m venv $(VENV)
@@ -24,6 +24,10 @@ $(CHROMIUM):
 
 test: $(STAMP) $(CHROMIUM)
 	$(VENV)/bin/python -m pytest -q
+
+# Without what is marked integration (training, notebooks, Chromium, whole episodes).
+test-fast: $(STAMP)
+	$(VENV)/bin/python -m pytest -q -m "not slow and not integration"
 
 lint: $(STAMP)
 	$(VENV)/bin/ruff check .

@@ -27,9 +27,9 @@ benchmarks/data/TASK/rl-<bc>-<variant> (a run resumes from a checkpoint it finds
 `--variant broad` trains and evaluates on the tasks' broad variants, from the BC policies
 `benchmarks/bc.py --variant broad` made under benchmarks/data/TASK-broad. `--modes scratch`
 alone runs without BC policies too, its BC row then left empty.
-Goal: finetuned success >= 90 % and above BC, mean steps below BC's. Results:
-benchmarks/results/rl.json and a Markdown table beside it; benchmarks/rl_summary.py gathers the
-runs kept under benchmarks/results/history into the paper's table.
+Results: benchmarks/results/rl.json and a Markdown table beside it. This is the tool for
+comparisons and ablations of one training seed; the table itself is measured under the seed
+protocol by benchmarks/protocol.py, with several training seeds and one recipe for every row.
 """
 
 from __future__ import annotations

@@ -109,7 +109,7 @@ class SkillRegistry:
         # from a hand closed on a fixture (the drawer's knob). A hand left beside what it let
         # go of backs away too: the next motion, planned from there with the fingers wide
         # open, started in collision or grazed it, and knocked Tool Hang's frame out of its
-        # socket (`history/leave-released/`). Not before a learned action that goes on from
+        # socket (docs/experiments.md, leave-released). Not before a learned action that goes on from
         # the hand's place (Coffee's close after its insert).
         bodies = (*world.spec.objects, *world.spec.fixtures)
         if any(pinched(world, body.name) for body in world.spec.fixtures) or (

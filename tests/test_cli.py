@@ -168,6 +168,7 @@ def test_solve_exit_codes_for_no_plan_and_bad_input(
     assert code == 2 and "stream.pddl:2:3: stream 'find-path' has no binding in STREAMS" in err
 
 
+@pytest.mark.integration
 def test_bench_motion_json_gives_each_planner_its_figures(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
@@ -184,6 +185,7 @@ def test_bench_motion_json_gives_each_planner_its_figures(
         assert 0 < row["median_seconds"] <= row["max_seconds"] < 5
 
 
+@pytest.mark.integration
 def test_bench_execution_reports_each_episode(capsys: pytest.CaptureFixture[str]) -> None:
     args = ("bench", "execution", "--seeds", "1", "--tasks", "square", "--workers", "1")
     code, text, _ = run(capsys, *args, "--json")
@@ -195,6 +197,7 @@ def test_bench_execution_reports_each_episode(capsys: pytest.CaptureFixture[str]
     assert episode["max_final_joint_error"] < 0.01
 
 
+@pytest.mark.integration
 def test_bench_scheduler_reports_fps_per_worker_count(
     capsys: pytest.CaptureFixture[str],
 ) -> None:
@@ -235,6 +238,7 @@ def test_bench_bad_input_exits_2(
     assert code == 2 and message in err
 
 
+@pytest.mark.integration
 def test_run_prints_the_episode_as_json(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     gif = tmp_path / "square.gif"
     code, text, _ = run(capsys, "run", "square", "--seed", "0", "--json", "--gif", gif)
@@ -408,6 +412,7 @@ def test_collect_refuses_a_file_of_another_setting_before_any_episode(
     assert data.read_bytes() == before
 
 
+@pytest.mark.integration
 def test_train_rl_from_the_command_line(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     from tests.helpers import untrained_square_policy
 
@@ -423,6 +428,7 @@ def test_train_rl_from_the_command_line(capsys: pytest.CaptureFixture[str], tmp_
     assert (tmp_path / "rl" / "insert.pt").is_file()
 
 
+@pytest.mark.integration
 def test_train_then_evaluate_from_the_command_line(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
@@ -461,6 +467,7 @@ def test_train_then_evaluate_from_the_command_line(
     assert [line for line in text.splitlines() if line.startswith("seed ")] == failed
 
 
+@pytest.mark.integration
 def test_train_bc_without_the_relative_pose(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:

@@ -63,7 +63,7 @@ class BCConfig:
     """``cosine``: the rate falls from `lr` to zero over `steps` along a half cosine, so the
     last steps settle instead of jumping between minibatches' optima; or ``constant``. On
     Coffee's close, over two training seeds and 100 rollouts each, cosine gave 95 and 84 %
-    against constant's 93 and 77 % (benchmarks/results/history/bc-coffee-schedule/)."""
+    against constant's 93 and 77 % (docs/experiments.md, bc-coffee-schedule)."""
     weight_decay: float = 0.0
     network: NetworkConfig = field(default_factory=NetworkConfig)
     history: int = 4
@@ -96,9 +96,9 @@ class BCConfig:
     beside it in `out` (``<out>/<other>.pt``, those it will be deployed with), else their
     scripted experts: on the same 50 seeds one Coffee close policy succeeded 94 % of the time
     after the scripted insert and 86 % after the BC insert
-    (benchmarks/results/history/bc-coffee-400/). One recipe on one dataset gives policies far
+    (docs/experiments.md, bc-coffee-400). One recipe on one dataset gives policies far
     apart: Coffee's close scored 96 and 84 % from training seeds 0 and 1
-    (benchmarks/results/history/bc-coffee-noise/)."""
+    (docs/experiments.md, bc-coffee-noise)."""
     select_episodes: int = 50
     """Validation rollouts per candidate."""
     select_seed: int = VALIDATION.first

@@ -55,7 +55,7 @@ class AgentConfig:
     discount: float = 0.95
     """The paper's is 0.99. Under the sparse reward a step saved is worth 1 - discount of the
     return: at 0.99 the finetuned Square policy stayed at BC's 18 steps in 20,000 frames, at
-    0.95 it fell to 14.5 (`benchmarks/results/history/rl-square-discount/`)."""
+    0.95 it fell to 14.5 (docs/experiments.md, rl-square-discount)."""
     nstep: int = 3
     """Steps of the returns the critics learn from."""
     batch_size: int = 256

@@ -93,7 +93,7 @@ class RunConfig:
         5.8k checks a second) against the streams' 2 s; the timed rounds of first plans made 1 to 11 attempts, most 2 to 6; and Three
         Piece broad's replans, which found their plans in at most 10 searches but for one in 30,
         made 24 to 30 searches in 120 s on a busy machine
-        (`benchmarks/results/history/search-limit/`)."""
+        (docs/experiments.md, search-limit)."""
         motion = self.motion or STREAM_MOTION
         stretch = 1.0 if self.is_counted else SAFETY
         return replace(

@@ -54,7 +54,7 @@ class IkConfig:
     """SNOPT's major iteration limit for the solve with the minimum-distance constraint; None
     for SNOPT's own (1000). Most of these solves fail, and without the limit a failure took up
     to 0.7 s; the successes nearly all take under 20 ms
-    (benchmarks/results/history/ik-iteration-limit/)."""
+    (docs/experiments.md, ik-iteration-limit)."""
     limit_margin: float = 0.0
     """Radians the solution keeps from every arm joint's limits (more than half a joint's range
     leaves nothing to solve in, and every solve fails)."""

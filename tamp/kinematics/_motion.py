@@ -54,7 +54,7 @@ class Clearance:
     points: where it was picked up and where it is going, close to other things by design (a
     piece 2 cm above the hole it goes into). The arm and the hand keep it too: with the held
     object's pairs alone, Tool Hang's hand brushed the frame on the way to hanging the tool
-    (`benchmarks/results/history/grown-copies/`)."""
+    (docs/experiments.md, grown-copies)."""
 
     distance: float
     waived: tuple[tuple[float, float, float], ...] = ()

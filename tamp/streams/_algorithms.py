@@ -175,7 +175,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
         # While a skeleton binds further each round, it is finished before another is looked
         # for: Coffee Preparation's first plan searched five more times while its first
         # skeleton bound, at ever higher complexities, and got that skeleton back
-        # (benchmarks/results/history/adaptive-finish-first/). Search resumes after a round
+        # (docs/experiments.md, adaptive-finish-first). Search resumes after a round
         # without progress; a round lasts as long as the last search.
         finishing = progressed and bool(queue)
         if not finishing and version != stale_version:

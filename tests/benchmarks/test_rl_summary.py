@@ -1,4 +1,5 @@
-"""benchmarks/rl_summary.py: the committed summary is current, and its sources are what it says."""
+"""benchmarks/rl_summary.py: the committed summary is current, and every result behind it keeps
+to the protocol."""
 
 from __future__ import annotations
 
@@ -6,45 +7,48 @@ import importlib.util
 import json
 from pathlib import Path
 from types import ModuleType
-from typing import Any
 
 import pytest
+
+from learning.seeds import EVALUATION, SeedRange, SeedRanges
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
-@pytest.fixture(scope="module")
-def rl_summary() -> ModuleType:
-    spec = importlib.util.spec_from_file_location(
-        "rl_summary", ROOT / "benchmarks" / "rl_summary.py"
-    )
+def _module(name: str) -> ModuleType:
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
     assert spec is not None and spec.loader is not None
     module = importlib.util.module_from_spec(spec)
     spec.loader.exec_module(module)
     return module
 
 
+@pytest.fixture(scope="module")
+def rl_summary() -> ModuleType:
+    return _module("rl_summary")
+
+
 def test_the_committed_summary_is_what_the_script_writes(rl_summary: ModuleType) -> None:
-    # A run kept in history but not in the summary, or a summary edited by hand, fails here.
+    # A result file added without the summary, or a summary edited by hand, fails here.
     assert rl_summary.render() == rl_summary.SUMMARY.read_text()
 
 
-def test_every_main_table_cell_is_50_rollouts(rl_summary: ModuleType) -> None:
-    for task, method in rl_summary.CELLS:
-        assert rl_summary.cell(task, method)["episodes"] == 50, (task, method)
+def test_every_result_keeps_to_the_protocol(rl_summary: ModuleType) -> None:
+    """Its recipe is the manifest's, it evaluated seeds 1000.. for the recipe's episodes, and
+    none of them is a seed its policies were trained or selected on."""
+    import sys
 
-
-def _runs(rl_summary: ModuleType, name: str) -> list[dict[str, Any]]:
-    runs: list[dict[str, Any]] = json.loads((rl_summary.HISTORY / name).read_text())["runs"]
-    return runs
-
-
-def test_held_out_pairs_play_the_same_new_seeds_of_their_task(rl_summary: ModuleType) -> None:
-    for key, seeds, bc, spire in rl_summary.HELD_OUT:
-        task, _, variant = key.partition("-")
-        first, last = (int(s) for s in seeds.split("-"))
-        assert first >= 1050, key  # after the main table's 1000-1049
-        for name in (bc, spire):
-            runs = _runs(rl_summary, name)
-            assert [r["seed"] for r in runs] == list(range(first, last + 1)), name
-            assert {(r["task"], r["variant"]) for r in runs} == {(task, variant or "default")}, name
+    sys.path.insert(0, str(ROOT / "benchmarks"))
+    protocol = _module("protocol")
+    recipe, rows = protocol.load_manifest()
+    for path in sorted(rl_summary.RESULTS.glob("*/*.json")):
+        result = json.loads(path.read_text())
+        row, method = result["row"], result["method"]
+        assert result["recipe"] == protocol.cell_recipe(recipe, rows[row], method), path
+        evaluation = result["evaluation"]
+        assert evaluation["episodes"] == recipe["eval_episodes"], path
+        seeds = evaluation["seeds"]
+        evaluated = SeedRange.from_json(seeds["evaluated"])
+        assert evaluated.first == EVALUATION.first and len(evaluated) == recipe["eval_episodes"]
+        for policy in seeds["policies"].values():
+            assert not any(evaluated.overlaps(s) for s in SeedRanges.from_json(policy).all), path

@@ -105,6 +105,7 @@ def test_learned_actions_in_a_row_are_one_section_told_which_ends_it(
     assert calls == [("insert", False), ("close", True)]
 
 
+@pytest.mark.integration
 def test_an_episode_runs_algorithm_1_to_the_physical_success(
     world: PyBulletWorld, square: TaskInstance
 ) -> None:
@@ -161,6 +162,7 @@ def test_an_object_off_the_table_ends_the_episode_without_planning(
     assert _lost(square, {"nut": overhanging}) == ""
 
 
+@pytest.mark.integration
 def test_each_plan_of_an_episode_draws_its_own_samples(
     world: PyBulletWorld, square: TaskInstance, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -188,6 +190,7 @@ def test_each_plan_of_an_episode_draws_its_own_samples(
     assert len(other_episodes) == 100 and _loop.plan_seed(7, 0, 0) == _loop.plan_seed(7, 0, 0)
 
 
+@pytest.mark.integration
 def test_steps_after_the_first_learned_action_are_left_to_the_replan(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
@@ -239,6 +242,7 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
     assert not any(isinstance(v, Deferred) for a in results[0].plan for v in a.values)
 
 
+@pytest.mark.integration
 def test_a_plan_that_only_redoes_what_holds_is_made_again_with_every_step_checked(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:

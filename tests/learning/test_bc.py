@@ -66,6 +66,7 @@ def test_bad_data_names_the_file(demos: Path, tmp_path: Path) -> None:
         load_sections([junk], "insert")
 
 
+@pytest.mark.integration
 def test_training_reduces_the_loss_and_writes_its_log(demos: Path, tmp_path: Path) -> None:
     config = _config(tmp_path, demos)
     data = load_sections([demos], "insert", history=config.history)
@@ -153,6 +154,7 @@ def test_training_leaves_the_callers_torch_rng_as_it_found_it(demos: Path, tmp_p
     assert torch.equal(torch.get_rng_state(), before)
 
 
+@pytest.mark.integration
 @pytest.mark.parametrize("schedule", ["constant", "cosine"])
 def test_a_resumed_run_ends_where_an_uninterrupted_one_does(
     demos: Path, tmp_path: Path, schedule: str
@@ -253,6 +255,7 @@ def test_inputs_far_off_the_demos_are_clipped_at_ten_deviations() -> None:
     assert np.array_equal(policy.act([far]), policy.act([edge]))
 
 
+@pytest.mark.integration
 def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
     demos: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -293,6 +296,7 @@ def test_the_candidate_that_validates_best_is_deployed_and_not_validated_again(
     assert len(validated) == 6
 
 
+@pytest.mark.integration
 def test_a_candidate_is_validated_on_whole_task_rollouts(demos: Path, tmp_path: Path) -> None:
     """The real validation: Square with this (poorly trained) insert and the scripted others."""
     config = _config(tmp_path, demos, steps=20, candidates=2, select_episodes=1)

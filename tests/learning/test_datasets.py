@@ -106,6 +106,7 @@ def test_what_is_not_a_demo_file_is_refused_by_name(
             read(path)
 
 
+@pytest.mark.integration
 def test_a_counted_collection_records_it_and_repeats_itself(tmp_path: Path) -> None:
     runs = []
     for name in ("a", "b"):
@@ -125,6 +126,7 @@ def test_a_demo_with_mismatched_lengths_is_refused() -> None:
         Demo(**{**demo.__dict__, "observations": {"eef_pos": np.zeros((4, 3))}})
 
 
+@pytest.mark.integration
 @pytest.mark.timeout(240)
 def test_a_killed_collection_leaves_a_readable_file(tmp_path: Path) -> None:
     path = tmp_path / "demos.hdf5"

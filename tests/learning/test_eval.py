@@ -12,6 +12,7 @@ from skills.episode import EpisodeConfig
 from tamp.execution import RunConfig
 
 
+@pytest.mark.integration
 def test_two_workers_give_the_numbers_one_gives() -> None:
     config = EvalConfig(task="square", episodes=2, seed=1000)
     alone = evaluate(config)

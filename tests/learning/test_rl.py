@@ -230,6 +230,7 @@ def _deviation_after(agent: Agent, buffer: ReplayBuffer, updates: int) -> float:
     return float(metrics["deviation"])
 
 
+@pytest.mark.integration
 def test_a_large_kl_alpha_keeps_the_finetuned_policy_near_bc() -> None:
     buffer = _buffer()
     free = _deviation_after(_agent("init", kl_alpha=0.0, lr=1e-3), buffer, 150)
@@ -340,6 +341,7 @@ def test_a_checkpoint_resumes_to_the_same_next_update(tmp_path: Path) -> None:
 # --- the reward -----------------------------------------------------------------------------------
 
 
+@pytest.mark.integration
 def test_the_reward_is_one_exactly_when_the_effects_hold(
     world: PyBulletWorld, square: TaskInstance, insert: PlanAction
 ) -> None:
@@ -390,6 +392,7 @@ def _square_insert(tmp_path: Path, **changes: Any) -> RLConfig:
     )
 
 
+@pytest.mark.integration
 def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes(
     tmp_path: Path,
 ) -> None:
@@ -435,6 +438,7 @@ def test_train_rl_over_tamp_workers_writes_its_policy_log_and_curves_and_resumes
     assert (folder / "checkpoint.pt").read_bytes() == before
 
 
+@pytest.mark.integration
 def test_a_counted_run_repeats_frame_by_frame(tmp_path: Path) -> None:
     logs = []
     for run in ("first", "again"):
@@ -450,6 +454,7 @@ def test_a_counted_run_repeats_frame_by_frame(tmp_path: Path) -> None:
     assert len(logs[0]) > 3 and logs[0] == logs[1]
 
 
+@pytest.mark.integration
 def test_select_every_deploys_the_best_validated_policy_and_keeps_it_on_resume(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:
@@ -502,6 +507,7 @@ def test_select_every_needs_validation_episodes() -> None:
         RLConfig(bc=Path("bc"), select_every=100, select_episodes=0)
 
 
+@pytest.mark.integration
 def test_the_variant_reaches_the_workers_and_the_validations(
     tmp_path: Path, monkeypatch: pytest.MonkeyPatch
 ) -> None:

@@ -25,6 +25,8 @@ from learning.scheduler.messages import WorkerError
 from learning.seeds import RL_TRAINING, WORKER_SPAN
 from tamp.errors import SchedulerError
 
+pytestmark = pytest.mark.integration  # workers, or whole notebooks: the full run only
+
 STEPS = 8
 """Section step limit in these tests: short sections, planning dominates."""
 

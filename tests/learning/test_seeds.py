@@ -111,6 +111,7 @@ def test_an_evaluation_on_seeds_a_policy_has_seen_is_refused(
     assert str(path) in error and "trained on" in error
 
 
+@pytest.mark.integration
 def test_an_evaluation_records_the_ranges_it_used(tmp_path: Path) -> None:
     seen = SeedRanges(trained=(SeedRange(0, 9, "demonstrations"),))
     _policy(tmp_path, seen)

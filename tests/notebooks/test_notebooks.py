@@ -9,6 +9,8 @@ import nbclient
 import nbformat
 import pytest
 
+pytestmark = pytest.mark.integration  # workers, or whole notebooks: the full run only
+
 NOTEBOOKS = Path(__file__).resolve().parents[2] / "notebooks"
 
 

@@ -155,6 +155,7 @@ def test_the_registry_says_what_is_missing(square: TaskInstance) -> None:
         registry.register("pick", lambda section: None)  # type: ignore[arg-type, return-value]
 
 
+@pytest.mark.integration
 def test_a_failed_section_is_replanned_from_what_really_happened(
     world: PyBulletWorld, square: TaskInstance
 ) -> None:
@@ -191,6 +192,7 @@ def test_a_failed_section_is_replanned_from_what_really_happened(
     assert not pinched(world, "nut")
 
 
+@pytest.mark.integration
 def test_a_policy_that_raises_fails_its_section_only(
     world: PyBulletWorld, square: TaskInstance
 ) -> None:
@@ -251,6 +253,7 @@ def test_the_hand_backs_away_from_what_it_let_go_of_unless_a_learned_action_foll
     assert world.grasp_pose().distance_to(X_WG) < 0.002
 
 
+@pytest.mark.integration
 def test_the_scripted_experts_run_a_task_end_to_end() -> None:
     from skills.episode import EpisodeConfig, run_task
 
@@ -260,6 +263,7 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
     assert all(h.success and 0 < h.steps <= instance.section_steps for h in report.handoffs)
 
 
+@pytest.mark.integration
 def test_a_counted_episode_plays_the_same_on_a_slow_machine(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
@@ -294,6 +298,7 @@ def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
     assert np.allclose(turn.rotation(), Pose.from_rpy(rpy=(0.0, 0.0, np.pi)).rotation())
 
 
+@pytest.mark.integration
 def test_the_three_piece_experts_line_a_piece_up_with_its_nearest_symmetry() -> None:
     from skills.episode import EpisodeConfig, run_task
 
@@ -310,6 +315,7 @@ def test_the_three_piece_experts_line_a_piece_up_with_its_nearest_symmetry() -> 
     assert all(h.steps < 50 for h in report.handoffs)
 
 
+@pytest.mark.integration
 def test_the_coffee_experts_insert_the_pod_and_close_the_lid_in_one_section() -> None:
     from skills.episode import EpisodeConfig, run_task
 

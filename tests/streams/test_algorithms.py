@@ -338,6 +338,7 @@ def test_a_fluent_stream_that_keeps_failing_makes_way_for_a_longer_plan() -> Non
         assert len(result.trace.iterations) < 10  # not one short plan after another
 
 
+@pytest.mark.integration
 def test_anytime_improvement_keeps_the_best_plan() -> None:
     problem = load_task_directory(EXAMPLES / "continuous_2d")
     first = solve(problem, SolveConfig(timeout=20))

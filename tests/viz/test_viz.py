@@ -180,6 +180,7 @@ def meshcat_view(
     view.close()
 
 
+@pytest.mark.integration
 def test_meshcat_page_shows_the_scene_in_headless_chromium(
     meshcat_view: MeshcatView, tmp_path: Path
 ) -> None:

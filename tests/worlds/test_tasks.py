@@ -37,6 +37,7 @@ def test_initial_states_are_seeded_and_free(name: str) -> None:
             ), body
 
 
+@pytest.mark.integration
 def test_a_draw_with_a_piece_out_of_reach_is_drawn_again() -> None:
     # Seed 1021's first draw puts piece 2 where the base blocks every grasp; 1020's passes.
     definition = TASKS["three_piece"]
@@ -57,6 +58,7 @@ def test_a_picked_object_must_be_a_movable_one() -> None:
     assert error.value.key == "piece_9"
 
 
+@pytest.mark.integration
 def test_no_draw_in_reach_is_an_error() -> None:
     # Allowed one draw, seed 1021 has only the draw that leaves piece 2 out of reach.
     with pytest.raises(

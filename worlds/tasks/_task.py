@@ -388,7 +388,7 @@ REACH_GRASPS = 100
 """Grasps `sample_task` tries on a `picked` object before it calls the object out of reach. Of
 200 grasps, none reached Three Piece broad's piece 2 on seed 1021, while 14 reached Square
 broad's nut by the robot's base on seed 1124: at 24 grasps the check rejected that draw too; at
-100 it passes (`benchmarks/results/history/reachable-starts/`)."""
+100 it passes (docs/experiments.md, reachable-starts)."""
 
 
 def _unreachable(

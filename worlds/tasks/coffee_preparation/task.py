@@ -27,7 +27,7 @@ classical move there and Bullet blocked it with a finger 4-5 mm into the drawer 
 knob, on every sample (two episodes of 20 ended at the replan limit). The section starts 1 cm
 further out (`PreActionSpec.standoff`): from 5 mm, the fingertips were 3.7-4.7 mm off the drawer's
 face, and seed 8's moves there brushed it and stuck, ten plans running
-(`benchmarks/results/history/coffee-prep-8/`)."""
+(docs/experiments.md, coffee-prep-8)."""
 
 
 def mug_placed(world: PyBulletWorld) -> bool:

@@ -46,13 +46,13 @@ FRAME_LEVER = 0.03
 bar): held nearer the bar's end, the frame pivots between the fingers on the way to the stand.
 Of 30 scripted episodes it turned 20 degrees or more, or fell, in 4, all from grasps 1.4-4.7 cm
 up the bar; a frame that fell can lie upside down, which no pre-insert configuration can take
-(`history/grasp-lever/`). Within 3 cm of the centre the most it turned was 8 degrees."""
+(docs/experiments.md, grasp-lever). Within 3 cm of the centre the most it turned was 8 degrees."""
 
 TOOL_LEVER = 0.035
 """Metres a grasp of the tool's handle may be from the tool's centre of mass (8.5 cm out from
 the ring's centre). With grasps anywhere on the handle, BC failed 5 of the 19 episodes
 that held the tool more than 12 cm out (one of them after the tool turned 31 degrees in the
-hand), and 2 of the 30 that held it nearer (`history/grasp-lever/`)."""
+hand), and 2 of the 30 that held it nearer (docs/experiments.md, grasp-lever)."""
 
 
 SEATED = 0.01
