@@ -9,12 +9,13 @@ same states, and the best of five passes is kept (the machine is shared and nois
 from __future__ import annotations
 
 import argparse
-import json
 import random
 import sys
 import tempfile
 import time
 from pathlib import Path
+
+from provenance import table, write_result
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -70,10 +71,10 @@ def main() -> None:
                 row[f"{name}_ms"] = round(best * 1000, 4)
             rows.append(row)
             print(row, flush=True)
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(
-        json.dumps({"benchmark": "heuristic_evaluation", "instances": rows}, indent=2) + "\n"
-    )
+    keys = ["instance", *(f"{name}_ms" for name in HEURISTICS)]
+    markdown = table(keys, ([r[k] for k in keys] for r in rows))
+    result = {"benchmark": "heuristic_evaluation", "instances": rows}
+    write_result(args.out, result, markdown, seeds="random walks from seed 0")
 
 
 if __name__ == "__main__":

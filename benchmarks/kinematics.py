@@ -17,12 +17,12 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import platform
 import statistics
 import time
 from pathlib import Path
 
 import numpy as np
+from provenance import table, write_result
 
 from tamp.kinematics import IkConfig
 from tamp.kinematics._grasps import sample_grasps
@@ -116,15 +116,14 @@ def main() -> None:
             r["collision_checks_per_second"] >= 25000 for r in rows
         ),
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
     result = {
         "benchmark": "kinematics",
-        "machine": {"python": platform.python_version()},
         "ik_restarts": args.restarts,
         "goals": goals,
         "tasks": rows,
     }
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    keys = ("task", "ik_success_rate", "ik_median_ms", "ik_p90_ms", "collision_checks_per_second")
+    write_result(args.out, result, table(keys, ([r[k] for k in keys] for r in rows)), seeds="0")
     print(json.dumps(goals, indent=2))
 
 

@@ -23,7 +23,7 @@ import time
 from pathlib import Path
 from typing import Any
 
-from provenance import code_version
+from provenance import table, write_result
 
 ROOT = Path(__file__).resolve().parent.parent
 BUDGETS = ("timed", "counted")
@@ -120,7 +120,6 @@ def main() -> None:
     ]
     result = {
         "benchmark": "repeatability",
-        "code": code_version(),
         "skills": "scripted",
         "tasks": tasks,
         "seeds": args.seeds,
@@ -130,8 +129,10 @@ def main() -> None:
         "median_planning_ratio_counted_to_timed": statistics.median(ratio) if ratio else None,
         "runs": passes,
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    keys = ("episodes", "repeated", "success_quiet", "success_loaded")
+    lines = ([budget, *(row[k] for k in keys)] for budget, row in summary.items())
+    markdown = table(("budgets", *keys), lines)
+    write_result(args.out, result, markdown, seeds=f"0-{args.seeds - 1} per task")
     for budget, row in summary.items():
         print(
             f"{budget:8s} repeated {row['repeated']}/{row['episodes']}"

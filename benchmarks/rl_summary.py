@@ -31,7 +31,9 @@ METHODS = ("bc", "scratch", "spire")
 
 def cells(results: Path, row: str, method: str) -> list[dict[str, Any]]:
     """The results of `method` on `row`, one per training seed, in seed order."""
-    files = sorted((results / row).glob(f"{method}-seed*.json"), key=lambda p: int(p.stem[len(method) + 5 :]))
+    files = sorted(
+        (results / row).glob(f"{method}-seed*.json"), key=lambda p: int(p.stem[len(method) + 5 :])
+    )
     return [json.loads(f.read_text()) for f in files]
 
 
@@ -45,7 +47,9 @@ def success_of(runs: Sequence[dict[str, Any]]) -> list[float]:
 
 
 def steps_of(runs: Sequence[dict[str, Any]]) -> list[float]:
-    return [r["evaluation"]["mean_steps"] for r in runs if r["evaluation"]["mean_steps"] is not None]
+    return [
+        r["evaluation"]["mean_steps"] for r in runs if r["evaluation"]["mean_steps"] is not None
+    ]
 
 
 def shown(runs: Sequence[dict[str, Any]], paper: float | None, before: float | None) -> str:
@@ -112,8 +116,13 @@ def render(manifest: Path = MANIFEST, results: Path = RESULTS) -> str:
     for row, entry in spec["rows"].items():
         runs = {m: cells(results, row, m) for m in METHODS}
         paper, before = entry["paper"], entry["before"]
-        successes = [shown(runs[m], paper["success"][i], before["success"][i]) for i, m in enumerate(METHODS)]
-        steps = [steps_shown(runs[m], paper["steps"][i], before["steps"][i]) for i, m in enumerate(METHODS)]
+        successes = [
+            shown(runs[m], paper["success"][i], before["success"][i]) for i, m in enumerate(METHODS)
+        ]
+        steps = [
+            steps_shown(runs[m], paper["steps"][i], before["steps"][i])
+            for i, m in enumerate(METHODS)
+        ]
         seconds = sum(r["training_seconds"] for m in ("scratch", "spire") for r in runs[m])
         seconds += sum(r["training_seconds"] for r in runs["bc"]) if not runs["spire"] else 0
         hours = f"{seconds / 3600:.1f} h" if seconds else "-"

@@ -13,7 +13,6 @@ Results: benchmarks/results/run.json.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import multiprocessing
 import statistics
@@ -23,7 +22,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any
 
-from provenance import code_version
+from provenance import table, write_result
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -92,7 +91,6 @@ def main() -> None:
             )
     result = {
         "benchmark": "run",
-        "code": code_version(),
         "skills": "scripted",
         "seeds": args.seeds,
         "workers": args.workers,
@@ -100,8 +98,18 @@ def main() -> None:
         "tasks": {t: summary([r for r in rows if r["task"] == t]) for t in tasks},
         "runs": rows,
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    lines = [
+        (
+            t,
+            f"{r['success']}/{r['episodes']}",
+            r["median_first_plan_seconds"],
+            r["median_planning_seconds"],
+            r["max_planning_seconds"],
+        )
+        for t, r in result["tasks"].items()
+    ]
+    headers = ("task", "success", "first plan median s", "planning median s", "planning max s")
+    write_result(args.out, result, table(headers, lines), seeds=f"0-{args.seeds - 1} per task")
     for task, row in result["tasks"].items():
         rates = ", ".join(f"{a} {r:.0%}" for a, r in row["section_success_rates"].items())
         product = row["product_of_section_rates"]

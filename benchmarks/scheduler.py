@@ -12,13 +12,33 @@ give the formula's speed-up within 15 %. Results: benchmarks/results/scheduler.j
 
 from __future__ import annotations
 
+import json
 import sys
+import tempfile
 from pathlib import Path
+from typing import Any
+
+from provenance import table, write_result
 
 from tamp.cli import main
 
 ROOT = Path(__file__).resolve().parent.parent
+OUT = ROOT / "benchmarks" / "results" / "scheduler.json"
+
+
+def markdown(result: dict[str, Any]) -> str:
+    rows = [
+        (run["workers"], run["fps"], run.get("speedup", ""), run.get("predicted_speedup", ""))
+        for run in result["real"]["runs"]
+    ]
+    return table(("workers", "frames/s", "speed-up", "predicted"), rows)
+
 
 if __name__ == "__main__":
-    out = ["--out", str(ROOT / "benchmarks" / "results" / "scheduler.json")]
-    sys.exit(main(["bench", "scheduler", *sys.argv[1:], *out]))
+    with tempfile.TemporaryDirectory() as folder:
+        raw = Path(folder) / "scheduler.json"
+        code = main(["bench", "scheduler", *sys.argv[1:], "--out", str(raw)])
+        if code == 0:
+            result = json.loads(raw.read_text())
+            write_result(OUT, result, markdown(result), seeds="RL training seeds from 1,000,000")
+    sys.exit(code)

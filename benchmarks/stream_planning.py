@@ -17,12 +17,12 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
-import os
-import platform
 import statistics
 import time
 from pathlib import Path
 from typing import Any
+
+from provenance import table, write_result
 
 ROOT = Path(__file__).resolve().parent.parent
 FOLDER = ROOT / "examples" / "continuous_2d"
@@ -145,19 +145,19 @@ def main() -> None:
     }
     output = {
         "benchmark": "stream_planning",
-        "machine": {
-            "python": platform.python_version(),
-            "cpus": os.cpu_count(),
-            "platform": platform.platform(),
-        },
         "timeout": args.timeout,
         "seeds": args.seeds,
         "goals": goals,
         "summary": summary,
         "instances": rows,
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(output, indent=2) + "\n")
+    lines = [
+        (a, n, f"{s['solved']}/{s['instances']}", s["median_seconds"], s["max_seconds"])
+        for a, by_size in summary.items()
+        for n, s in by_size.items()
+    ]
+    markdown = table(("algorithm", "blocks", "solved", "median s", "max s"), lines)
+    write_result(args.out, output, markdown, seeds=f"samplers 0-{args.seeds - 1} per size")
     print(json.dumps(goals, indent=2))
 
 

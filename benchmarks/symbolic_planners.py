@@ -20,7 +20,6 @@ from __future__ import annotations
 import argparse
 import json
 import os
-import platform
 import statistics
 import subprocess
 import sys
@@ -28,6 +27,8 @@ import tempfile
 import time
 from pathlib import Path
 from typing import Any
+
+from provenance import table, write_result
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -261,11 +262,6 @@ def main() -> None:
     over_pyperplan = all(r["pyperplan_over_ours_inprocess"] >= 5 for r in goals)
     result = {
         "benchmark": "symbolic_planners",
-        "machine": {
-            "python": platform.python_version(),
-            "cpus": os.cpu_count(),
-            "platform": platform.platform(),
-        },
         "repeat": repeat,
         "timeout_seconds": args.timeout,
         "goals": {
@@ -279,8 +275,19 @@ def main() -> None:
         },
         "instances": rows,
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(result, indent=2) + "\n")
+    lines = [
+        (
+            r["instance"],
+            r["ours"]["status"],
+            r["ours"]["wall_seconds"],
+            r["fast_downward"]["wall_seconds"],
+            r["ours_wall_over_fd_wall"],
+            r["pyperplan_over_ours_inprocess"],
+        )
+        for r in rows
+    ]
+    headers = ("instance", "ours", "ours wall s", "FD wall s", "ours / FD", "pyperplan / ours")
+    write_result(args.out, result, table(headers, lines), seeds=f"PYTHONHASHSEED 0-{repeat - 1}")
     print(json.dumps(result["goals"], indent=2))
 
 

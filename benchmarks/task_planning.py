@@ -12,10 +12,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import platform
 import statistics
 import time
 from pathlib import Path
+
+from provenance import table, write_result
 
 from tamp.streams import SolveConfig, solve
 from worlds.tasks import TASKS, VARIANTS, sample_task
@@ -73,14 +74,17 @@ def main() -> None:
     }
     output = {
         "benchmark": "task_planning",
-        "machine": {"python": platform.python_version()},
         "timeout": args.timeout,
         "goals": goals,
         "summary": summary,
         "runs": rows,
     }
-    args.out.parent.mkdir(parents=True, exist_ok=True)
-    args.out.write_text(json.dumps(output, indent=2) + "\n")
+    lines = [
+        (k, f"{s['solved']}/{s['seeds']}", s["median_seconds"], s["max_seconds"])
+        for k, s in summary.items()
+    ]
+    markdown = table(("task/variant", "solved", "median s", "max s"), lines)
+    write_result(args.out, output, markdown, seeds=f"0-{args.seeds - 1} per task and variant")
     print(json.dumps(goals, indent=2))
 
 
