@@ -11,7 +11,6 @@
 
 from __future__ import annotations
 
-import math
 import time
 from collections import defaultdict
 from collections.abc import Iterator, Mapping, Sequence
@@ -354,17 +353,7 @@ def _numeric(
             return None
         return values.get((expression.function, tuple(binding.get(a, a) for a in expression.args)))
     assert isinstance(expression, Arithmetic)
-    operands = [_numeric(o, binding, values) for o in expression.operands]
-    if any(o is None for o in operands):
-        return None
-    numbers = [o for o in operands if o is not None]
-    if expression.operator == "+":
-        return math.fsum(numbers)
-    if expression.operator == "*":
-        return math.prod(numbers)
-    if expression.operator == "-":
-        return -numbers[0] if len(numbers) == 1 else numbers[0] - math.fsum(numbers[1:])
-    return None if numbers[1] == 0 else numbers[0] / numbers[1]
+    return expression.combine([_numeric(o, binding, values) for o in expression.operands])
 
 
 def ground(task: Task, deadline: Deadline | None = None) -> GroundTask:

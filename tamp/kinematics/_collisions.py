@@ -10,7 +10,7 @@ declarations, removed when the check is done, so the world is left as it was fou
 from __future__ import annotations
 
 from collections.abc import Iterator, Sequence
-from contextlib import contextmanager
+from contextlib import AbstractContextManager, contextmanager
 from dataclasses import dataclass
 
 import numpy as np
@@ -74,11 +74,23 @@ class CollisionChecker:
         return self.world.scene_graph.collision_filter_manager(context)
 
     @contextmanager
-    def holding(self, attachment: Attachment | None, ignore: Sequence[str] = ()) -> Iterator[None]:
+    def _filtered(self, declarations: Sequence[CollisionFilterDeclaration]) -> Iterator[None]:
+        """While in the block, the `declarations` apply (transient: removed afterwards, the
+        model as it was)."""
+        manager = self._manager()
+        ids = [manager.ApplyTransient(d) for d in declarations]
+        try:
+            yield
+        finally:
+            for declaration in reversed(ids):
+                manager.RemoveDeclaration(declaration)
+
+    def holding(
+        self, attachment: Attachment | None, ignore: Sequence[str] = ()
+    ) -> AbstractContextManager[None]:
         """While in the block, `attachment`'s object counts against the environment (not the
         gripper), and the bodies in `ignore` do not count against the gripper."""
-        manager = self._manager()
-        ids = []
+        declarations = []
         if attachment is not None:
             held = GeometrySet(self._geometries[attachment.body])
             others = GeometrySet(
@@ -89,60 +101,34 @@ class CollisionChecker:
                     for g in ids
                 ]
             )
-            ids.append(
-                manager.ApplyTransient(CollisionFilterDeclaration().AllowBetween(held, others))
-            )
-            ids.append(
-                manager.ApplyTransient(
-                    CollisionFilterDeclaration().ExcludeBetween(held, self._gripper)
-                )
-            )
+            declarations.append(CollisionFilterDeclaration().AllowBetween(held, others))
+            declarations.append(CollisionFilterDeclaration().ExcludeBetween(held, self._gripper))
         for name in ignore:
             ignored = GeometrySet(self._geometries[name])
-            ids.append(
-                manager.ApplyTransient(
-                    CollisionFilterDeclaration().ExcludeBetween(ignored, self._gripper)
-                )
-            )
-        try:
-            yield
-        finally:
-            for declaration in reversed(ids):
-                manager.RemoveDeclaration(declaration)
+            declarations.append(CollisionFilterDeclaration().ExcludeBetween(ignored, self._gripper))
+        return self._filtered(declarations)
 
-    @contextmanager
-    def without(self, names: Sequence[str]) -> Iterator[None]:
+    def without(self, names: Sequence[str]) -> AbstractContextManager[None]:
         """While in the block, the bodies in `names` collide with nothing (an optimiser that
         cannot move a held object should not be constrained by where it was left)."""
-        manager = self._manager()
         everything = GeometrySet(
             self._robot + [g for ids in self._geometries.values() for g in ids]
         )
-        ids = [
-            manager.ApplyTransient(
+        return self._filtered(
+            [
                 CollisionFilterDeclaration().ExcludeBetween(
                     GeometrySet(self._geometries[n]), everything
                 )
-            )
-            for n in names
-        ]
-        try:
-            yield
-        finally:
-            for declaration in reversed(ids):
-                manager.RemoveDeclaration(declaration)
+                for n in names
+            ]
+        )
 
-    @contextmanager
-    def without_self(self) -> Iterator[None]:
+    def without_self(self) -> AbstractContextManager[None]:
         """While in the block, the arm's links do not collide with one another (what holds a
         start the simulator let the arm fold into)."""
-        manager = self._manager()
-        robot = GeometrySet(self._robot)
-        declaration = manager.ApplyTransient(CollisionFilterDeclaration().ExcludeWithin(robot))
-        try:
-            yield
-        finally:
-            manager.RemoveDeclaration(declaration)
+        return self._filtered(
+            [CollisionFilterDeclaration().ExcludeWithin(GeometrySet(self._robot))]
+        )
 
     def grasp_pose(self, q: Joints) -> Pose:
         """X_WG at arm configuration `q` (the world's arm is left at `q`)."""

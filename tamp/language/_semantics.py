@@ -458,17 +458,7 @@ class Semantics:
             return expression.value
         if isinstance(expression, FunctionTerm):
             return self.function_values.get((expression.function, expression.args))
-        values = [self.number(o) for o in expression.operands]
-        if any(v is None for v in values):
-            return None
-        numbers = [v for v in values if v is not None]
-        if expression.operator == "+":
-            return math.fsum(numbers)
-        if expression.operator == "*":
-            return math.prod(numbers)
-        if expression.operator == "-":
-            return -numbers[0] if len(numbers) == 1 else numbers[0] - math.fsum(numbers[1:])
-        return numbers[0] / numbers[1] if numbers[1] else None
+        return expression.combine([self.number(o) for o in expression.operands])
 
     def transition(
         self, state: State, name: str, args: Sequence[str]

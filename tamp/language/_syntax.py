@@ -7,7 +7,8 @@ variable starts with ``?``, anything else names an object or constant. Every nod
 
 from __future__ import annotations
 
-from collections.abc import Iterator, Mapping
+import math
+from collections.abc import Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 
@@ -171,6 +172,20 @@ class Arithmetic:
     operator: str
     operands: tuple[NumericExpression, ...]
     location: SourceLocation | None = field(default=None, compare=False, repr=False)
+
+    def combine(self, values: Sequence[float | None]) -> float | None:
+        """The operator applied to its operands' `values` (None if one is unknown, or for a
+        division by zero)."""
+        if any(v is None for v in values):
+            return None
+        numbers = [v for v in values if v is not None]
+        if self.operator == "+":
+            return math.fsum(numbers)
+        if self.operator == "*":
+            return math.prod(numbers)
+        if self.operator == "-":
+            return -numbers[0] if len(numbers) == 1 else numbers[0] - math.fsum(numbers[1:])
+        return numbers[0] / numbers[1] if numbers[1] else None
 
 
 NumericExpression = NumericConstant | FunctionTerm | Arithmetic
