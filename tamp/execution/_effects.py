@@ -8,12 +8,12 @@ from dataclasses import dataclass
 from typing import Any
 
 from tamp.errors import UnsupportedFeatureError
-from tamp.language import Domain
-from tamp.language._syntax import (
+from tamp.language import (
     AddEffect,
     ConditionalEffect,
     ConjunctiveEffect,
     DeleteEffect,
+    Domain,
     Effect,
     UniversalEffect,
 )

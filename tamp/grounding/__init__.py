@@ -7,7 +7,8 @@ compiled away; derived predicates become ground axioms evaluated per state, stra
 """
 
 from tamp.grounding._ground import ground
-from tamp.grounding._normalize import GOAL_PREDICATE
+from tamp.grounding._join import Database, Join
+from tamp.grounding._normalize import GOAL_PREDICATE, Literal
 from tamp.grounding._task import (
     AxiomEvaluator,
     GroundAction,
@@ -21,11 +22,14 @@ from tamp.grounding._task import (
 __all__ = [
     "GOAL_PREDICATE",
     "AxiomEvaluator",
+    "Database",
     "GroundAction",
     "GroundAxiom",
     "GroundConditionalEffect",
     "GroundTask",
     "GroundingStatistics",
+    "Join",
+    "Literal",
     "bits",
     "ground",
 ]

@@ -39,11 +39,12 @@ from tamp.language import (
     NumericExpression,
     Or,
     Parameter,
+    StratificationFailure,
     Task,
     UniversalEffect,
     is_variable,
+    stratify,
 )
-from tamp.language._strata import StratificationFailure, stratify
 
 GOAL_PREDICATE = "@goal"
 

@@ -18,8 +18,7 @@ import numpy as np
 
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from tamp.kinematics._ik import Kinematics
-from tamp.motion import JointSpace, MotionProblem
-from tamp.motion._space import Array
+from tamp.motion import Array, JointSpace, MotionProblem
 from worlds.mass import bounding_radius
 from worlds.robot import HAND_LINK, X_HandGrasp
 

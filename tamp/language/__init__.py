@@ -8,7 +8,8 @@ Every error in a user's file is a `tamp.errors.ParseError` that names the file, 
 from tamp.language._domain import parse_domain
 from tamp.language._printer import domain_to_pddl, problem_to_pddl
 from tamp.language._problem import parse_problem
-from tamp.language._semantics import Semantics, ValidationResult, validate_plan
+from tamp.language._semantics import GroundAtom, Semantics, ValidationResult, validate_plan
+from tamp.language._strata import StratificationFailure, stratify
 from tamp.language._streams import (
     FunctionDeclaration,
     PredicateDeclaration,
@@ -82,6 +83,7 @@ __all__ = [
     "Function",
     "FunctionDeclaration",
     "FunctionTerm",
+    "GroundAtom",
     "Imply",
     "Metric",
     "Not",
@@ -93,6 +95,7 @@ __all__ = [
     "PredicateDeclaration",
     "Problem",
     "Semantics",
+    "StratificationFailure",
     "StreamDeclaration",
     "StreamFile",
     "Task",
@@ -113,5 +116,6 @@ __all__ = [
     "parse_streams",
     "parse_task",
     "problem_to_pddl",
+    "stratify",
     "validate_plan",
 ]

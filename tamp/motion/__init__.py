@@ -13,11 +13,12 @@ problem for the Panda in a Drake world.
 
 from tamp.motion._config import PLANNERS, MotionConfig
 from tamp.motion._plan import MotionResult, MotionStatus, plan_motion
-from tamp.motion._space import Conf, JointSpace, MotionProblem, path_sweep
+from tamp.motion._space import Array, Conf, JointSpace, MotionProblem, path_sweep
 from tamp.motion._timing import JointLimits, TimedTrajectory, retime
 
 __all__ = [
     "PLANNERS",
+    "Array",
     "Conf",
     "JointLimits",
     "JointSpace",

@@ -16,9 +16,7 @@ import time
 from pathlib import Path
 
 from tamp.errors import BackendUnavailableError, PlannerError
-from tamp.language import Task
-from tamp.language._printer import domain_to_pddl, problem_to_pddl
-from tamp.language._semantics import validate_plan
+from tamp.language import Task, domain_to_pddl, problem_to_pddl, validate_plan
 from tamp.search._config import PlannerConfig
 from tamp.search._result import PlanResult, PlanStatistics, PlanStatus, PlanStep
 

@@ -21,7 +21,7 @@ from dataclasses import dataclass, replace
 
 from tamp.deadline import Deadline
 from tamp.errors import DeadlineExceeded, PlannerError
-from tamp.grounding._join import Database
+from tamp.grounding import Database
 from tamp.search import PlanResult, PlanStep, plan
 from tamp.streams._config import SolveConfig
 from tamp.streams._context import SolveContext

@@ -14,8 +14,7 @@ from typing import Any
 import numpy as np
 
 from tamp.deadline import Deadline
-from tamp.language import OBJECT, Parameter, StreamDeclaration
-from tamp.language._semantics import GroundAtom
+from tamp.language import OBJECT, GroundAtom, Parameter, StreamDeclaration
 from tamp.search import PlanStep
 from tamp.streams._bindings import Binding
 from tamp.streams._problem import StreamProblem

@@ -13,10 +13,8 @@ from collections import defaultdict
 from collections.abc import Iterator
 from dataclasses import dataclass, field
 
-from tamp.grounding._join import Database, Join
-from tamp.grounding._normalize import Literal
-from tamp.language import Atom, Parameter, Problem, StreamDeclaration, Task, TypedObject
-from tamp.language._semantics import GroundAtom
+from tamp.grounding import Database, Join, Literal
+from tamp.language import Atom, GroundAtom, Parameter, Problem, StreamDeclaration, Task, TypedObject
 from tamp.streams._context import SolveContext, StreamResult
 
 

@@ -20,8 +20,7 @@ import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 
-from tamp.language import Semantics
-from tamp.language._semantics import GroundAtom
+from tamp.language import GroundAtom, Semantics
 from tamp.search import PlanStep
 from tamp.streams._config import SolveConfig
 from tamp.streams._context import SolveContext, StreamResult
