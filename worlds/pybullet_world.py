@@ -399,6 +399,39 @@ class PyBulletWorld:
                 touching.add(name)
         return touching
 
+    def touching(self, a: str, b: str, distance: float = 0.002) -> bool:
+        """Whether bodies `a` and `b` ("robot" for the robot) are within `distance` metres."""
+        ids = [self.robot if n == "robot" else self.bodies[n] for n in (a, b)]
+        return bool(p.getClosestPoints(ids[0], ids[1], distance, physicsClientId=self.client))
+
+    def grasped(self, name: str) -> bool:
+        """Whether either finger touches body `name` (within a millimetre)."""
+        body = self.bodies[name]
+        return any(
+            p.getClosestPoints(
+                self.robot,
+                body,
+                0.001,
+                linkIndexA=self.robot_links[link],
+                physicsClientId=self.client,
+            )
+            for link in FINGER_LINKS
+        )
+
+    def pinched(self, name: str, distance: float = 0.002) -> bool:
+        """Whether both fingers touch body `name`: it is held."""
+        body = self.bodies[name]
+        return all(
+            p.getClosestPoints(
+                self.robot,
+                body,
+                distance,
+                linkIndexA=self.robot_links[link],
+                physicsClientId=self.client,
+            )
+            for link in FINGER_LINKS
+        )
+
     def robot_collisions(self, padding: float = 0.0) -> list[str]:
         """The bodies some moving robot link is within `padding` of (penetrating when 0)."""
         return sorted(name for name, d in self.robot_distances(padding).items() if d < padding)

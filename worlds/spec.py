@@ -22,15 +22,12 @@ each link has a `parent` and a `joint`). Every error names the file, line, colum
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any, TypeVar
-
-import yaml
 
 from tamp.errors import SourceLocation, SpecError
 from worlds.pose import IDENTITY, Pose, Vector
+from worlds.reader import Node, Reader, read_text
 
 RGBA = tuple[float, float, float, float]
 
@@ -176,108 +173,12 @@ class WorldSpec:
 # --- Reading ----------------------------------------------------------------------------------
 
 
-@dataclass
-class _Node:
-    value: Any
-    location: SourceLocation
-    path: str
-
-
-T = TypeVar("T")
-
-
-class _Reader:
-    def __init__(self, file: str) -> None:
-        self.file = file
-        self.locations: dict[str, SourceLocation] = {}
-        self._constructor = yaml.SafeLoader("")  # turns scalar nodes into numbers, strings, ...
-
-    def wrap(self, node: yaml.Node, path: str) -> _Node:
-        location = SourceLocation(self.file, node.start_mark.line + 1, node.start_mark.column + 1)
-        self.locations[path] = location
-        if isinstance(node, yaml.MappingNode):
-            value: Any = {}
-            for key_node, value_node in node.value:
-                key = str(key_node.value)
-                if key in value:
-                    raise SpecError(
-                        "this key appears twice", location, f"{path}.{key}" if path else key
-                    )
-                value[key] = self.wrap(value_node, f"{path}.{key}" if path else key)
-            return _Node(value, location, path)
-        if isinstance(node, yaml.SequenceNode):
-            return _Node(
-                [self.wrap(n, f"{path}[{i}]") for i, n in enumerate(node.value)], location, path
-            )
-        return _Node(self._constructor.construct_object(node), location, path)
-
-    def fail(self, node: _Node, message: str) -> SpecError:
-        return SpecError(message, node.location, node.path)
-
-    def mapping(
-        self, node: _Node, required: Sequence[str], optional: Sequence[str] = ()
-    ) -> dict[str, _Node]:
-        if not isinstance(node.value, dict):
-            raise self.fail(
-                node, f"expected a mapping with keys {', '.join(required) or ', '.join(optional)}"
-            )
-        allowed = set(required) | set(optional)
-        for key, child in node.value.items():
-            if key not in allowed:
-                raise SpecError(
-                    f"unknown key '{key}'; expected one of {', '.join(sorted(allowed))}",
-                    child.location,
-                    child.path,
-                )
-        for key in required:
-            if key not in node.value:
-                raise self.fail(node, f"missing key '{key}'")
-        return dict(node.value)
-
-    def number(self, node: _Node) -> float:
-        if isinstance(node.value, bool) or not isinstance(node.value, int | float):
-            raise self.fail(node, f"expected a number, found {node.value!r}")
-        return float(node.value)
-
-    def positive(self, node: _Node) -> float:
-        value = self.number(node)
-        if value <= 0:
-            raise self.fail(node, f"expected a positive number, found {value}")
-        return value
-
-    def numbers(self, node: _Node, count: int) -> tuple[float, ...]:
-        if not isinstance(node.value, list) or len(node.value) != count:
-            raise self.fail(node, f"expected a list of {count} numbers")
-        return tuple(self.number(n) for n in node.value)
-
-    def interval(self, node: _Node) -> tuple[float, float]:
-        low, high = self.numbers(node, 2)
-        if low > high:
-            raise self.fail(node, f"the interval [{low}, {high}] is empty")
-        return low, high
-
-    def text(self, node: _Node) -> str:
-        if not isinstance(node.value, str) or not node.value:
-            raise self.fail(node, f"expected a name, found {node.value!r}")
-        return node.value
-
-    def named(self, node: _Node, read: Callable[[str, _Node], T]) -> Iterator[T]:
-        if node.value is None:
-            return
-        if not isinstance(node.value, dict):
-            raise self.fail(node, "expected a mapping from names to entries")
-        for name, child in node.value.items():
-            yield read(name, child)
+class _SpecReader(Reader):
+    """The world spec's schema, on the strict reader."""
 
     # -- the schema --
 
-    def pose(self, node: _Node) -> Pose:
-        keys = self.mapping(node, (), ("xyz", "rpy"))
-        xyz = self.numbers(keys["xyz"], 3) if "xyz" in keys else (0.0, 0.0, 0.0)
-        rpy = self.numbers(keys["rpy"], 3) if "rpy" in keys else (0.0, 0.0, 0.0)
-        return Pose.from_rpy(xyz, rpy)
-
-    def part(self, node: _Node, folder: Path) -> Part:
+    def part(self, node: Node, folder: Path) -> Part:
         keys = self.mapping(
             node, (), ("box", "cylinder", "mesh", "scale", "decompose", "at", "name", "color")
         )
@@ -320,14 +221,14 @@ class _Reader:
             color,  # type: ignore[arg-type]
         )
 
-    def parts(self, node: _Node, folder: Path) -> tuple[Part, ...]:
+    def parts(self, node: Node, folder: Path) -> tuple[Part, ...]:
         if not isinstance(node.value, list):
             raise self.fail(node, "expected a list of parts")
         if not node.value:
             raise self.fail(node, "a link needs at least one part: it has no collision geometry")
         return tuple(self.part(n, folder) for n in node.value)
 
-    def joint(self, node: _Node) -> Joint:
+    def joint(self, node: Node) -> Joint:
         keys = self.mapping(node, ("type", "axis", "range"), ("origin", "initial"))
         kind = self.text(keys["type"])
         if kind not in ("revolute", "prismatic"):
@@ -344,7 +245,7 @@ class _Reader:
         origin = self.pose(keys["origin"]) if "origin" in keys else Pose()
         return Joint(kind, axis, origin, lower, upper, initial)  # type: ignore[arg-type]
 
-    def body(self, name: str, node: _Node, folder: Path, movable: bool) -> Body:
+    def body(self, name: str, node: Node, folder: Path, movable: bool) -> Body:
         optional = ["pose", "mass", "parts", "links", "region"]
         keys = self.mapping(node, (), optional)
         if ("parts" in keys) == ("links" in keys):
@@ -379,7 +280,7 @@ class _Reader:
             name, links, movable, self.pose(keys["pose"]) if "pose" in keys else Pose(), region
         )
 
-    def link(self, name: str, node: _Node, folder: Path) -> Link:
+    def link(self, name: str, node: Node, folder: Path) -> Link:
         keys = self.mapping(node, ("parts",), ("mass", "parent", "joint", "friction"))
         parent = self.text(keys["parent"]) if "parent" in keys else None
         if (parent is None) != ("joint" not in keys):
@@ -393,7 +294,7 @@ class _Reader:
             self.positive(keys["friction"]) if "friction" in keys else None,
         )
 
-    def region(self, node: _Node) -> Region:
+    def region(self, node: Node) -> Region:
         keys = self.mapping(node, ("x", "y"), ("yaw", "z"))
         return Region(
             self.interval(keys["x"]),
@@ -402,7 +303,7 @@ class _Reader:
             self.number(keys["z"]) if "z" in keys else 0.0,
         )
 
-    def robot(self, node: _Node) -> Robot:
+    def robot(self, node: Node) -> Robot:
         keys = self.mapping(node, (), ("urdf", "base", "home"))
         return Robot(
             self.text(keys["urdf"]) if "urdf" in keys else Robot.urdf,
@@ -410,7 +311,7 @@ class _Reader:
             self.numbers(keys["home"], 7) if "home" in keys else Robot.home,
         )
 
-    def table(self, node: _Node) -> Table:
+    def table(self, node: Node) -> Table:
         keys = self.mapping(node, (), ("size", "thickness", "center"))
         size = self.numbers(keys["size"], 2) if "size" in keys else Table.size
         if min(size) <= 0:
@@ -424,18 +325,8 @@ class _Reader:
 
 def parse_world(text: str, file: str = "<string>", folder: Path | None = None) -> WorldSpec:
     """Read a world spec. Raises `SpecError` naming the file, line, column and key."""
-    reader = _Reader(file)
-    try:
-        root = yaml.compose(text)
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        location = (
-            SourceLocation(file, mark.line + 1, mark.column + 1) if mark is not None else None
-        )
-        raise SpecError(f"not valid YAML: {getattr(error, 'problem', error)}", location) from None
-    if root is None:
-        raise SpecError("the file is empty", SourceLocation(file, 1, 1))
-    node = reader.wrap(root, "")
+    reader = _SpecReader(file)
+    node = reader.parse(text)
     keys = reader.mapping(node, ("name", "objects"), ("robot", "table", "fixtures", "variants"))
     base = folder if folder is not None else Path(file).parent
     fixtures = (
@@ -473,8 +364,4 @@ def parse_world(text: str, file: str = "<string>", folder: Path | None = None) -
 
 def load_world(path: str | Path) -> WorldSpec:
     path = Path(path)
-    try:
-        text = path.read_text()
-    except OSError as error:
-        raise SpecError(f"cannot read {path}: {error.strerror or error}") from None
-    return parse_world(text, str(path), path.parent)
+    return parse_world(read_text(path), str(path), path.parent)
