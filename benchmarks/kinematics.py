@@ -24,9 +24,7 @@ from pathlib import Path
 import numpy as np
 from provenance import table, write_result
 
-from tamp.kinematics import IkConfig
-from tamp.kinematics._grasps import sample_grasps
-from tamp.kinematics._placements import sample_placements
+from tamp.kinematics import IkConfig, sample_grasps, sample_placements
 from worlds.tasks import TASKS, sample_task
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -35,7 +35,7 @@ def _spin() -> None:
 
 
 def episode(task: str, seed: int, budget: str) -> dict[str, Any]:
-    from skills.episode import EpisodeConfig, report_json, run_task
+    from learning.episode import EpisodeConfig, report_json, run_task
     from tamp.execution import RunConfig
 
     run = RunConfig().counted() if budget == "counted" else RunConfig()

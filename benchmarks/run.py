@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def episode(task: str, seed: int) -> dict[str, Any]:
-    from skills.episode import EpisodeConfig, report_json, run_task
+    from learning.episode import EpisodeConfig, report_json, run_task
 
     instance, report = run_task(EpisodeConfig(task=task, seed=seed))
     return report_json(instance, report)

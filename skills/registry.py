@@ -19,11 +19,9 @@ from skills.observation import ObservationSpec
 from skills.section import Section
 from skills.skill import LearnedSkill, Policy, Recorder, SectionResult
 from tamp.errors import SkillError
-from tamp.execution import CLASSICAL, Handoff, LearnedHandler
+from tamp.execution import Handoff, LearnedHandler, RobotTaskInstance
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TaskInstance
-from worlds.tasks._success import pinched, touching
 
 
 class SkillRegistry:
@@ -44,8 +42,6 @@ class SkillRegistry:
     ) -> LearnedSkill:
         """Bind learned action `action` to a policy (made per section). The observation
         defaults to the action's object parameters relative to the gripper."""
-        if action in CLASSICAL:
-            raise SkillError(f"'{action}' is a classical action: it follows its planned trajectory")
         skill = LearnedSkill(action, policy, observation, control or ControlConfig())
         self._learned[action] = skill
         return skill
@@ -65,7 +61,7 @@ class SkillRegistry:
 
     def handler(
         self,
-        instance: TaskInstance,
+        instance: RobotTaskInstance,
         rng: np.random.Generator,
         recorder: Recorder | None = None,
     ) -> LearnedHandler:
@@ -73,6 +69,11 @@ class SkillRegistry:
         its registered policy for one section of `instance`."""
         for name in instance.definition.learned:
             self.learned(name)  # fail before the episode starts, not at its first handoff
+        for name in self._learned:
+            if name in instance.definition.classical:
+                raise SkillError(
+                    f"'{name}' is a classical action: it follows its planned trajectory"
+                )
 
         def handle(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
             skill = self.learned(action.name)
@@ -102,7 +103,7 @@ class SkillRegistry:
         if not result.success:
             # A section cut short leaves the hand against something; the replan cannot
             # start a motion in collision.
-            holding = any(pinched(world, body.name) for body in world.spec.objects)
+            holding = any(world.pinched(body.name) for body in world.spec.objects)
             retreat(world, self.retreat, 1.0 if holding else -1.0, control)
             return
         # A handle or lid edge still in the fingers: the effects hold, but no motion can start
@@ -112,9 +113,9 @@ class SkillRegistry:
         # socket (docs/experiments.md, leave-released). Not before a learned action that goes on from
         # the hand's place (Coffee's close after its insert).
         bodies = (*world.spec.objects, *world.spec.fixtures)
-        if any(pinched(world, body.name) for body in world.spec.fixtures) or (
+        if any(world.pinched(body.name) for body in world.spec.fixtures) or (
             last
             and section.releases
-            and any(touching(world, "robot", body.name, self.clearance) for body in bodies)
+            and any(world.touching("robot", body.name, self.clearance) for body in bodies)
         ):
             let_go(world, self.retreat, control)

@@ -1,59 +1,47 @@
 """A handoff section: one learned action of a plan, bound to a task instance.
 
-It says what the action acts on (its object parameters and the bodies they name), when it has
-succeeded (the facts it adds that the task can test on the physics state, and an empty hand
-when it adds ``HandEmpty``), and how many control steps it may take.
+It says what the action acts on (its object parameters and the bodies they name: the object in
+the hand, if it carries one, and what it acts on), when it has succeeded (the facts it adds that
+the task can test on the physics state, and an empty hand when it adds the task's hand-empty
+fact), and how many control steps it may take.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import cache
-from pathlib import Path
 
-from tamp.execution import GroundEffect, ground_effects
-from tamp.language import Domain, load_domain
+from tamp.execution import GroundEffect, RobotTaskInstance, ground_effects
 from tamp.streams import PlanAction
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TaskDefinition, TaskInstance
-from worlds.tasks._success import grasped
-
-
-@cache
-def _domain(path: Path) -> Domain:
-    return load_domain(path)
-
-
-def task_domain(instance: TaskInstance) -> Domain:
-    """The task's PDDL domain (read once per process)."""
-    return definition_domain(instance.definition)
-
-
-def definition_domain(definition: TaskDefinition) -> Domain:
-    """The PDDL domain of task `definition` (read once per process)."""
-    return _domain(definition.folder / "domain.pddl")
 
 
 @dataclass(frozen=True)
 class Section:
-    instance: TaskInstance = field(repr=False)
+    instance: RobotTaskInstance = field(repr=False)
     action: PlanAction
     bound: Mapping[str, str]
     """Each object parameter of the action (without ``?``) -> the body it names."""
     facts: tuple[str, ...]
     """The added facts the task tests on the physics state (its `achievements`)."""
     releases: bool
-    """The action adds ``HandEmpty``: it ends with nothing in the hand."""
+    """The action adds the hand-empty fact: it ends with nothing in the hand."""
     step_limit: int
     effects: tuple[GroundEffect, ...] = field(repr=False, default=())
+    held: str | None = None
+    """The object the action carries, when its start has the hand carry one (the first
+    parameter that names a movable object)."""
+    holder: str = ""
+    """What the action acts on: the last parameter naming a body other than `held` (the peg,
+    the lid's machine, the drawer's cabinet)."""
 
     @classmethod
-    def of(cls, instance: TaskInstance, action: PlanAction, step_limit: int) -> Section:
-        domain = task_domain(instance)
+    def of(cls, instance: RobotTaskInstance, action: PlanAction, step_limit: int) -> Section:
+        definition = instance.definition
+        domain = definition.domain
         schema = next((a for a in domain.actions if a.name == action.name), None)
         if schema is None:
-            raise ValueError(f"task {instance.definition.name!r} has no action {action.name!r}")
+            raise ValueError(f"task {definition.name!r} has no action {action.name!r}")
         bodies = {b.name for b in instance.spec.bodies}
         bound = {
             p.name.lstrip("?"): name
@@ -61,10 +49,18 @@ class Section:
             if name in bodies
         }
         effects = ground_effects(domain, action)
-        tests = {fact.lower(): fact for fact in instance.definition.achievements}
+        tests = {fact.lower(): fact for fact in definition.achievements}
         facts = tuple(tests[e.fact] for e in effects if e.added and e.fact in tests)
-        releases = any(e.added and e.predicate == "handempty" for e in effects)
-        return cls(instance, action, bound, facts, releases, step_limit, effects)
+        empty = definition.vocabulary.hand_empty.lower()
+        releases = any(e.added and e.predicate == empty for e in effects)
+        spec = definition.pre_actions.get(action.name)
+        movable = {b.name for b in instance.spec.objects}
+        held = None
+        if spec is None or spec.holding:
+            held = next((b for b in bound.values() if b in movable), None)
+        others = [b for b in bound.values() if b != held]
+        holder = others[-1] if others else ""
+        return cls(instance, action, bound, facts, releases, step_limit, effects, held, holder)
 
     @property
     def name(self) -> str:
@@ -75,4 +71,4 @@ class Section:
         achievements = self.instance.definition.achievements
         if not all(achievements[fact](world) for fact in self.facts):
             return False
-        return not (self.releases and any(grasped(world, b.name) for b in world.spec.objects))
+        return not (self.releases and any(world.grasped(b.name) for b in world.spec.objects))

@@ -8,8 +8,8 @@ import pytest
 
 if TYPE_CHECKING:
     from tamp.streams import PlanAction
+    from tamp.tasks import TaskInstance
     from worlds.pybullet_world import PyBulletWorld
-    from worlds.tasks import TaskInstance
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples" / "pddl"
@@ -23,9 +23,9 @@ def examples() -> Path:
 @pytest.fixture(scope="module")
 def square() -> TaskInstance:
     """Square, seed 0: the robot task the execution and skill tests run."""
-    from worlds.tasks import TASKS, sample_task
+    from tamp.tasks import load_task, sample_task
 
-    return sample_task(TASKS["square"], 0)
+    return sample_task(load_task("square"), 0)
 
 
 @pytest.fixture(scope="module")

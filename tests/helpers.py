@@ -11,7 +11,7 @@ from learning.datasets.hdf5 import Demo
 from tamp.language import Task, load_task, parse_task
 
 if TYPE_CHECKING:
-    from learning.bc.policy import TrainedPolicy
+    from learning.policy import TrainedPolicy
 
 ROOT = Path(__file__).resolve().parent.parent
 EXAMPLES = ROOT / "examples" / "pddl"
@@ -75,9 +75,9 @@ def untrained_square_policy(seed: int = 0) -> TrainedPolicy:
     """A small untrained BC policy for Square's insert, with non-trivial normalisation."""
     import torch
 
-    from learning.bc.data import Normalizer
-    from learning.bc.network import NetworkConfig
-    from learning.bc.policy import TrainedPolicy
+    from learning.features import Normalizer
+    from learning.network import NetworkConfig
+    from learning.policy import TrainedPolicy
     from skills.observation import ObservationSpec
 
     rng = np.random.default_rng(seed)

@@ -273,9 +273,10 @@ def test_run_lists_each_plans_handoffs_under_it() -> None:
 
     # Coffee Preparation's first plan hands off place-on only: the loop replans after it.
     plan = ("move", "pick", "move_holding", "place-on", "move", "open-drawer", "open-lid")
-    assert _first_section(plan) == ["place-on"]
-    assert _first_section(("move_holding", "insert", "close")) == ["insert", "close"]
-    assert _first_section(("move", "pick")) == []
+    classical = {"move", "move_holding", "pick", "place"}
+    assert _first_section(plan, classical) == ["place-on"]
+    assert _first_section(("move_holding", "insert", "close"), classical) == ["insert", "close"]
+    assert _first_section(("move", "pick"), classical) == []
 
 
 BC = ("train", "bc", "square", "--data", "x.hdf5", "--action", "insert", "--out", "o")
@@ -473,8 +474,8 @@ def test_train_bc_without_the_relative_pose(
 ) -> None:
     import numpy as np
 
-    from learning.bc.policy import TrainedPolicy
     from learning.datasets import DemoWriter
+    from learning.policy import TrainedPolicy
 
     data = tmp_path / "demos.hdf5"
     writer = DemoWriter(data, {"env_name": "square"})

@@ -169,3 +169,44 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
 @pytest.mark.parametrize("module", ["tamp.tasks", "tamp.execution"])
 def test_the_layer_table_covers_every_module(module: str) -> None:
     assert all(layer(m) >= 1 for m, _ in modules())
+
+
+def _import_time_imports(path: Path) -> Iterator[str]:
+    """The imports `path` makes when it is imported: module level, not in a function or under
+    ``if TYPE_CHECKING``."""
+
+    def walk(body: list[ast.stmt]) -> Iterator[str]:
+        for node in body:
+            if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
+                continue
+            if isinstance(node, ast.Import):
+                yield from (alias.name for alias in node.names)
+            elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+                for alias in node.names:
+                    candidate = f"{node.module}.{alias.name}"
+                    exists = (ROOT / Path(*candidate.split("."))).with_suffix(".py").exists()
+                    yield candidate if exists else node.module
+            elif isinstance(node, ast.If | ast.Try):
+                yield from walk(node.body)
+                yield from walk(node.orelse)
+
+    yield from walk(ast.parse(path.read_text()).body)
+
+
+def test_no_modules_import_each_other_when_imported() -> None:
+    """Importing a module imports its packages' ``__init__`` first: a package whose
+    ``__init__`` imports a module that, at import time, needs the package back fails (or works
+    by import order alone)."""
+    known = {module for module, _ in modules()}
+    graph: dict[str, set[str]] = {}
+    for module, path in modules():
+        for target in _import_time_imports(path):
+            if not _ours(target):
+                continue
+            parts = target.split(".")
+            for size in range(1, len(parts) + 1):
+                other = ".".join(parts[:size])
+                if other in known and other != module and not module.startswith(other + "."):
+                    graph.setdefault(module, set()).add(other)
+    cycles = _cycles(graph)
+    assert not cycles, "\n".join(" <-> ".join(c) for c in cycles)

@@ -3,51 +3,20 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from learning.datasets import read_demos
 from learning.datasets.hdf5 import Demo, demo_file
+from learning.features import stack_history
 from skills.observation import CAMERAS, ObservationSpec
-from skills.section import definition_domain
-from tamp.errors import DatasetError
-from worlds.tasks import TASKS
-
-
-@dataclass(frozen=True)
-class Normalizer:
-    """x -> (x - mean) / std per feature; features that never vary keep std 1."""
-
-    mean: NDArray[np.float32]
-    std: NDArray[np.float32]
-
-    @classmethod
-    def fit(cls, x: NDArray[Any]) -> Normalizer:
-        std = x.std(axis=0)
-        return cls(
-            x.mean(axis=0).astype(np.float32), np.where(std < 1e-6, 1.0, std).astype(np.float32)
-        )
-
-    def apply(self, x: NDArray[Any]) -> NDArray[np.float32]:
-        return ((x - self.mean) / self.std).astype(np.float32)
-
-    def invert(self, y: NDArray[Any]) -> NDArray[np.float32]:
-        return (y * self.std + self.mean).astype(np.float32)
-
-    def to_dict(self) -> dict[str, list[float]]:
-        return {"mean": self.mean.tolist(), "std": self.std.tolist()}
-
-    @classmethod
-    def from_dict(cls, values: Mapping[str, Sequence[float]]) -> Normalizer:
-        return cls(
-            np.asarray(values["mean"], dtype=np.float32),
-            np.asarray(values["std"], dtype=np.float32),
-        )
+from tamp.errors import DatasetError, TampError
+from tamp.execution import RobotTask
+from tamp.tasks import load_task
 
 
 @dataclass(frozen=True)
@@ -76,31 +45,13 @@ class SectionData:
         return len(self.actions)
 
 
-def stack_history(frames: NDArray[np.float32], history: int) -> NDArray[np.float32]:
-    """(T, D) observations of one section -> (T, D * (1 + history)): each followed by the
-    changes over its last `history` steps, newest first (zero before the section starts).
-
-    The changes let a policy see what one observation cannot: that the object has stopped
-    moving (a scripted expert lets go after a few steps stuck).
-    """
-    if history == 0:
-        return frames
-    padded = np.concatenate([np.repeat(frames[:1], history, axis=0), frames])
-    T = len(frames)
-    deltas = [
-        padded[history - k + 1 : history - k + 1 + T] - padded[history - k : history - k + T]
-        for k in range(1, history + 1)
-    ]
-    return np.concatenate([frames, *deltas], axis=1).astype(np.float32)
-
-
 def observation_spec(
-    task: str, action: str, keys: Sequence[str], image_size: int = 84, relative: bool = True
+    task: RobotTask, action: str, keys: Sequence[str], image_size: int = 84, relative: bool = True
 ) -> ObservationSpec:
     """The spec a section's observation `keys` were recorded with: the action's object
     parameters that appear in them, in the PDDL schema's order (`LearnedSkill`'s default);
     `relative` as in `ObservationSpec`."""
-    schema = next(a for a in definition_domain(TASKS[task]).actions if a.name == action)
+    schema = next(a for a in task.domain.actions if a.name == action)
     objects = tuple(
         p.name.lstrip("?") for p in schema.parameters if f"{p.name.lstrip('?')}_pos" in keys
     )
@@ -137,23 +88,33 @@ def load_sections(
     max_demos: int | None = None,
     history: int = 0,
     relative: bool = True,
+    task: str | RobotTask | None = None,
 ) -> SectionData:
     """The sections of learned action `action` in the demo files `paths`, in file order (the
     first `max_demos` of them, if given); only the successful ones unless told otherwise; each
     observation followed by its last `history` changes (`stack_history`); `relative` as in
-    `ObservationSpec`."""
+    `ObservationSpec`; `task` the task the demos are of (a name or folder, `load_task`; by
+    default the one they record, which must then be a built-in task)."""
     demos = select_sections(paths, action, successful_only=successful_only, max_demos=max_demos)
     where = ", ".join(str(p) for p in paths)
     tasks = {d.task for d in demos}
     if len(tasks) > 1:
         raise DatasetError(f"the files mix tasks {sorted(tasks)}; train on one task", where)
-    task = demos[0].task
-    if task not in TASKS:
-        raise DatasetError(f"the demos are of task {task!r}, which this stack does not know", where)
+    recorded = demos[0].task
+    try:
+        definition = (
+            load_task(recorded)
+            if task is None
+            else (load_task(task) if isinstance(task, str) else task)
+        )
+    except TampError as error:
+        raise DatasetError(f"the demos are of task {recorded!r}: {error}", where) from None
+    if definition.name != recorded:
+        raise DatasetError(f"the demos are of task {recorded!r}, not {definition.name!r}", where)
     keys = sorted(demos[0].observations)
     images_of = [demos[0].observations[k] for k in keys if k.endswith("_image")]
     spec = observation_spec(
-        task, action, keys, images_of[0].shape[1] if images_of else 84, relative
+        definition, action, keys, images_of[0].shape[1] if images_of else 84, relative
     )
     for demo in demos:
         if sorted(demo.observations) != keys:
@@ -167,7 +128,7 @@ def load_sections(
         images = np.concatenate([d.observations[key][:-1] for d in demos]).astype(np.uint8)
     actions = np.concatenate([d.actions for d in demos]).astype(np.float32)
     seeds = tuple(d.seed for d in demos)
-    return SectionData(task, action, spec, low_dim, actions, images, len(demos), history, seeds)
+    return SectionData(recorded, action, spec, low_dim, actions, images, len(demos), history, seeds)
 
 
 def _flatten(spec: ObservationSpec, demo: Demo) -> NDArray[np.float32]:

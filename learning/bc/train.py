@@ -31,10 +31,11 @@ from typing import Any
 import numpy as np
 import torch
 
-from learning.bc.data import Normalizer, load_sections
-from learning.bc.network import NetworkConfig
-from learning.bc.policy import INPUT_CLIP, TrainedPolicy
+from learning.bc.data import load_sections
 from learning.curves import CsvLog, plot_curves
+from learning.features import Normalizer
+from learning.network import NetworkConfig
+from learning.policy import INPUT_CLIP, TrainedPolicy
 from learning.seeds import VALIDATION, SeedRanges, require_seeds, spans
 from tamp.errors import SkillError, require
 
@@ -45,6 +46,7 @@ COLUMNS = ("step", "loss", "eval_success", "eval_steps", "seconds")
 @dataclass(frozen=True)
 class BCConfig:
     task: str = "square"
+    """A built-in task's name or a task folder's path (`tamp.tasks.load_task`)."""
     action: str = "insert"
     """The learned action to train (its sections are the dataset)."""
     data: tuple[Path, ...] = ()
@@ -222,9 +224,8 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         max_demos=config.max_demos,
         history=config.history,
         relative=config.relative,
+        task=config.task,
     )
-    if data.task != config.task:
-        raise SkillError(f"the demos are of task {data.task!r}, not {config.task!r}")
     torch.manual_seed(config.seed)
     policy = TrainedPolicy.create(
         data.task,

@@ -14,8 +14,8 @@ import numpy as np
 from numpy.typing import NDArray
 
 from learning.datasets.hdf5 import Demo, DemoWriter
+from learning.episode import EpisodeConfig, run_task
 from learning.seeds import DEMONSTRATIONS, require_seeds
-from skills.episode import EpisodeConfig, run_task
 from skills.experts import ExpertConfig
 from skills.observation import Observation
 from skills.section import Section

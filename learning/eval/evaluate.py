@@ -16,10 +16,11 @@ from typing import Any
 
 import numpy as np
 
+from learning.episode import EpisodeConfig, report_json, run_task
 from learning.seeds import EVALUATION, SeedRange, SeedRanges, check_disjoint
-from skills.episode import EpisodeConfig, report_json, run_task
 from tamp.errors import require
 from tamp.execution import RunConfig
+from tamp.tasks import load_task
 
 
 @dataclass(frozen=True)
@@ -165,7 +166,7 @@ def evaluate(
         )
         for k in range(config.episodes)
     ]
-    from skills.episode import load_registry
+    from learning.episode import load_registry
 
     seen = policy_seeds(config)  # refused before any episode: a training score is no figure
     load_registry(episodes[0])  # bad skills fail here, once, not in every worker
@@ -182,7 +183,9 @@ def evaluate(
                 runs.append(run)
                 if progress is not None:
                     progress(run)
-    result = summarize(config.task, config.skills, runs, time.perf_counter() - start)
+    result = summarize(
+        load_task(config.task).name, config.skills, runs, time.perf_counter() - start
+    )
     ranges = {name: seeds.to_json() for name, seeds in seen.items()}
     return replace(result, seeds={"evaluated": config.seeds.to_json(), "policies": ranges})
 
@@ -192,11 +195,11 @@ def policy_seeds(config: EvalConfig) -> dict[str, SeedRanges]:
     if the evaluation's seeds overlap any of them."""
     if config.skills == "scripted" or not Path(config.skills).is_dir():
         return {}
-    from learning.bc.policy import TrainedPolicy
+    from learning.policy import TrainedPolicy
 
     seen = {}
     for path in sorted(Path(config.skills).glob("*.pt")):
-        seeds = TrainedPolicy.load(path, task=config.task).seeds
+        seeds = TrainedPolicy.load(path, task=load_task(config.task).name).seeds
         check_disjoint(config.seeds, seeds, str(path))
         seen[path.stem] = seeds
     return seen

@@ -31,9 +31,9 @@ import torch
 from numpy.typing import NDArray
 from torch import nn
 
-from learning.bc.data import Normalizer
-from learning.bc.network import GaussianPolicyNet, NetworkConfig
-from learning.bc.policy import TrainedPolicy
+from learning.features import Normalizer
+from learning.network import GaussianPolicyNet, NetworkConfig
+from learning.policy import TrainedPolicy
 from learning.rl.replay import Batch
 from skills.control import ACTION_DIM
 from skills.observation import ObservationSpec

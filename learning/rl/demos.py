@@ -12,8 +12,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
-from learning.bc.policy import TrainedPolicy
 from learning.datasets.hdf5 import Demo
+from learning.policy import TrainedPolicy
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 
 

@@ -32,16 +32,16 @@ import torch
 from gymnasium import spaces
 
 from learning.bc.data import observation_spec, select_sections
-from learning.bc.policy import TrainedPolicy
 from learning.curves import CsvLog, plot_curves
+from learning.policy import TrainedPolicy
 from learning.rl.agent import Agent, AgentConfig
 from learning.rl.demos import demo_episodes, mixed_batch
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
 from learning.scheduler import BACKENDS, STRATEGIES, SchedulerConfig, TampScheduler
 from learning.seeds import VALIDATION, SeedRange, SeedRanges, require_seeds, spans
 from skills.observation import Observation
-from tamp.errors import SkillError, mismatches, require
-from worlds.tasks import TASKS, VARIANTS
+from tamp.errors import SkillError, TampError, mismatches, require
+from tamp.tasks import VARIANTS, load_task
 
 COLUMNS = (
     "frame",
@@ -64,10 +64,11 @@ COLUMNS = (
 @dataclass(frozen=True)
 class RLConfig:
     task: str = "square"
+    """A built-in task's name or a task folder's path (`tamp.tasks.load_task`)."""
     action: str = ""
     """The learned action; empty: the task's first."""
     variant: str = "default"
-    """The task's placement ranges (`worlds.tasks.VARIANTS`): the section starts, the
+    """The task's placement ranges (`tamp.tasks.VARIANTS`): the section starts, the
     validations and the evaluations are all drawn from it."""
     bc: Path | None = None
     """The folder of BC policies (``<action>.pt``) to start from and stay near; None with
@@ -312,14 +313,14 @@ def _reference(config: RLConfig, action: str) -> TrainedPolicy | None:
     path = config.bc / f"{action}.pt"
     if not path.is_file():
         raise SkillError(f"{config.bc}: no BC policy for '{action}' (expected {path.name})")
-    return TrainedPolicy.load(path, action=action, task=config.task)
+    return TrainedPolicy.load(path, action=action, task=load_task(config.task).name)
 
 
 def _setting(config: RLConfig, action: str) -> dict[str, Any]:
     """What a checkpoint must match to be resumed: the task, its variant, the action and the
     agent's options. The frames may grow, and the workers change, between resumes."""
     return {
-        "task": config.task,
+        "task": load_task(config.task).name,
         "variant": config.variant,
         "action": action,
         **{f"agent.{k}": v for k, v in asdict(config.agent).items()},
@@ -328,9 +329,10 @@ def _setting(config: RLConfig, action: str) -> dict[str, Any]:
 
 def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None) -> RLResult:
     start = time.perf_counter()  # the scheduler's start-up counts as training time
-    definition = TASKS.get(config.task)
-    if definition is None:
-        raise SkillError(f"no task {config.task!r} (tasks: {', '.join(TASKS)})")
+    try:
+        definition = load_task(config.task)
+    except TampError as error:
+        raise SkillError(str(error)) from None
     action = config.action or definition.learned[0]
     if action not in definition.learned:
         raise SkillError(
@@ -526,10 +528,12 @@ def _agent(
     else:
         space = env.observation_space
         assert isinstance(space, spaces.Dict)
-        spec, history = observation_spec(config.task, action, list(space.spaces)), config.history
+        definition = load_task(config.task)
+        spec, history = observation_spec(definition, action, list(space.spaces)), config.history
         sample = {key: entry.sample() for key, entry in space.spaces.items()}
         size = len(spec.flatten(sample)) * (1 + history)
-    return Agent(config.agent, reference, spec, size, config.task, action, history, config.seed)
+    name = load_task(config.task).name
+    return Agent(config.agent, reference, spec, size, name, action, history, config.seed)
 
 
 def _features(agent: Agent, recent: list[Observation]) -> np.ndarray[Any, Any]:
@@ -554,7 +558,7 @@ def _evaluate(
 
     with tempfile.TemporaryDirectory() as folder:
         if fill not in ("", "scripted"):
-            for other in TASKS[config.task].learned:
+            for other in load_task(config.task).learned:
                 if other != action and (Path(fill) / f"{other}.pt").is_file():
                     shutil.copy(Path(fill) / f"{other}.pt", folder)
         policy.save(Path(folder) / f"{action}.pt")

@@ -48,8 +48,8 @@ from learning.scheduler.strategy import SamplingStrategy, make_strategy
 from learning.scheduler.worker import run_worker
 from skills.control import ACTION_DIM
 from skills.observation import Observation
-from tamp.errors import SchedulerError
-from worlds.tasks import TASKS
+from tamp.errors import SchedulerError, TampError
+from tamp.tasks import load_task
 
 _POLL = 0.5
 """Seconds between liveness checks while waiting on a queue."""
@@ -102,9 +102,10 @@ class TampScheduler(gymnasium.Env[dict[str, Any], NDArray[np.float32]]):
         backend: Backend | None = None,
     ) -> None:
         self.config = config = config or SchedulerConfig()
-        definition = TASKS.get(config.task)
-        if definition is None:
-            raise SchedulerError(f"no task {config.task!r} (tasks: {', '.join(TASKS)})")
+        try:
+            definition = load_task(config.task)
+        except TampError as error:
+            raise SchedulerError(str(error)) from None
         self.action = config.action or definition.learned[0]
         if self.action not in definition.learned:
             raise SchedulerError(

@@ -21,6 +21,7 @@ from collections.abc import Callable
 import numpy as np
 from numpy.typing import NDArray
 
+from learning.episode import EpisodeConfig, load_registry
 from learning.scheduler.backend import LinkBroken, WorkerEnd
 from learning.scheduler.config import SchedulerConfig
 from learning.scheduler.messages import (
@@ -32,14 +33,13 @@ from learning.scheduler.messages import (
     WorkerError,
 )
 from learning.seeds import rl_worker_seed
-from skills.episode import EpisodeConfig, load_registry
 from skills.observation import Observation, ObservationSpec, observe
 from skills.section import Section
 from skills.skill import SectionResult, Step
 from tamp.execution import Handoff, run_episode
 from tamp.streams import PlanAction
+from tamp.tasks import TaskInstance, load_task, sample_task
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, TaskInstance, sample_task
 
 
 class _EndEpisode(BaseException):
@@ -66,7 +66,8 @@ def run_worker(number: int, config: SchedulerConfig, link: WorkerEnd) -> None:
 class _Worker:
     def __init__(self, number: int, config: SchedulerConfig, link: WorkerEnd) -> None:
         self.number, self.config, self.link = number, config, link
-        self.action = config.action or TASKS[config.task].learned[0]
+        self.definition = load_task(config.task)
+        self.action = config.action or self.definition.learned[0]
         if config.fill != "scripted":
             import torch  # a trained fill policy: one thread, the other cores are other workers'
 
@@ -86,7 +87,7 @@ class _Worker:
     def serve(self) -> None:
         for k in itertools.count():
             seed = rl_worker_seed(self.number, self.config.first_episode + k)
-            instance = sample_task(TASKS[self.config.task], seed, self.config.variant)
+            instance = sample_task(self.definition, seed, self.config.variant)
             with contextlib.suppress(_EndEpisode):
                 self._episode(instance, k)
 

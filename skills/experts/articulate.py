@@ -22,7 +22,7 @@ from skills.control import servo_action
 from skills.experts.servo import ExpertConfig
 from skills.observation import Observation
 from skills.section import Section
-from tamp.kinematics._streams import PreActionSpec
+from tamp.kinematics import PreActionSpec
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.spec import Joint
@@ -65,7 +65,7 @@ class ArticulateExpert:
 
     def reset(self, section: Section, rng: np.random.Generator) -> None:
         self.section, self.rng = section, rng
-        self.fixture = section.bound["h"]
+        self.fixture = section.holder
         targets = [
             self.fluent_joints[e.predicate]
             for e in section.effects

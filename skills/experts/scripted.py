@@ -8,12 +8,10 @@ from skills.registry import SkillRegistry
 from skills.section import Section
 from skills.skill import Policy
 from tamp.errors import SkillError
-from worlds.tasks import TaskDefinition
+from tamp.execution import RobotTask
 
 
-def scripted_skills(
-    definition: TaskDefinition, config: ExpertConfig | None = None
-) -> SkillRegistry:
+def scripted_skills(definition: RobotTask, config: ExpertConfig | None = None) -> SkillRegistry:
     """A registry whose learned actions are `definition`'s, each run by its scripted expert:
     the servo expert when the action carries the held object somewhere (insert, hang, place-on),
     the articulation expert when it moves a fixture's joint with the hand empty (open, close)."""

@@ -20,7 +20,7 @@ from skills.control import ControlConfig, rotation_vector, servo_action
 from skills.observation import Observation
 from skills.section import Section
 from tamp.errors import require
-from tamp.kinematics._streams import PreActionSpec
+from tamp.kinematics import PreActionSpec
 from worlds.pose import IDENTITY, Pose
 from worlds.pybullet_world import PyBulletWorld
 
@@ -97,10 +97,10 @@ class ServoExpert:
 
     def _targets(self, world: PyBulletWorld) -> tuple[Pose, Pose, Pose]:
         """X_WO now, at the line-up pose and at the outcome."""
-        bound = self.section.bound
-        X_WH = holder_frame(world, self.spec, bound["h"])
+        X_WH = holder_frame(world, self.spec, self.section.holder)
         assert self.spec.outcome is not None
-        X_WO = world.pose(bound["o"])
+        assert self.section.held is not None
+        X_WO = world.pose(self.section.held)
         outcome = X_WH @ self.spec.outcome @ self.turn
         x, y, z = (X_WH @ self.spec.X_HT).xyz
         # Lined up means oriented as it will end: the spec's start frame only places it.
@@ -191,7 +191,7 @@ class ServoExpert:
                     self.stalled += 1
                 # Let go at the goal, when stuck, or when the fingers meet something (the rim of
                 # a well the object fits but they do not): it drops the rest of the way.
-                blocked = bool(world.finger_contacts() - {self.section.bound["o"]})
+                blocked = bool(world.finger_contacts() - {self.section.held})
                 if distance < 0.003 or self.stalled >= config.stall_steps or blocked:
                     self.phase, self.counter = "release", 0
         elif self.phase == "release":

@@ -42,10 +42,10 @@ class ExecutionBenchConfig:
 def run_one(task: str, seed: int, variant: str, run: RunConfig) -> dict[str, Any]:
     """One episode in a fresh PyBullet world, as a JSON-ready row."""
     from tamp.execution import nominal_outcomes, run_episode
+    from tamp.tasks import load_task, sample_task
     from worlds.pybullet_world import PyBulletWorld
-    from worlds.tasks import TASKS, sample_task
 
-    instance = sample_task(TASKS[task], seed, variant)
+    instance = sample_task(load_task(task), seed, variant)
     with PyBulletWorld(instance.spec) as world:
         for name, pose in instance.poses.items():
             world.set_pose(name, pose)
@@ -96,10 +96,10 @@ def _summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
 def execution_benchmark(config: ExecutionBenchConfig | None = None) -> dict[str, Any]:
     """Per task: episodes, successes, the failures with their reasons, planning times and
     tracking errors (radians per joint, metres of the grasp frame)."""
-    from worlds.tasks import TASKS
+    from tamp.tasks import builtin_tasks
 
     config = config or ExecutionBenchConfig()
-    names = config.tasks or tuple(TASKS)
+    names = config.tasks or builtin_tasks()
     jobs = [(task, seed) for task in names for seed in range(config.seeds)]
     start = time.perf_counter()
     if config.workers > 1:

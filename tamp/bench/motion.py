@@ -19,9 +19,7 @@ from typing import Any
 import numpy as np
 
 from tamp.errors import require
-from tamp.kinematics import Attachment
-from tamp.kinematics._motion import arm_motion_problem, end_clearance
-from tamp.kinematics._streams import Conf, RobotStreams, Scene
+from tamp.kinematics import Attachment, Conf, RobotStreams, Scene, arm_motion_problem, end_clearance
 from tamp.motion import MotionConfig, MotionResult, plan_motion
 
 
@@ -64,14 +62,14 @@ class Query:
 
 
 def _queries(config: MotionBenchConfig) -> Iterator[Query]:
-    from worlds.tasks import TASKS, sample_task
+    from tamp.tasks import builtin_tasks, load_task, sample_task
 
-    names = config.tasks or tuple(TASKS)
+    names = config.tasks or builtin_tasks()
     rng = np.random.default_rng(config.seed)
     seed = 0
     while True:
         for name in names:
-            instance = sample_task(TASKS[name], seed)
+            instance = sample_task(load_task(name), seed)
             scene = instance.scene()
             robot = RobotStreams(scene)
             home = tuple(instance.spec.robot.home)

@@ -1,20 +1,23 @@
-"""The task a command is given, by name."""
+"""The task a command is given: a built-in task's name or a task folder's path."""
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
 from tamp.cli._outputs import refuse
+from tamp.errors import PddlError, SpecError
 
 if TYPE_CHECKING:
-    from worlds.tasks import TaskDefinition
+    from tamp.tasks import TaskDefinition
 
 
-def task_named(command: str, name: str) -> TaskDefinition | None:
-    """The task `name`; None after saying, on stderr, that there is none (and which there are)."""
-    from worlds.tasks import TASKS
+def task_named(command: str, task: str) -> TaskDefinition | None:
+    """The task `task` names, read and checked; None after saying on stderr why there is none
+    (no such task, or the error its folder holds, at its file, line and column)."""
+    from tamp.tasks import load_task
 
-    definition = TASKS.get(name)
-    if definition is None:
-        refuse(command, f"no task {name!r} (tasks: {', '.join(TASKS)})")
-    return definition
+    try:
+        return load_task(task)
+    except (SpecError, PddlError) as error:
+        refuse(command, str(error))
+        return None

@@ -45,7 +45,7 @@ def _motion_flags(flags: ConfigFlags) -> None:
 
 def _execution_flags(flags: ConfigFlags) -> None:
     from tamp.bench import ExecutionBenchConfig
-    from worlds.tasks import VARIANTS
+    from tamp.tasks import VARIANTS
 
     flags.add(ExecutionBenchConfig, *EXECUTION, choices={"variant": VARIANTS})
 

@@ -19,7 +19,7 @@ SOURCES = ("scripted", "keyboard")
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from learning.datasets.collect import CollectConfig
     from tamp.execution import RunConfig
-    from worlds.tasks import VARIANTS
+    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)

@@ -17,7 +17,7 @@ FIELDS = ("skills", "episodes", "workers", "seed", "variant", "fill_scripted", "
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from learning.eval import EvalConfig
-    from worlds.tasks import VARIANTS
+    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)

@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import argparse
 import json
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from typing import TYPE_CHECKING, Any
 
 from tamp.cli._flags import ConfigFlags, given, refusal
@@ -23,9 +23,9 @@ LIMITS = ("max_plans", "max_seconds")
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from skills.episode import EpisodeConfig
+    from learning.episode import EpisodeConfig
     from tamp.execution import RunConfig
-    from worlds.tasks import VARIANTS
+    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)
@@ -42,7 +42,7 @@ def budgets(config: RunConfig, args: argparse.Namespace) -> RunConfig:
 
 
 def run(args: argparse.Namespace) -> int:
-    from skills.episode import EpisodeConfig, report_json, run_task
+    from learning.episode import EpisodeConfig, report_json, run_task
     from tamp.errors import SkillError
     from tamp.execution import RunConfig
 
@@ -59,11 +59,11 @@ def run(args: argparse.Namespace) -> int:
     if args.json:
         print(json.dumps(result, indent=2))
     else:
-        _print(config, result)
+        _print(config, result, instance.definition.classical)
     return 0 if result["success"] else 1
 
 
-def _print(config: Any, result: dict[str, Any]) -> None:
+def _print(config: Any, result: dict[str, Any], classical: Collection[str]) -> None:
     """The episode: its outcome, each plan with the handoffs it led to, the time it took."""
     print(
         f"{config.task} ({config.variant}, seed {config.seed}): {result['outcome']}"
@@ -76,7 +76,7 @@ def _print(config: Any, result: dict[str, Any]) -> None:
     ):
         print(f"plan {index + 1} ({seconds:.2f} s): {' '.join(names)}")
         # A plan runs up to the end of its first learned section, then the loop replans.
-        for name in first_section(names):
+        for name in first_section(names, classical):
             if position == len(handoffs) or handoffs[position]["action"] != name:
                 break
             handoff = handoffs[position]
@@ -93,12 +93,11 @@ def _print(config: Any, result: dict[str, Any]) -> None:
         print(f"animation: {config.gif}")
 
 
-def first_section(names: Sequence[str]) -> list[str]:
-    """The learned actions in a row from a plan's first one (what the plan hands off)."""
-    from tamp.execution import CLASSICAL
-
-    learned = [i for i, name in enumerate(names) if name not in CLASSICAL]
+def first_section(names: Sequence[str], classical: Collection[str]) -> list[str]:
+    """The learned actions in a row from a plan's first one (what the plan hands off), the
+    `classical` actions apart."""
+    learned = [i for i, name in enumerate(names) if name not in classical]
     if not learned:
         return []
-    end = next((i for i in range(learned[0], len(names)) if names[i] in CLASSICAL), len(names))
+    end = next((i for i in range(learned[0], len(names)) if names[i] in classical), len(names))
     return list(names[learned[0] : end])

@@ -15,8 +15,8 @@ LARGEST = 4096
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
+    from tamp.tasks import VARIANTS
     from worlds.pybullet_world import Camera
-    from worlds.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     parser.add_argument("--variant", choices=VARIANTS, default="default", help="placement ranges")
@@ -32,8 +32,8 @@ def run(args: argparse.Namespace) -> int:
     import imageio.v3 as iio
 
     from tamp.errors import SpecError
+    from tamp.tasks import sample_task
     from worlds.pybullet_world import Camera, PyBulletWorld
-    from worlds.tasks import sample_task
 
     definition = task_named("show", args.task)
     if definition is None:

@@ -10,10 +10,12 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from worlds.tasks import TASKS, VARIANTS
+    from tamp.tasks import VARIANTS, builtin_tasks, load_task
 
-    width = max(len(name) for name in TASKS)
-    for name, definition in TASKS.items():
+    names = builtin_tasks()
+    width = max(len(name) for name in names)
+    for name in names:
+        definition = load_task(name)
         learned = ", ".join(definition.learned)
         variants = ", ".join(VARIANTS)
         print(

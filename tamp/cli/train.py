@@ -78,7 +78,7 @@ def _add_rl(parser: argparse.ArgumentParser) -> None:
     from learning.rl import AgentConfig, RLConfig
     from learning.rl.agent import NOISES
     from learning.scheduler import BACKENDS, STRATEGIES
-    from worlds.tasks import VARIANTS
+    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)

@@ -9,7 +9,6 @@ replan).
 """
 
 from tamp.execution._actions import (
-    CLASSICAL,
     ExecutionConfig,
     StepReport,
     StepStatus,
@@ -28,9 +27,19 @@ from tamp.execution._loop import (
     plan_seed,
     run_episode,
 )
+from tamp.execution._task import (
+    ROLE_ARITY,
+    ROLES,
+    RobotTask,
+    RobotTaskInstance,
+    SymbolicState,
+    Test,
+    Vocabulary,
+)
 
 __all__ = [
-    "CLASSICAL",
+    "ROLES",
+    "ROLE_ARITY",
     "ControllerConfig",
     "ExecutionConfig",
     "Failure",
@@ -38,11 +47,16 @@ __all__ = [
     "Handoff",
     "LearnedHandler",
     "Outcome",
+    "RobotTask",
+    "RobotTaskInstance",
     "RunConfig",
     "RunReport",
     "StepReport",
     "StepStatus",
+    "SymbolicState",
+    "Test",
     "Tracking",
+    "Vocabulary",
     "execute_classical",
     "follow",
     "ground_effects",

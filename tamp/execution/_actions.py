@@ -9,14 +9,10 @@ from dataclasses import dataclass, field, replace
 from typing import Any
 
 from tamp.execution._controller import ControllerConfig, Tracking, follow, hold
-from tamp.kinematics._grasps import Grasp
-from tamp.kinematics._streams import Trajectory
+from tamp.kinematics import Grasp, Trajectory
 from tamp.streams import Deferred, PlanAction
 from worlds.pybullet_world import PyBulletWorld
 from worlds.robot import MAX_FINGER_WIDTH
-from worlds.tasks._success import pinched
-
-CLASSICAL = ("move", "move_holding", "pick", "place")
 
 
 class StepStatus(enum.Enum):
@@ -54,12 +50,12 @@ class StepReport:
 
 
 def execute_classical(
-    world: PyBulletWorld, action: PlanAction, config: ExecutionConfig
+    world: PyBulletWorld, action: PlanAction, role: str, config: ExecutionConfig
 ) -> StepReport:
-    """Run one classical action from the world's current state."""
-    runner = _RUNNERS.get(action.name)
+    """Run one classical action, in its `role` (`ROLES`), from the world's current state."""
+    runner = _RUNNERS.get(role)
     if runner is None:
-        raise ValueError(f"'{action.name}' is not a classical action ({', '.join(CLASSICAL)})")
+        raise ValueError(f"'{role}' is not a classical role ({', '.join(_RUNNERS)})")
     tracking: list[Tracking] = []
     reason = runner(world, action.values, config, tracking)
     status = StepStatus.FAILED if reason else StepStatus.DONE
@@ -113,7 +109,7 @@ def _move_holding(
 ) -> str:
     _, trajectory, _, obj, grasp = values
     reason = _run(world, trajectory, config, tracking, _closed(config), speed=config.holding_speed)
-    if not reason and not pinched(world, obj):
+    if not reason and not world.pinched(obj):
         return f"dropped {obj}"
     if not reason:
         X_GO = world.grasp_pose().inverse() @ world.pose(obj)
@@ -131,10 +127,10 @@ def _pick(
     if reason:
         return reason
     hold(world, config.controller, config.controller.grip_steps, _closed(config))
-    if not pinched(world, obj):
+    if not world.pinched(obj):
         return f"the fingers closed without {obj} between them"
     reason = _run(world, approach, config, tracking, _closed(config), reverse=True)
-    if not reason and not pinched(world, obj):
+    if not reason and not world.pinched(obj):
         return f"{obj} slipped out while lifting"
     return reason
 
@@ -150,7 +146,7 @@ def _place(
     reason = _run(world, approach, config, tracking, _open(grasp, config), reverse=True)
     if reason:
         return reason
-    if pinched(world, obj):
+    if world.pinched(obj):
         return f"{obj} stayed in the hand"
     if world.pose(obj).distance_to(X_WO) > 0.03:
         return f"{obj} came to rest {world.pose(obj).distance_to(X_WO):.3f} m from its placement"

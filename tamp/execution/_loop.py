@@ -13,16 +13,16 @@ from typing import Protocol
 import numpy as np
 
 from tamp.errors import require
-from tamp.execution._actions import CLASSICAL, ExecutionConfig, StepReport, execute_classical
+from tamp.execution._actions import ExecutionConfig, StepReport, execute_classical
 from tamp.execution._controller import hold
 from tamp.execution._effects import ground_effects
-from tamp.kinematics._streams import STREAM_MOTION
-from tamp.language import Domain, load_domain, load_streams
+from tamp.execution._task import RobotTaskInstance
+from tamp.kinematics import STREAM_MOTION
+from tamp.language import Domain
 from tamp.motion import MotionConfig
 from tamp.streams import PlanAction, SolveConfig, solve
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks._task import TaskInstance
 
 
 class Outcome(enum.Enum):
@@ -169,7 +169,7 @@ class RunReport:
 
 def run_episode(
     world: PyBulletWorld,
-    instance: TaskInstance,
+    instance: RobotTaskInstance,
     learned: LearnedHandler,
     config: RunConfig | None = None,
 ) -> RunReport:
@@ -180,11 +180,10 @@ def run_episode(
     report = RunReport()
     definition = instance.definition
     scene = instance.scene(motion=config.motion)
-    domain = load_domain(definition.folder / "domain.pddl")
-    streams = load_streams(str(definition.folder / "stream.pddl"), domain)
-    declared = frozenset(s.name for s in streams.streams)
+    domain = definition.domain
+    declared = frozenset(s.name for s in definition.streams.streams)
     deferred = declared if config.deferred_streams is None else config.deferred_streams & declared
-    handed_off = frozenset(a.name for a in domain.actions if a.name not in CLASSICAL)
+    handed_off = frozenset(a.name for a in domain.actions if a.name not in definition.classical)
     controller = config.execution.controller
     hold(world, controller, 1, (world.gripper_width(), controller.grip_force))
     while True:
@@ -236,7 +235,7 @@ def run_episode(
             report.outcome = Outcome.NO_PLAN
             report.reason = "the plan is empty yet the success test fails"
             break
-        failure = _execute(world, result.plan, learned, config, report)
+        failure = _execute(world, result.plan, definition.classical, learned, config, report)
         if failure is not None:
             report.failures.append(failure)
             retry = config.replan_after_failure if failure.classical else config.retry_learned
@@ -249,7 +248,7 @@ def run_episode(
 
 def _redone(
     domain: Domain,
-    instance: TaskInstance,
+    instance: RobotTaskInstance,
     achieved: tuple[str, ...],
     plan: tuple[PlanAction, ...],
     learned: frozenset[str],
@@ -275,7 +274,7 @@ def plan_seed(seed: int, episode: int, plan: int) -> int:
     return int(np.random.SeedSequence((seed, episode, plan)).generate_state(1)[0])
 
 
-def _lost(instance: TaskInstance, poses: Mapping[str, Pose]) -> str:
+def _lost(instance: RobotTaskInstance, poses: Mapping[str, Pose]) -> str:
     """Which object fell off the table, and where ("" if none): below the table's underside.
     (Not "outside the table's footprint": an object's origin can overhang the edge while the
     object lies on the table, as Tool Hang's frame, 18 cm long, does.)"""
@@ -289,16 +288,18 @@ def _lost(instance: TaskInstance, poses: Mapping[str, Pose]) -> str:
 def _execute(
     world: PyBulletWorld,
     plan: tuple[PlanAction, ...],
+    classical: Mapping[str, str],
     learned: LearnedHandler,
     config: RunConfig,
     report: RunReport,
 ) -> Failure | None:
-    """Run `plan` up to and including its first learned section; the failure, if any."""
+    """Run `plan` up to and including its first learned section; the failure, if any.
+    `classical`: each classical action's name -> its role."""
     for index, action in enumerate(plan):
-        if action.name not in CLASSICAL:
+        if action.name not in classical:
             # Learned actions in a row are one section (insert then close): all of it runs
             # before the replan that reads what it did, unless a part fails.
-            section = list(itertools.takewhile(lambda a: a.name not in CLASSICAL, plan[index:]))
+            section = list(itertools.takewhile(lambda a: a.name not in classical, plan[index:]))
             for k, following in enumerate(section):
                 handoff = learned(world, following, last=k == len(section) - 1)
                 report.handoffs.append(handoff)
@@ -306,7 +307,7 @@ def _execute(
                     reason = handoff.reason or "its effects do not hold"
                     return Failure(following.name, reason, classical=False)
             return None
-        step = execute_classical(world, action, config.execution)
+        step = execute_classical(world, action, classical[action.name], config.execution)
         report.steps.append(step)
         if not step.done:
             return Failure(action.name, step.reason, classical=True)
@@ -314,16 +315,15 @@ def _execute(
 
 
 def nominal_outcomes(
-    instance: TaskInstance, config: ExecutionConfig | None = None
+    instance: RobotTaskInstance, config: ExecutionConfig | None = None
 ) -> LearnedHandler:
     """A handler that skips each learned action by setting its nominal outcome."""
     from tamp.execution._nominal import apply_nominal_outcome
 
-    domain = load_domain(instance.definition.folder / "domain.pddl")
     controller = (config or ExecutionConfig()).controller
 
     def handle(world: PyBulletWorld, action: PlanAction, *, last: bool = True) -> Handoff:
-        apply_nominal_outcome(world, instance, domain, action, controller)
+        apply_nominal_outcome(world, instance, action, controller)
         return Handoff(action.name, action.args, True)
 
     return handle

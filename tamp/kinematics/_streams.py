@@ -335,7 +335,12 @@ class RobotStreams:
         X_HO = spec.outcome
 
         def predict(obj: str, holder: str, X_WH: Pose) -> tuple[Pose]:
-            return ((X_WH @ X_HO).rounded(),)
+            # In the frame the start is given in: the holder's, or its link's.
+            X_WL = X_WH
+            if spec.link != "base":
+                world = self.scene.world
+                X_WL = X_WH @ world.pose(holder).inverse() @ world.link_pose(spec.link, holder)
+            return ((X_WL @ X_HO).rounded(),)
 
         return predict
 

@@ -12,6 +12,7 @@ The symbolic contract of each sampler (inputs, domain, outputs, certified facts)
 from tamp.streams._algorithms import solve
 from tamp.streams._bindings import (
     Binding,
+    Kind,
     from_fn,
     from_gen_fn,
     from_list_fn,
@@ -37,6 +38,7 @@ __all__ = [
     "Binding",
     "Deferred",
     "IterationTrace",
+    "Kind",
     "PlanAction",
     "SkeletonTrace",
     "SolveConfig",

@@ -24,19 +24,17 @@ from numpy.typing import NDArray
 from pydrake.geometry import Meshcat, MeshcatAnimation, MeshcatParams, Rgba
 from pydrake.multibody.tree import RigidBody
 
-from tamp.execution import ground_effects
-from tamp.kinematics._grasps import Grasp
-from tamp.kinematics._streams import Trajectory
+from tamp.execution import SymbolicState, ground_effects
+from tamp.kinematics import Grasp, Trajectory
 from tamp.language import Domain
 from tamp.streams import PlanAction, SolveResult
+from tamp.tasks import TaskInstance
 from tamp.viz._figures import axes_on
 from worlds.drake_world import DrakeWorld
 from worlds.pose import Pose
 from worlds.pybullet_world import Camera, PyBulletWorld
 from worlds.robot import HAND_LINK, X_HandGrasp
 from worlds.spec import WorldSpec
-from worlds.tasks import TaskInstance
-from worlds.tasks._task import SymbolicState
 
 _PATH_COLOURS = ((0.16, 0.44, 0.78), (0.85, 0.37, 0.01), (0.3, 0.6, 0.3), (0.55, 0.3, 0.7))
 

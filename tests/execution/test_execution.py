@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from tamp.execution import (
+    ROLES,
     ControllerConfig,
     ExecutionConfig,
     Handoff,
@@ -23,10 +24,9 @@ from tamp.execution import (
 )
 from tamp.execution._loop import RunReport, _execute, _lost
 from tamp.streams import PlanAction, SolveConfig, solve
+from tamp.tasks import TaskInstance, load_task
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, TaskInstance
-from worlds.tasks._success import pinched
 
 
 @pytest.fixture(scope="module")
@@ -54,11 +54,11 @@ def test_the_fingers_close_together_and_centre_what_they_pinch(
     config = ExecutionConfig()
     move, pick = plan[0], plan[1]
     assert (move.name, pick.name) == ("move", "pick")
-    assert execute_classical(world, move, config).done
-    step = execute_classical(world, pick, config)
+    assert execute_classical(world, move, move.name, config).done
+    step = execute_classical(world, pick, pick.name, config)
     assert step.status is StepStatus.DONE, step.reason
     assert len(step.tracking) == 2  # down to the grasp, back up the same path
-    assert pinched(world, "nut")
+    assert world.pinched("nut")
     left, right = world.finger_positions()
     assert left == pytest.approx(right, abs=0.001)  # coupled, as on the real gripper
     grasp = pick.values[2]
@@ -72,21 +72,21 @@ def test_a_learned_action_is_skipped_by_its_nominal_outcome(
 ) -> None:
     config = ExecutionConfig()
     for action in plan[:3]:  # move, pick, move_holding
-        assert execute_classical(world, action, config).done
+        assert execute_classical(world, action, action.name, config).done
     insert = plan[3]
     assert insert.name == "insert"
-    assert not TASKS["square"].success(world)
+    assert not load_task("square").success(world)
     nominal_outcomes(square, config)(world, insert)
-    assert TASKS["square"].success(world)
+    assert load_task("square").success(world)
     assert world.gripper_width() > 0.07  # the insert leaves the hand empty
-    assert not pinched(world, "nut")
+    assert not world.pinched("nut")
 
 
 def test_a_learned_action_is_not_executed_as_a_classical_one(
     world: PyBulletWorld, plan: tuple[PlanAction, ...]
 ) -> None:
-    with pytest.raises(ValueError, match="not a classical action"):
-        execute_classical(world, plan[3], ExecutionConfig())
+    with pytest.raises(ValueError, match="not a classical role"):
+        execute_classical(world, plan[3], plan[3].name, ExecutionConfig())
 
 
 def test_learned_actions_in_a_row_are_one_section_told_which_ends_it(
@@ -101,7 +101,8 @@ def test_learned_actions_in_a_row_are_one_section_told_which_ends_it(
         return Handoff(action.name, action.args, True)
 
     plan = tuple(PlanAction(name, (), ()) for name in ("insert", "close", "move"))
-    assert _execute(world, plan, handle, RunConfig(), RunReport()) is None
+    classical = {name: name for name in ROLES}
+    assert _execute(world, plan, classical, handle, RunConfig(), RunReport()) is None
     assert calls == [("insert", False), ("close", True)]
 
 
@@ -121,10 +122,10 @@ def test_a_grasp_that_closes_on_nothing_fails_with_its_reason(
     world: PyBulletWorld, square: TaskInstance, plan: tuple[PlanAction, ...]
 ) -> None:
     config = ExecutionConfig()
-    assert execute_classical(world, plan[0], config).done
+    assert execute_classical(world, plan[0], plan[0].name, config).done
     x, y, z = square.poses["nut"].xyz
     world.set_pose("nut", Pose((x, y + 0.15, z), square.poses["nut"].wxyz))
-    step = execute_classical(world, plan[1], config)
+    step = execute_classical(world, plan[1], plan[1].name, config)
     assert step.status is StepStatus.FAILED
     assert "without nut" in step.reason
 
@@ -136,17 +137,17 @@ def test_an_object_that_turned_in_the_hand_fails_its_holding_motion(
 
     config = ExecutionConfig()
     for action in plan[:2]:  # move, pick
-        assert execute_classical(world, action, config).done
+        assert execute_classical(world, action, action.name, config).done
     move_holding = plan[2]
     assert move_holding.name == "move_holding"
     # As if the plan had the nut 40 degrees round from how the hand holds it.
     grasp = move_holding.values[4]
     turned = replace(grasp, X_GO=grasp.X_GO @ Pose.from_rpy(rpy=(0.0, 0.0, np.radians(40))))
     values = (*move_holding.values[:4], turned)
-    step = execute_classical(world, replace(move_holding, values=values), config)
+    step = execute_classical(world, replace(move_holding, values=values), "move_holding", config)
     assert step.status is StepStatus.FAILED
     assert re.fullmatch(r"nut turned (39|40|41) degrees in the hand", step.reason), step.reason
-    assert pinched(world, "nut")  # still held: the replan starts from the observed grasp
+    assert world.pinched("nut")  # still held: the replan starts from the observed grasp
 
 
 def test_an_object_off_the_table_ends_the_episode_without_planning(
@@ -199,7 +200,7 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
     IK and motions are computed only by the replan that starts there."""
     from tamp.execution import _loop
     from tamp.streams import Deferred, SolveResult
-    from worlds.tasks import sample_task
+    from tamp.tasks import load_task, sample_task
 
     results: list[SolveResult] = []
 
@@ -208,7 +209,7 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
         return results[-1]
 
     monkeypatch.setattr(_loop, "solve", recording)
-    instance = sample_task(TASKS["three_piece"], 0)
+    instance = sample_task(load_task("three_piece"), 0)
     with PyBulletWorld(instance.spec) as world:
         for name, pose in instance.poses.items():
             world.set_pose(name, pose)
@@ -228,7 +229,9 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
         last = results[-1].plan  # planned from the first skill's end: its motions are real
         assert not any(isinstance(v, Deferred) for a in last for v in a.values)
         # A deferred trajectory is never run: it says so if it is asked to be.
-        step = execute_classical(world, first[deferred[0]], ExecutionConfig())
+        step = execute_classical(
+            world, first[deferred[0]], first[deferred[0]].name, ExecutionConfig()
+        )
         assert (
             step.status is StepStatus.FAILED and "left this trajectory to a replan" in step.reason
         )
@@ -255,8 +258,10 @@ def test_a_plan_that_only_redoes_what_holds_is_made_again_with_every_step_checke
 
     from tamp.execution import _loop
     from tamp.streams import SolveResult
-    from worlds.tasks import sample_task
-    from worlds.tasks.three_piece.task import INSERTED
+    from tamp.tasks import load_task, sample_task
+
+    INSERTED = load_task("three_piece").pre_actions["insert"].outcome
+    assert INSERTED is not None
 
     solves: list[tuple[frozenset[str] | None, SolveResult]] = []
 
@@ -265,7 +270,7 @@ def test_a_plan_that_only_redoes_what_holds_is_made_again_with_every_step_checke
         return solves[-1][1]
 
     monkeypatch.setattr(_loop, "solve", recording)
-    instance = sample_task(TASKS["three_piece"], 0)
+    instance = sample_task(load_task("three_piece"), 0)
     with PyBulletWorld(instance.spec) as world:
         for name, pose in instance.poses.items():
             world.set_pose(name, pose)

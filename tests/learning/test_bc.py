@@ -10,12 +10,14 @@ import numpy as np
 import pytest
 import torch
 
-from learning.bc import BCConfig, NetworkConfig, TrainedPolicy, load_sections, load_skills, train_bc
+from learning.bc import BCConfig, NetworkConfig, load_sections, train_bc
 from learning.datasets import DemoWriter
+from learning.policy import TrainedPolicy, load_skills
 from learning.seeds import SeedRange, SeedRanges, spans
 from skills.observation import ObservationSpec
 from skills.registry import SkillRegistry
 from tamp.errors import DatasetError, SkillError
+from tamp.tasks import load_task
 from tests.helpers import KEYS, synthetic_section
 
 
@@ -89,7 +91,7 @@ def test_training_reduces_the_loss_and_writes_its_log(demos: Path, tmp_path: Pat
 
 
 def _norms(data):  # type: ignore[no-untyped-def]
-    from learning.bc import Normalizer
+    from learning.features import Normalizer
 
     return Normalizer.fit(data.low_dim), Normalizer.fit(data.actions)
 
@@ -217,7 +219,7 @@ def test_a_policy_folder_registers_its_actions_or_names_the_missing_ones(
     demos: Path, tmp_path: Path
 ) -> None:
     train_bc(_config(tmp_path, demos, steps=10))
-    registry = load_skills(tmp_path / "policies", "square")
+    registry = load_skills(tmp_path / "policies", load_task("square"))
     assert registry.learned_actions == ("insert",)
     assert registry.learned("insert").observation == ObservationSpec(("o", "h"), relative=True)
     (tmp_path / "empty").mkdir()
@@ -225,14 +227,14 @@ def test_a_policy_folder_registers_its_actions_or_names_the_missing_ones(
         SkillError,
         match=r"no trained policy for learned action\(s\) insert, hang of task 'tool_hang'",
     ):
-        load_skills(tmp_path / "empty", "tool_hang")
+        load_skills(tmp_path / "empty", load_task("tool_hang"))
     fill = SkillRegistry()
     fill.register("insert", lambda section: None)  # type: ignore[arg-type,return-value]
     fill.register("hang", lambda section: None)  # type: ignore[arg-type,return-value]
-    filled = load_skills(tmp_path / "empty", "tool_hang", fill)
+    filled = load_skills(tmp_path / "empty", load_task("tool_hang"), fill)
     assert filled.learned_actions == ("insert", "hang")
     with pytest.raises(SkillError, match="no such folder of trained policies"):
-        load_skills(tmp_path / "nowhere", "square")
+        load_skills(tmp_path / "nowhere", load_task("square"))
 
 
 def test_inputs_far_off_the_demos_are_clipped_at_ten_deviations() -> None:

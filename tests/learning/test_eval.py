@@ -6,9 +6,9 @@ import importlib
 
 import pytest
 
+from learning.episode import EpisodeConfig
 from learning.eval import EvalConfig, evaluate, markdown_table
 from learning.eval.evaluate import summarize
-from skills.episode import EpisodeConfig
 from tamp.execution import RunConfig
 
 

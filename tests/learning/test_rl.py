@@ -12,9 +12,10 @@ import numpy as np
 import pytest
 import torch
 
-from learning.bc.data import Normalizer, load_sections, select_sections
-from learning.bc.policy import TrainedPolicy
+from learning.bc.data import load_sections, select_sections
 from learning.datasets import DemoWriter
+from learning.features import Normalizer
+from learning.policy import TrainedPolicy
 from learning.rl import (
     Agent,
     AgentConfig,
@@ -34,9 +35,9 @@ from skills.section import Section
 from tamp.errors import DatasetError, SkillError
 from tamp.execution import nominal_outcomes
 from tamp.streams import PlanAction
+from tamp.tasks import TaskInstance, load_task
 from tests.helpers import SQUARE_INSERT_FEATURES, synthetic_section, untrained_square_policy
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, TaskInstance
 
 SPEC = ObservationSpec(("o", "h"))
 FEATURES = SQUARE_INSERT_FEATURES
@@ -364,7 +365,7 @@ def test_the_reward_is_one_exactly_when_the_effects_hold(
 
     link = Link()
     learner = LearnerLink(0, link)
-    skill = scripted_skills(TASKS["square"]).learned("insert")
+    skill = scripted_skills(load_task("square")).learned("insert")
     skill = dataclasses.replace(skill, policy=lambda section: learner)
     section = Section.of(square, insert, 10)
     assert not section.succeeded(world)

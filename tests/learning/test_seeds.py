@@ -8,10 +8,10 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from learning.bc.data import Normalizer
-from learning.bc.network import NetworkConfig
-from learning.bc.policy import TrainedPolicy
 from learning.eval import EvalConfig, evaluate
+from learning.features import Normalizer
+from learning.network import NetworkConfig
+from learning.policy import TrainedPolicy
 from learning.seeds import (
     DEMONSTRATIONS,
     EVALUATION,

@@ -79,3 +79,26 @@ def test_train_a_skill(tmp_path: Path) -> None:
     trained = re.search(r"(\d+) frames, (\d+) sections", text)
     assert trained is not None and int(trained[1]) >= 300  # the last section is played out
     assert "Handoff(action='insert'" in text
+
+
+def test_new_task(tmp_path: Path) -> None:
+    """The tutorial writes the shipped example's files, reads them, shows a typo as one line,
+    runs the task with the scripted skills, and trains and evaluates a BC policy for it."""
+    notebook = _run("04_new_task.ipynb", tmp_path)
+    example = NOTEBOOKS.parent / "examples" / "tasks" / "peg_in_drawer"
+    written = [
+        c.source for c in notebook.cells if c.cell_type == "code" and ".write_text" in c.source
+    ]
+    for name in ("world.yaml", "domain.pddl", "stream.pddl", "task.yaml"):
+        (cell,) = [c for c in written if f'"{name}").write_text("""' in c]
+        assert (example / name).read_text() in cell, name
+    errors = [o for c in notebook.cells for o in c.get("outputs", []) if o.output_type == "error"]
+    assert [e.ename for e in errors] == ["SpecError"]
+    (line,) = errors[0].traceback
+    assert "task.yaml:" in line and "has no body 'pag'" in line, line
+    assert len(_outputs(notebook, "image/png")) == 1  # the sampled scene
+    text = "".join(
+        o.text for c in notebook.cells for o in c.get("outputs", []) if o.output_type == "stream"
+    )
+    assert "success - plans: [['go', 'take', 'carry', 'stow']]" in text
+    assert "300 steps on " in text and "| peg_in_drawer |" in text

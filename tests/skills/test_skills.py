@@ -19,10 +19,9 @@ from tamp.errors import SkillError
 from tamp.execution import Outcome, RunConfig, nominal_outcomes, run_episode
 from tamp.kinematics._streams import STREAM_MOTION
 from tamp.streams import PlanAction
+from tamp.tasks import TaskInstance, load_task
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, TaskInstance
-from worlds.tasks._success import pinched
 
 
 def test_an_action_moves_the_grasp_frame_by_its_scaled_delta(world: PyBulletWorld) -> None:
@@ -151,8 +150,10 @@ def test_the_registry_says_what_is_missing(square: TaskInstance) -> None:
     registry = SkillRegistry()
     with pytest.raises(SkillError, match="no skill is registered for learned action 'insert'"):
         registry.handler(square, np.random.default_rng(0))
-    with pytest.raises(SkillError, match="classical action"):
-        registry.register("pick", lambda section: None)  # type: ignore[arg-type, return-value]
+    registry.register("insert", lambda section: None)  # type: ignore[arg-type, return-value]
+    registry.register("pick", lambda section: None)  # type: ignore[arg-type, return-value]
+    with pytest.raises(SkillError, match="'pick' is a classical action"):
+        registry.handler(square, np.random.default_rng(0))  # which the task says, not the name
 
 
 @pytest.mark.integration
@@ -161,7 +162,7 @@ def test_a_failed_section_is_replanned_from_what_really_happened(
 ) -> None:
     """The first insert lets go of the nut above the table (it falls); the replan picks it up
     again and the second insert, the expert's, succeeds."""
-    expert = scripted_skills(TASKS["square"])
+    expert = scripted_skills(load_task("square"))
     calls: list[int] = []
 
     class DropThenExpert:
@@ -189,7 +190,7 @@ def test_a_failed_section_is_replanned_from_what_really_happened(
     assert [h.success for h in report.handoffs] == [False, True]
     assert report.failures[0].action == "insert" and not report.failures[0].classical
     assert report.plans[1][:2] == ("move", "pick")  # picked up again from where it fell
-    assert not pinched(world, "nut")
+    assert not world.pinched("nut")
 
 
 @pytest.mark.integration
@@ -227,7 +228,6 @@ def test_the_hand_backs_away_from_what_it_let_go_of_unless_a_learned_action_foll
     """An insert that let go with the fingers still round the nut's handle: the next motion
     starts from there, so the hand backs off along its approach axis first; when another
     learned action follows in the section, or the task is done, it stays."""
-    from worlds.tasks._success import touching
 
     registry = SkillRegistry()
     section = Section.of(square, insert, 100)
@@ -240,7 +240,7 @@ def test_the_hand_backs_away_from_what_it_let_go_of_unless_a_learned_action_foll
     control = ControlConfig()
     registry.leave(world, section, done, control, last=False)
     assert world.grasp_pose().distance_to(X_WG) < 0.002
-    assert touching(world, "robot", "nut", registry.clearance)
+    assert world.touching("robot", "nut", registry.clearance)
     registry.leave(world, section, done, control, last=True)
     backed = np.array(world.grasp_pose().xyz) - np.array(X_WG.xyz)
     assert backed @ X_WG.rotation()[:, 2] == pytest.approx(-registry.retreat, abs=0.006)
@@ -255,7 +255,7 @@ def test_the_hand_backs_away_from_what_it_let_go_of_unless_a_learned_action_foll
 
 @pytest.mark.integration
 def test_the_scripted_experts_run_a_task_end_to_end() -> None:
-    from skills.episode import EpisodeConfig, run_task
+    from learning.episode import EpisodeConfig, run_task
 
     instance, report = run_task(EpisodeConfig(task="square", seed=1))
     assert report.outcome is Outcome.SUCCESS, report.reason
@@ -267,7 +267,7 @@ def test_the_scripted_experts_run_a_task_end_to_end() -> None:
 def test_a_counted_episode_plays_the_same_on_a_slow_machine(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    from skills.episode import EpisodeConfig, report_json, run_task
+    from learning.episode import EpisodeConfig, report_json, run_task
 
     config = EpisodeConfig(task="tool_hang", seed=0, run=RunConfig().counted())
 
@@ -291,7 +291,7 @@ def test_a_counted_episode_plays_the_same_on_a_slow_machine(
 
 
 def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
-    expert = ServoExpert(TASKS["three_piece"].pre_actions["place-on"])
+    expert = ServoExpert(load_task("three_piece").pre_actions["place-on"])
     # Held a little past a half turn from the nominal outcome: turn a little, not back 190°.
     X_WO = Pose.from_rpy(rpy=(0.0, 0.0, np.pi + 0.2))
     turn = expert._nearest_symmetry(X_WO, Pose())
@@ -300,7 +300,7 @@ def test_a_symmetric_piece_is_lined_up_with_its_nearest_symmetry() -> None:
 
 @pytest.mark.integration
 def test_the_three_piece_experts_line_a_piece_up_with_its_nearest_symmetry() -> None:
-    from skills.episode import EpisodeConfig, run_task
+    from learning.episode import EpisodeConfig, run_task
 
     # Seed 10's second plan lines piece 2 up 178 degrees from the nominal outcome (the wrist
     # stalled at its limit, turning it back, before the expert took the nearest symmetry).
@@ -317,7 +317,7 @@ def test_the_three_piece_experts_line_a_piece_up_with_its_nearest_symmetry() -> 
 
 @pytest.mark.integration
 def test_the_coffee_experts_insert_the_pod_and_close_the_lid_in_one_section() -> None:
-    from skills.episode import EpisodeConfig, run_task
+    from learning.episode import EpisodeConfig, run_task
 
     _, report = run_task(EpisodeConfig(task="coffee", seed=1))
     assert report.outcome is Outcome.SUCCESS, report.reason
@@ -327,9 +327,9 @@ def test_the_coffee_experts_insert_the_pod_and_close_the_lid_in_one_section() ->
 
 def test_a_lid_stays_where_it_was_left() -> None:
     # (that it yields to a push is the coffee episode above: the close expert shuts it)
-    from worlds.tasks import sample_task
+    from tamp.tasks import load_task, sample_task
 
-    instance = sample_task(TASKS["coffee"], 0)
+    instance = sample_task(load_task("coffee"), 0)
     with PyBulletWorld(instance.spec) as world:
         for angle in (2.0, 1.0):
             world.set_joint("machine", "lid_joint", angle)
@@ -350,9 +350,9 @@ def test_joint_motions_follow_the_urdf_convention() -> None:
 
 def test_a_push_is_taken_the_way_round_nearer_the_hand() -> None:
     from skills.experts.articulate import ArticulateExpert
-    from worlds.tasks import sample_task
+    from tamp.tasks import load_task, sample_task
 
-    definition = TASKS["coffee"]
+    definition = load_task("coffee")
     instance = sample_task(definition, 0)
     expert = ArticulateExpert(definition.pre_actions["close"], definition.fluent_joints)
     expert.fixture, expert.link = "machine", "lid"
@@ -372,9 +372,9 @@ def test_a_push_is_taken_the_way_round_nearer_the_hand() -> None:
 
 def test_a_sideways_push_comes_in_the_way_the_contact_will_move() -> None:
     from skills.experts.articulate import ArticulateExpert
-    from worlds.tasks import sample_task
+    from tamp.tasks import load_task, sample_task
 
-    definition = TASKS["coffee"]
+    definition = load_task("coffee")
     instance = sample_task(definition, 0)
     expert = ArticulateExpert(definition.pre_actions["close"], definition.fluent_joints)
     lid = next(link for link in instance.spec.body("machine").links if link.name == "lid")

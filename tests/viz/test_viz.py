@@ -11,6 +11,7 @@ import numpy as np
 import pytest
 
 from tamp.streams import SolveConfig, SolveResult, StreamProblem, load_task_directory, solve
+from tamp.tasks import TaskInstance
 from tamp.viz import (
     MeshcatView,
     draw_scene,
@@ -23,7 +24,6 @@ from tamp.viz import (
 )
 from worlds.pose import Pose
 from worlds.pybullet_world import Camera, PyBulletWorld
-from worlds.tasks import TaskInstance
 
 ROOT = Path(__file__).resolve().parents[2]
 

@@ -5,8 +5,8 @@ from pathlib import Path
 import pytest
 
 from tamp.errors import SpecError
+from tamp.tasks import builtin_tasks, load_task
 from worlds.spec import Box, Cylinder, load_world, parse_world
-from worlds.tasks import TASKS
 
 GOOD = """name: spec
 fixtures:
@@ -80,7 +80,7 @@ def test_a_link_s_friction_reaches_pybullet() -> None:
 
     from worlds.pybullet_world import PyBulletWorld
 
-    spec = TASKS["coffee_preparation"].world()
+    spec = load_task("coffee_preparation").world
     (drawer,) = [link for link in spec.body("cabinet").links if link.name == "drawer"]
     assert drawer.friction == 2.0
     with PyBulletWorld(spec) as world:
@@ -123,7 +123,7 @@ def test_variants_replace_regions_and_must_name_objects() -> None:
     )
 
 
-@pytest.mark.parametrize("name", sorted(TASKS))
+@pytest.mark.parametrize("name", builtin_tasks())
 def test_every_task_world_loads_with_its_broad_variant(name: str) -> None:
-    spec = TASKS[name].world()
+    spec = load_task(name).world
     assert spec.objects and spec.variant("broad").objects != spec.objects

@@ -4,9 +4,11 @@ test answers from the physics state."""
 from __future__ import annotations
 
 import dataclasses
+import importlib.util
 import itertools
 import math
 from pathlib import Path
+from types import ModuleType
 
 import numpy as np
 import pytest
@@ -14,17 +16,17 @@ import pytest
 from tamp.errors import SpecError
 from tamp.kinematics._grasps import Grasp
 from tamp.streams import SolveConfig, solve
+from tamp.tasks import BUILTIN, TaskDefinition, builtin_tasks, copy_task, load_task, sample_task
+from tamp.tasks._instance import _unreachable
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, sample_task
-from worlds.tasks._task import _unreachable
 
 
-@pytest.mark.parametrize("name", sorted(TASKS))
+@pytest.mark.parametrize("name", builtin_tasks())
 def test_initial_states_are_seeded_and_free(name: str) -> None:
-    first = sample_task(TASKS[name], 7)
-    again = sample_task(TASKS[name], 7)
-    other = sample_task(TASKS[name], 8)
+    first = sample_task(load_task(name), 7)
+    again = sample_task(load_task(name), 7)
+    other = sample_task(load_task(name), 8)
     assert first.poses == again.poses and first.poses != other.poses
     with PyBulletWorld(first.spec) as world:
         for body, pose in first.poses.items():
@@ -40,7 +42,7 @@ def test_initial_states_are_seeded_and_free(name: str) -> None:
 @pytest.mark.integration
 def test_a_draw_with_a_piece_out_of_reach_is_drawn_again() -> None:
     # Seed 1021's first draw puts piece 2 where the base blocks every grasp; 1020's passes.
-    definition = TASKS["three_piece"]
+    definition = load_task("three_piece")
     unchecked = dataclasses.replace(definition, picked=())
     kept, blocked = (sample_task(definition, seed, "broad") for seed in (1020, 1021))
     assert kept.poses == sample_task(unchecked, 1020, "broad").poses
@@ -52,7 +54,7 @@ def test_a_draw_with_a_piece_out_of_reach_is_drawn_again() -> None:
 
 
 def test_a_picked_object_must_be_a_movable_one() -> None:
-    definition = dataclasses.replace(TASKS["three_piece"], picked=("piece_9",))
+    definition = dataclasses.replace(load_task("three_piece"), picked=("piece_9",))
     with pytest.raises(SpecError, match="piece_9") as error:
         sample_task(definition, 0)
     assert error.value.key == "piece_9"
@@ -64,19 +66,19 @@ def test_no_draw_in_reach_is_an_error() -> None:
     with pytest.raises(
         SpecError, match="seed 1021 left piece_2 with no reachable grasp in each of 1 draws"
     ):
-        sample_task(TASKS["three_piece"], 1021, "broad", draws=1)
+        sample_task(load_task("three_piece"), 1021, "broad", draws=1)
 
 
 @pytest.mark.parametrize("variant", ["default", "broad"])
-@pytest.mark.parametrize("name", sorted(TASKS))
+@pytest.mark.parametrize("name", builtin_tasks())
 def test_every_task_plans_with_real_grasps_configurations_and_poses(
     name: str, variant: str
 ) -> None:
-    instance = sample_task(TASKS[name], 0, variant)
+    instance = sample_task(load_task(name), 0, variant)
     result = solve(instance.stream_problem(instance.scene()), SolveConfig(timeout=60, seed=0))
     assert result.solved, result.reason
     names = [a.name for a in result.plan]
-    for learned in TASKS[name].learned:
+    for learned in load_task(name).learned:
         assert learned in names
     if name == "tool_hang":  # the tool hangs on a standing frame only
         assert names.index("insert") < names.index("hang")
@@ -95,9 +97,29 @@ def test_every_task_plans_with_real_grasps_configurations_and_poses(
             assert trajectory.path[0] == q1 and trajectory.path[-1] == q2
 
 
+INSERTED = "(Inserted frame stand insert-policy)"
+
+
+def _hooks(task: str) -> ModuleType:
+    """A built-in task folder's hooks.py, as a module."""
+    path = BUILTIN / task / "hooks.py"
+    spec = importlib.util.spec_from_file_location(f"hooks_of_{task}", path)
+    assert spec is not None and spec.loader is not None
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def _socket(definition: TaskDefinition) -> Pose:
+    """Tool Hang's frame in the stand's frame once inserted (its insert's outcome)."""
+    outcome = definition.pre_actions["insert"].outcome
+    assert outcome is not None
+    return outcome
+
+
 def _goal_state(name: str, world: PyBulletWorld) -> None:
     """Put the objects where the task's goal has them (the nominal end states)."""
-    definition = TASKS[name]
+    definition = load_task(name)
     specs = definition.pre_actions
     if name == "square":
         world.set_pose("nut", world.pose("peg") @ specs["insert"].outcome)  # type: ignore[operator]
@@ -110,10 +132,11 @@ def _goal_state(name: str, world: PyBulletWorld) -> None:
         world.set_pose("frame", frame)
         world.set_pose("tool", frame @ specs["hang"].outcome)  # type: ignore[operator]
         # hang the ring on the arm: its top touching the arm's top (the tool's x points down)
-        from worlds.tasks.tool_hang.task import ARM_START, FRAME_THICKNESS, HUNG, RING_INNER
-
-        resting = ARM_START[0] + FRAME_THICKNESS / 2 - RING_INNER + 0.0005
-        world.set_pose("tool", world.pose("tool") @ Pose((HUNG.xyz[0] - resting, 0.0, 0.0)))
+        hooks = _hooks("tool_hang")
+        hung = specs["hang"].outcome
+        assert hung is not None
+        resting = hooks.ARM_START[0] + hooks.FRAME_THICKNESS / 2 - hooks.RING_INNER + 0.0005
+        world.set_pose("tool", world.pose("tool") @ Pose((hung.xyz[0] - resting, 0.0, 0.0)))
     elif name in ("coffee", "coffee_preparation"):
         world.set_pose("pod", world.pose("machine") @ specs["insert"].outcome)  # type: ignore[operator]
         world.set_joint("machine", "lid_joint", 0.0)
@@ -122,24 +145,24 @@ def _goal_state(name: str, world: PyBulletWorld) -> None:
             world.set_joint("cabinet", "drawer_joint", 0.16)
 
 
-@pytest.mark.parametrize("name", sorted(TASKS))
+@pytest.mark.parametrize("name", builtin_tasks())
 def test_success_is_false_at_the_start_and_true_at_the_goal(name: str) -> None:
-    instance = sample_task(TASKS[name], 0)
+    instance = sample_task(load_task(name), 0)
     with PyBulletWorld(instance.spec) as world:
         for body, pose in instance.poses.items():
             world.set_pose(body, pose)
-        assert not TASKS[name].success(world)
+        assert not load_task(name).success(world)
         _goal_state(name, world)
         world.set_arm((0.0, -1.2, 0.0, -2.8, 0.0, 1.6, 0.785))  # out of the way
-        assert TASKS[name].success(world)
+        assert load_task(name).success(world)
         if name in ("coffee", "coffee_preparation"):
             world.set_joint("machine", "lid_joint", math.radians(40))
-            assert not TASKS[name].success(world)
+            assert not load_task(name).success(world)
 
 
-@pytest.mark.parametrize("name", sorted(TASKS))
+@pytest.mark.parametrize("name", builtin_tasks())
 def test_the_symbolic_state_is_read_back_from_physics(name: str) -> None:
-    instance = sample_task(TASKS[name], 0)
+    instance = sample_task(load_task(name), 0)
     with PyBulletWorld(instance.spec) as world:
         for body, pose in instance.poses.items():
             world.set_pose(body, pose)
@@ -151,14 +174,16 @@ def test_the_symbolic_state_is_read_back_from_physics(name: str) -> None:
         _goal_state(name, world)
         world.set_arm((0.0, -1.2, 0.0, -2.8, 0.0, 1.6, 0.785))
         done = instance.observe(world)
-        assert set(done.achieved) >= {f for f in TASKS[name].achievements if f in TASKS[name].goal}
+        assert set(done.achieved) >= {
+            f for f in load_task(name).achievements if f in load_task(name).goal
+        }
     # From the goal state the plan is empty: the goal already holds.
     result = solve(instance.stream_problem(instance.scene(), done), SolveConfig(timeout=10))
     assert result.solved and result.plan == ()
 
 
 def test_a_held_object_is_read_as_a_grasp() -> None:
-    instance = sample_task(TASKS["square"], 0)
+    instance = sample_task(load_task("square"), 0)
     scene = instance.scene()
     plan = solve(instance.stream_problem(scene), SolveConfig(timeout=30)).plan
     pick = next(a for a in plan if a.name == "pick")
@@ -176,22 +201,25 @@ def test_a_held_object_is_read_as_a_grasp() -> None:
 
 
 def test_a_copied_task_reads_its_edited_files(tmp_path: Path) -> None:
-    square = TASKS["square"]
-    copy = square.copy(tmp_path / "moved", name="moved", goal="(HandEmpty)")
-    assert copy.folder == tmp_path / "moved" and copy.name == "moved"
-    assert copy.learned == square.learned and (square.folder / "world.yaml").exists()
-    world = copy.folder / "world.yaml"
+    square = load_task("square")
+    folder = copy_task("square", tmp_path / "moved")
+    task_file = folder / "task.yaml"
+    task_file.write_text(task_file.read_text().replace("name: square", "name: moved"))
+    world = folder / "world.yaml"
     world.write_text(world.read_text().replace("xyz: [0.23, 0.1, 0.1]", "xyz: [0.2, -0.1, 0.1]"))
-    assert copy.world().body("peg").pose.xyz == (0.2, -0.1, 0.1)
-    assert square.world().body("peg").pose.xyz == (0.23, 0.1, 0.1)
-    again = square.copy(tmp_path / "moved")  # an edited file is kept
-    assert again.world().body("peg").pose.xyz == (0.2, -0.1, 0.1)
+    copy = load_task(folder)
+    assert copy.folder == folder.resolve() and copy.name == "moved"
+    assert copy.learned == square.learned
+    assert copy.world.body("peg").pose.xyz == (0.2, -0.1, 0.1)
+    assert square.world.body("peg").pose.xyz == (0.23, 0.1, 0.1)
+    with pytest.raises(SpecError, match="exists already"):
+        copy_task("square", folder)
 
 
 def test_observe_keeps_the_arm_within_its_limits() -> None:
     """Bullet lets a joint pushed against its stop pass it by a hair; the planner must still
     start from a configuration it accepts."""
-    instance = sample_task(TASKS["square"], 0)
+    instance = sample_task(load_task("square"), 0)
     with PyBulletWorld(instance.spec) as world:
         lower, upper = world.arm_limits()
         q = list(instance.spec.robot.home)
@@ -205,7 +233,7 @@ def test_observe_keeps_the_arm_within_its_limits() -> None:
 def test_observe_keeps_fixture_joints_within_their_limits() -> None:
     """A drawer pulled to its end was seen at 0.16011 m against a limit of 0.16; with the
     joint out of its bounds every IK problem of the replan was infeasible."""
-    instance = sample_task(TASKS["coffee_preparation"], 0)
+    instance = sample_task(load_task("coffee_preparation"), 0)
     with PyBulletWorld(instance.spec) as world:
         world.set_joint("cabinet", "drawer_joint", 0.16011)
         world.set_joint("machine", "lid_joint", -0.001)
@@ -218,9 +246,9 @@ def test_a_joint_fact_observed_keeps_the_joint_where_it_was_seen() -> None:
     """A lid a skill left open at 67 degrees is modelled there, not at the nominal 97 (which
     swung it into the hand); a lid the plan opens is modelled at the nominal value."""
     from tamp.streams import from_fn
-    from worlds.tasks._task import _with_fluents
+    from tamp.tasks._instance import _with_fluents
 
-    definition = TASKS["coffee_preparation"]
+    definition = load_task("coffee_preparation")
     instance = sample_task(definition, 0)
     scene = instance.scene()
     scene.world.set_joint("machine", "lid_joint", 1.17)
@@ -233,7 +261,8 @@ def test_a_joint_fact_observed_keeps_the_joint_where_it_was_seen() -> None:
 
     fact = ("lidopen", "machine", "open-policy")
     for observed in (("(LidOpen machine open-policy)",), ()):
-        binding = _with_fluents(from_fn(record), scene, definition.fluent_joints, observed)
+        joints = definition.fluent_joints
+        binding = _with_fluents(from_fn(record), scene, joints, observed, "atpose")
         binding.function(fluents=[fact], rng=np.random.default_rng(0))
     assert lid.get_angle(scene.world.plant_context) == 1.17  # restored afterwards
     assert seen == [1.17, 1.7]
@@ -242,9 +271,9 @@ def test_a_joint_fact_observed_keeps_the_joint_where_it_was_seen() -> None:
 def test_a_held_object_can_go_back_where_the_episode_started_it() -> None:
     """After a grasp went wrong (a frame turned in the hand), the plan may put the object down
     and pick it again: its start pose is a placement, and p0 means that pose."""
-    from worlds.tasks._task import SymbolicState
+    from tamp.execution import SymbolicState
 
-    instance = sample_task(TASKS["tool_hang"], 0)
+    instance = sample_task(load_task("tool_hang"), 0)
     grasp = Grasp(Pose((0.0, 0.0, 0.05)), 0.0075, "observed")
     poses = {name: pose for name, pose in instance.poses.items() if name != "frame"}
     state = SymbolicState(tuple(instance.spec.robot.home), poses, ("frame", grasp))
@@ -257,13 +286,13 @@ def test_a_held_object_can_go_back_where_the_episode_started_it() -> None:
 
 def test_tool_hang_grasps_its_frame_and_tool_near_their_centres_of_mass() -> None:
     """Held near the bar's end, the frame pivoted between the fingers and fell upside down."""
-    from tamp.kinematics._streams import RobotStreams
+    from tamp.kinematics import RobotStreams
     from worlds.mass import mass_properties
-    from worlds.tasks.tool_hang.task import FRAME_LEVER, TOOL_LEVER
 
-    instance = sample_task(TASKS["tool_hang"], 0)
+    definition = load_task("tool_hang")
+    instance = sample_task(definition, 0)
     streams = RobotStreams(instance.scene())
-    for name, lever in (("frame", FRAME_LEVER), ("tool", TOOL_LEVER)):
+    for name, lever in definition.grasp_levers.items():
         centre = mass_properties(instance.spec.body(name).base).center[0]
         grasps = streams.sample_grasp(name, np.random.default_rng(0))
         window = streams.scene.lever_patience  # then the whole part (the next test)
@@ -275,11 +304,11 @@ def test_tool_hang_grasps_its_frame_and_tool_near_their_centres_of_mass() -> Non
 def test_a_grasp_window_that_yields_no_plan_gives_way_to_the_whole_part() -> None:
     """On Tool Hang broad the window of the frame's bar can lie where no pick reaches: after
     `lever_patience` grasps within it, the rest of the bar is drawn too."""
-    from tamp.kinematics._streams import RobotStreams
+    from tamp.kinematics import RobotStreams
     from worlds.mass import mass_properties
-    from worlds.tasks.tool_hang.task import FRAME_LEVER
 
-    instance = sample_task(TASKS["tool_hang"], 0)
+    FRAME_LEVER = load_task("tool_hang").grasp_levers["frame"]
+    instance = sample_task(load_task("tool_hang"), 0)
     scene = instance.scene()
     centre = mass_properties(instance.spec.body("frame").base).center[0]
     grasps = RobotStreams(scene).sample_grasp("frame", np.random.default_rng(0))
@@ -290,9 +319,9 @@ def test_a_grasp_window_that_yields_no_plan_gives_way_to_the_whole_part() -> Non
 
 
 def test_a_tool_hang_frame_resting_on_the_socket_rim_is_not_inserted() -> None:
-    from worlds.tasks.tool_hang.task import SOCKET, frame_inserted
-
-    instance = sample_task(TASKS["tool_hang"], 0)
+    definition = load_task("tool_hang")
+    SOCKET, frame_inserted = _socket(definition), definition.achievements[INSERTED]
+    instance = sample_task(definition, 0)
     with PyBulletWorld(instance.spec) as world:
         for body, pose in instance.poses.items():
             world.set_pose(body, pose)
@@ -308,9 +337,12 @@ def test_a_tool_hang_frame_leaning_on_its_socket_wall_is_between_the_walls() -> 
     leans about 9 degrees onto a wall, which puts the bar's face 6.1 mm off the socket's axis;
     the test of that face point to 6 mm failed 5 of BC's 8 failed hangs on tools hanging
     still. Shifted 1.5 cm, the bar is outside the socket."""
-    from worlds.tasks.tool_hang.task import SOCKET, bar_between_walls, success
+    from tamp.tasks.hooks import State
 
-    instance = sample_task(TASKS["tool_hang"], 0)
+    definition = load_task("tool_hang")
+    SOCKET, success = _socket(definition), definition.success
+    bar_between_walls = _hooks("tool_hang").bar_between_walls
+    instance = sample_task(definition, 0)
     with PyBulletWorld(instance.spec) as world:
         for body, pose in instance.poses.items():
             world.set_pose(body, pose)
@@ -325,17 +357,17 @@ def test_a_tool_hang_frame_leaning_on_its_socket_wall_is_between_the_walls() -> 
         for shift, between in ((0.0, True), (0.015, False)):
             world.set_pose("frame", X_WS @ Pose((shift, 0.0, 0.0)) @ leaning)
             world.set_pose("tool", world.pose("frame") @ X_FT)
-            assert bar_between_walls(world) is between
+            assert bar_between_walls(State(world)) is between
             assert success(world) is between
 
 
 def test_a_tool_hang_frame_pulled_up_in_its_socket_stays_inserted_for_the_replan() -> None:
     """The insert section must seat the frame; a replan after a failed hang, which lifted it
     1.5 cm, must not take it out again (with the tool hanging on it)."""
-    from worlds.tasks.tool_hang.task import SOCKET, frame_inserted
-
-    fact = "(Inserted frame stand insert-policy)"
-    instance = sample_task(TASKS["tool_hang"], 0)
+    definition = load_task("tool_hang")
+    SOCKET, frame_inserted = _socket(definition), definition.achievements[INSERTED]
+    fact = INSERTED
+    instance = sample_task(definition, 0)
     with PyBulletWorld(instance.spec) as world:
         for body, pose in instance.poses.items():
             world.set_pose(body, pose)
@@ -351,13 +383,14 @@ def test_a_tool_hang_frame_pulled_up_in_its_socket_stays_inserted_for_the_replan
 
 
 def test_the_drawer_is_taken_from_a_start_that_keeps_the_fingertips_off_its_face() -> None:
-    from tamp.kinematics._streams import RobotStreams
+    from tamp.kinematics import RobotStreams
     from worlds.robot import MAX_FINGER_WIDTH
-    from worlds.tasks.coffee_preparation.task import KNOB
 
-    instance = sample_task(TASKS["coffee_preparation"], 8)
+    KNOB = load_task("coffee_preparation").pre_actions["open-drawer"].X_HT
+
+    instance = sample_task(load_task("coffee_preparation"), 8)
     scene = instance.scene()
-    standoff = TASKS["coffee_preparation"].pre_actions["open-drawer"].standoff
+    standoff = load_task("coffee_preparation").pre_actions["open-drawer"].standoff
     sample = RobotStreams(scene).pre_action("open-drawer")
     X_WK = scene.world.link_pose("drawer", "cabinet") @ KNOB
     samples = sample("cabinet", scene.world.pose("cabinet"), np.random.default_rng(0))

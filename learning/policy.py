@@ -18,8 +18,8 @@ import numpy as np
 import torch
 from numpy.typing import NDArray
 
-from learning.bc.data import Normalizer, stack_history
-from learning.bc.network import GaussianPolicyNet, NetworkConfig
+from learning.features import Normalizer, stack_history
+from learning.network import GaussianPolicyNet, NetworkConfig
 from learning.seeds import SeedRanges
 from skills.control import ACTION_DIM
 from skills.observation import Observation, ObservationSpec
@@ -27,8 +27,8 @@ from skills.registry import SkillRegistry
 from skills.section import Section
 from skills.skill import Policy
 from tamp.errors import SkillError
+from tamp.execution import RobotTask
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS
 
 INPUT_CLIP = 10.0
 """Normalised inputs are clipped to +-this (standard deviations of the demos)."""
@@ -229,14 +229,16 @@ class _Deployed:
         return self.policy.act(self.recent, self.rng if self.policy.sample else None)
 
 
-def load_skills(folder: Path | str, task: str, fill: SkillRegistry | None = None) -> SkillRegistry:
+def load_skills(
+    folder: Path | str, definition: RobotTask, fill: SkillRegistry | None = None
+) -> SkillRegistry:
     """A registry with the policies in `folder` (``<action>.pt``, one per learned action of
-    `task`). A learned action without one takes its skill from `fill` if given; else it is an
+    the task). A learned action without one takes its skill from `fill` if given; else it is an
     error that names the missing actions."""
     folder = Path(folder)
     if not folder.is_dir():
         raise SkillError(f"{folder}: no such folder of trained policies")
-    learned = TASKS[task].learned
+    task, learned = definition.name, definition.learned
     registry = SkillRegistry()
     missing: list[str] = []
     for action in learned:

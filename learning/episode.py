@@ -16,13 +16,14 @@ from skills.experts.scripted import scripted_skills
 from skills.registry import SkillRegistry
 from skills.skill import Recorder
 from tamp.execution import RunConfig, RunReport, run_episode
+from tamp.tasks import TaskInstance, load_task, sample_task
 from worlds.pybullet_world import PyBulletWorld
-from worlds.tasks import TASKS, TaskInstance, sample_task
 
 
 @dataclass(frozen=True)
 class EpisodeConfig:
     task: str = "tool_hang"
+    """A built-in task's name or a task folder's path (`tamp.tasks.load_task`)."""
     seed: int = 0
     """Seeds the initial state and the skills' noise."""
     variant: str = "default"
@@ -40,29 +41,28 @@ class EpisodeConfig:
 
 
 def load_registry(config: EpisodeConfig) -> SkillRegistry:
+    definition = load_task(config.task)
     if config.skills == "scripted":
-        return scripted_skills(TASKS[config.task], config.experts)
+        return scripted_skills(definition, config.experts)
     if config.skills == "keyboard":
         from skills.teleop import KeyboardPolicy
 
         registry = SkillRegistry()
-        for name in TASKS[config.task].learned:
+        for name in definition.learned:
             registry.register(name, lambda section: KeyboardPolicy())
         return registry
-    from learning.bc.policy import load_skills  # torch is imported only when policies are used
+    from learning.policy import load_skills  # torch is imported only when policies are used
 
-    fill = scripted_skills(TASKS[config.task], config.experts) if config.fill_scripted else None
-    return load_skills(Path(config.skills), config.task, fill)
+    fill = scripted_skills(definition, config.experts) if config.fill_scripted else None
+    return load_skills(Path(config.skills), definition, fill)
 
 
 def run_task(
     config: EpisodeConfig, recorder: Recorder | None = None
 ) -> tuple[TaskInstance, RunReport]:
     """Sample the task's initial state, run it to success, failure or a limit."""
-    if config.task not in TASKS:
-        raise KeyError(f"no task {config.task!r} (tasks: {', '.join(TASKS)})")
     registry = load_registry(config)
-    instance = sample_task(TASKS[config.task], config.seed, config.variant)
+    instance = sample_task(load_task(config.task), config.seed, config.variant)
     rng = np.random.default_rng(config.seed)
     with PyBulletWorld(instance.spec) as world:
         for name, pose in instance.poses.items():

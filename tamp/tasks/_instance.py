@@ -1,116 +1,37 @@
-"""A robot task: a world spec, PDDL files, a goal, and success tests on the physics state.
+"""A task instance: one seeded scene of a task, read into the planner's facts and made into its
+planning problem, the streams bound to the scene's samplers.
 
-`TaskDefinition` is the static description; `sample_task` draws an instance (initial object poses
-from the spec's regions, seeded, collision-free) and `TaskInstance.stream_problem` turns it into
-a `tamp.streams.StreamProblem` whose bindings run on the instance's Drake world.
+`sample_task` draws an instance (initial object poses from the world's regions, seeded,
+collision-free, every object a plan must pick within reach).
 """
 
 from __future__ import annotations
 
-import dataclasses
 import itertools
-import shutil
-from collections.abc import Callable, Iterator, Mapping
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
 from tamp.errors import SpecError
-from tamp.kinematics import IkConfig
-from tamp.kinematics._grasps import Grasp
-from tamp.kinematics._placements import sample_placements
-from tamp.kinematics._streams import UNKNOWN_CONF, PreActionSpec, RobotStreams, Scene
-from tamp.language import Task, load_domain, load_streams, parse_problem
+from tamp.execution import SymbolicState
+from tamp.kinematics import (
+    Grasp,
+    IkConfig,
+    RobotStreams,
+    Scene,
+    sample_placements,
+)
+from tamp.language import Task, parse_problem
 from tamp.motion import MotionConfig
-from tamp.streams import Binding, StreamProblem, from_fn, from_gen_fn
-from tamp.streams._bindings import Kind
+from tamp.streams import Binding, Kind, StreamProblem, from_fn, from_gen_fn
+from tamp.tasks._definition import TaskDefinition
 from worlds.pose import Pose
 from worlds.pybullet_world import PyBulletWorld
 from worlds.robot import HAND_LINK, X_HandGrasp
-from worlds.spec import Joint, WorldSpec, load_world
-from worlds.tasks._success import pinched
-
-Success = Callable[[PyBulletWorld], bool]
-
-
-@dataclass(frozen=True)
-class TaskDefinition:
-    name: str
-    folder: Path
-    goal: str
-    """The PDDL goal formula."""
-    description: str
-    learned: tuple[str, ...]
-    """The learned actions, in the order a plan meets them (the handoff sections)."""
-    success: Success
-    """The benchmark's success test, computed from the physics state (docs/tasks.md)."""
-    static_facts: tuple[str, ...] = ()
-    """Task facts for the initial state, e.g. ``(Peg peg)``."""
-    pre_actions: Mapping[str, PreActionSpec] = field(default_factory=dict)
-    grasp_parts: Mapping[str, str] = field(default_factory=dict)
-    grasp_levers: Mapping[str, float] = field(default_factory=dict)
-    """Objects grasped near their centre of mass (`Scene.grasp_levers`)."""
-    pick_ignores: Mapping[str, tuple[str, ...]] = field(default_factory=dict)
-    achievements: Mapping[str, Success] = field(default_factory=dict)
-    """Facts the learned actions achieve, each with its test on the physics state (read back by
-    `TaskInstance.observe` when replanning)."""
-    kept: Mapping[str, Success] = field(default_factory=dict)
-    """Looser tests for some `achievements`, which `observe` uses instead: a fact a section had
-    to achieve strictly (Tool Hang's frame seated in its socket) still holds for the planner
-    while this does (the frame pulled up a little by a tool hanging on its arm). A section's
-    success keeps the strict test."""
-    fluent_joints: Mapping[str, tuple[str, float]] = field(default_factory=dict)
-    """A fact of this predicate about a fixture means its joint (name) is at this position,
-    e.g. ``LidOpen`` -> ``("lid_joint", 1.7)``: fluent streams see the kinematic model so, and
-    a learned action's nominal outcome sets it."""
-    pre_streams: Mapping[str, str] = field(default_factory=dict)
-    """Stream name -> the learned action whose start configurations it samples."""
-    outcome_streams: Mapping[str, str] = field(default_factory=dict)
-    """Stream name -> the learned action whose nominal end pose it predicts."""
-    section_steps: Mapping[str, int] = field(default_factory=lambda: {"default": 100})
-    """Variant -> the step limit of a learned action (20 Hz control steps)."""
-    picked: tuple[str, ...] = ()
-    """Objects every plan picks where they start: `sample_task` draws again where one of them has
-    no grasp the arm reaches without touching anything (Three Piece broad's seed 1021 put piece 2
-    so close to the base that the fingers could not come down on it, and no plan existed)."""
-
-    def world(self, variant: str = "default") -> WorldSpec:
-        return load_world(self.folder / "world.yaml").variant(variant)
-
-    def copy(self, folder: Path | str, **changes: Any) -> TaskDefinition:
-        """This task's files (``world.yaml``, ``domain.pddl``, ``stream.pddl``) copied into
-        `folder` to be edited, and a definition that reads them there, with `changes` to its
-        fields (a new name, goal, static facts, ...). An existing file in `folder` is kept."""
-        folder = Path(folder)
-        folder.mkdir(parents=True, exist_ok=True)
-        for name in TASK_FILES:
-            target = folder / name
-            if not target.exists():
-                shutil.copyfile(self.folder / name, target)
-        return dataclasses.replace(self, folder=folder, **changes)
-
-
-TASK_FILES = ("world.yaml", "domain.pddl", "stream.pddl")
-"""The files a task folder holds besides its Python (``task.py``)."""
-
-
-@dataclass(frozen=True)
-class SymbolicState:
-    """The state of a task as the planner sees it: the arm's configuration, where the objects
-    are, what the hand holds, and which of the learned actions' facts hold."""
-
-    conf: tuple[float, ...]
-    poses: Mapping[str, Pose]
-    """X_WO of every movable object not held."""
-    held: tuple[str, Grasp] | None = None
-    achieved: tuple[str, ...] = ()
-    joints: Mapping[tuple[str, str], float] = field(default_factory=dict)
-    """(fixture, joint) -> position, as observed (empty: the spec's initial positions). A
-    section that fails leaves a lid half shut; planning with it where the spec starts it put
-    the arm, still beside the real lid, inside the model's."""
+from worlds.spec import Joint, WorldSpec
 
 
 @dataclass
@@ -125,8 +46,7 @@ class TaskInstance:
     @property
     def section_steps(self) -> int:
         """The control steps a learned action may take in this variant."""
-        steps = self.definition.section_steps
-        return steps.get(self.variant, steps.get("default", 100))
+        return self.definition.steps(self.variant)
 
     def initial_state(self) -> SymbolicState:
         return SymbolicState(tuple(self.spec.robot.home), dict(self.poses))
@@ -138,7 +58,7 @@ class TaskInstance:
         X_WG = world.link_pose(HAND_LINK) @ X_HandGrasp
         for body in self.spec.objects:
             X_WO = world.pose(body.name)
-            if held is None and pinched(world, body.name):
+            if held is None and world.pinched(body.name):
                 grasp = Grasp((X_WG.inverse() @ X_WO).rounded(), world.gripper_width(), "observed")
                 held = (body.name, grasp)
             else:
@@ -166,42 +86,46 @@ class TaskInstance:
         return SymbolicState(conf, poses, held, achieved, joints)
 
     def problem_text(self, state: SymbolicState | None = None) -> str:
+        """The planning problem of `state` (the initial state by default), in PDDL: the objects
+        are the world's bodies, the initial facts the task's and those of the state, in the
+        task's vocabulary."""
         state = state or self.initial_state()
-        spec = self.spec
+        spec, words = self.spec, self.definition.vocabulary
         bodies = [b.name for b in spec.bodies]
         init = [
-            "(AtConf q0)",
-            "(Conf q0)",
-            f"(Conf {UNKNOWN_CONF})",
-            "(CanMove)",
-            *self.definition.static_facts,
+            f"({words.at_conf} q0)",
+            f"({words.conf} q0)",
+            f"({words.conf} {words.unknown_conf})",
+            f"({words.can_move})",
+            *self.definition.facts,
             *state.achieved,
         ]
         objects = [
-            f"{' '.join(bodies)} - obj",
-            "q0 - conf",
-            f"{' '.join(f'p0-{n}' for n in bodies)} - pose",
+            f"{' '.join(bodies)} - {words.object_type}",
+            f"q0 - {words.conf_type}",
+            f"{' '.join(f'p0-{n}' for n in bodies)} - {words.pose_type}",
         ]
-        init += [f"(Pose {name} p0-{name})" for name in bodies]
+        init += [f"({words.pose} {name} p0-{name})" for name in bodies]
         placed = [b.name for b in spec.fixtures] + list(state.poses)
-        init += [f"(AtPose {name} p0-{name})" for name in placed]
+        init += [f"({words.at_pose} {name} p0-{name})" for name in placed]
         if state.held is None:
-            init.append("(HandEmpty)")
+            init.append(f"({words.hand_empty})")
         else:
-            init += [f"(Grasp {state.held[0]} g0)", f"(AtGrasp {state.held[0]} g0)"]
-            objects.append("g0 - grasp")
-        init += [f"(Movable {b.name})" for b in spec.objects]
+            held_name = state.held[0]
+            init += [f"({words.grasp} {held_name} g0)", f"({words.at_grasp} {held_name} g0)"]
+            objects.append(f"g0 - {words.grasp_type}")
+        init += [f"({words.movable} {b.name})" for b in spec.objects]
         # An object on the table can go back where it is (not one that started in a drawer);
         # a held one where the episode started it (`p0` is that pose then), so that a grasp
         # gone wrong (a frame turned in the hand) can be put down and taken again.
         held = state.held[0] if state.held is not None else None
         init += [
-            f"(Placement {b.name} p0-{b.name})"
+            f"({words.placement} {b.name} p0-{b.name})"
             for b in spec.objects
             if (b.name in state.poses or b.name == held) and (b.region is None or b.region.z == 0)
         ]
         return (
-            f"(define (problem {spec.name}-{self.seed}) (:domain {self.definition.name})\n"
+            f"(define (problem {spec.name}-{self.seed}) (:domain {self.definition.domain.name})\n"
             f"  (:objects {' '.join(objects)})\n"
             f"  (:init {' '.join(init)})\n"
             f"  (:goal {self.definition.goal}))\n"
@@ -230,45 +154,51 @@ class TaskInstance:
         scene.world.set_arm(state.conf)
         for (body, joint), value in state.joints.items():
             scene.world.set_joint(body, joint, value)
-        folder = self.definition.folder
-        domain = load_domain(folder / "domain.pddl")
+        definition = self.definition
+        domain = definition.domain
         name = f"<{self.spec.name} seed {self.seed}>"
         task = Task(domain, parse_problem(self.problem_text(state), domain, name))
-        streams = load_streams(str(folder / "stream.pddl"), domain)
         robot = RobotStreams(scene)
-        bindings: dict[str, Binding] = {
-            "sample-grasp": from_gen_fn(robot.sample_grasp),
-            "inverse-kinematics": from_fn(robot.inverse_kinematics),
-            "plan-free-motion": from_fn(robot.plan_free_motion),
-            "plan-holding-motion": from_fn(robot.plan_holding_motion),
-            "predict-slide": from_fn(robot.predict_slide),
+        samplers: dict[str, Binding] = {
+            "grasp": from_gen_fn(robot.sample_grasp),
+            "pick": from_fn(robot.inverse_kinematics),
+            "free-motion": from_fn(robot.plan_free_motion),
+            "holding-motion": from_fn(robot.plan_holding_motion),
+            "drawer-slide": from_fn(robot.predict_slide),
         }
-        for name, action in self.definition.pre_streams.items():
-            bindings[name] = from_gen_fn(robot.pre_action(action))
-        for name, action in self.definition.outcome_streams.items():
-            bindings[name] = from_fn(robot.outcome(action))
-        for stream in streams.streams:  # fluent streams see the fixtures as the plan left them
-            if stream.fluents and stream.name in bindings:
-                bindings[stream.name] = _with_fluents(
-                    bindings[stream.name], scene, self.definition.fluent_joints, state.achieved
+        bindings: dict[str, Binding] = {}
+        for stream, bound in definition.bindings.items():
+            if bound.kind == "start":
+                bindings[stream] = from_gen_fn(robot.pre_action(bound.action))
+            elif bound.kind == "outcome":
+                bindings[stream] = from_fn(robot.outcome(bound.action))
+            else:
+                bindings[stream] = samplers[bound.kind]
+        at_pose = definition.vocabulary.at_pose.lower()
+        for declared in definition.streams.streams:  # fluent ones see the plan's fixtures
+            if declared.fluents and declared.name in bindings:
+                bindings[declared.name] = _with_fluents(
+                    bindings[declared.name],
+                    scene,
+                    definition.fluent_joints,
+                    state.achieved,
+                    at_pose,
                 )
-        declared = {s.name for s in streams.streams}
         values: dict[str, object] = {f"p0-{b.name}": b.pose for b in self.spec.fixtures}
         values.update({f"p0-{name}": pose for name, pose in self.poses.items()})
         values.update({f"p0-{name}": pose for name, pose in state.poses.items()})
         values["q0"] = tuple(state.conf)
         if state.held is not None:
             values["g0"] = state.held[1]
-        return StreamProblem.create(
-            task, streams, {k: v for k, v in bindings.items() if k in declared}, values=values
-        )
+        return StreamProblem.create(task, definition.streams, bindings, values=values)
 
 
 def _with_fluents(
     binding: Binding,
     scene: Scene,
     joints: Mapping[str, tuple[str, float]],
-    observed: tuple[str, ...] = (),
+    observed: tuple[str, ...],
+    at_pose: str,
 ) -> Binding:
     """`binding`, each call of it run with the objects where the fluent ``AtPose`` facts put
     them and the fixture joints the others call for (a lid the plan opened is open), the
@@ -288,7 +218,7 @@ def _with_fluents(
                 if fact[0] in joints and f"({' '.join(map(str, fact))})".lower() not in held:
                     joint, value = joints[fact[0]]
                     scene.world.set_joint(fact[1], joint, value)
-                elif fact[0] == "atpose" and fact[1] in movable:
+                elif fact[0] == at_pose and fact[1] in movable:
                     scene.world.set_pose(fact[1], fact[2])
             yield
 
@@ -335,7 +265,7 @@ def sample_task(
     object in one draw) or `draws` draws in a row leave an object out of reach."""
     if draws < 1:
         raise ValueError(f"draws {draws}: at least 1")
-    spec = definition.world(variant)
+    spec = definition.world_variant(variant)
     objects = {body.name for body in spec.objects}
     for name in definition.picked:
         if name not in objects:
