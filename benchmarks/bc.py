@@ -90,12 +90,12 @@ def train_and_evaluate(
     from learning.bc import BCConfig, train_bc
     from learning.bc.train import result_summary
     from learning.eval import EvalConfig, evaluate
-    from worlds.tasks import TASKS
+    from tamp.tasks import load_task
 
     out = DATA / key(task, args.variant) / f"bc-{demos or 'all'}"
     trained = {}
     start = time.perf_counter()
-    for action in TASKS[task].learned:
+    for action in load_task(task).learned:
         config = BCConfig(
             task=task,
             action=action,

@@ -25,7 +25,7 @@ import numpy as np
 from provenance import table, write_result
 
 from tamp.kinematics import IkConfig, sample_grasps, sample_placements
-from worlds.tasks import TASKS, sample_task
+from tamp.tasks import builtin_tasks, load_task, sample_task
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -42,7 +42,8 @@ def main() -> None:
     )
     args = parser.parse_args()
     rows = []
-    for name, definition in TASKS.items():
+    for name in builtin_tasks():
+        definition = load_task(name)
         instance = sample_task(definition, 0)
         scene = instance.scene()
         kinematics, checker, world = scene.kinematics, scene.checker, scene.world

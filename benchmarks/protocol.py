@@ -82,10 +82,10 @@ def train_bc(folder: Path, task: str, files: list[Path], steps: int, seed: int) 
     """BC for every learned action of `task` into `folder`; the seconds trained."""
     from learning.bc import BCConfig
     from learning.bc import train_bc as train
-    from worlds.tasks import TASKS
+    from tamp.tasks import load_task
 
     seconds = 0.0
-    for action in TASKS[task].learned:
+    for action in load_task(task).learned:
         config = BCConfig(
             task=task, action=action, data=tuple(files), out=folder, steps=steps, seed=seed
         )
@@ -100,14 +100,14 @@ def train_rl(
     trained and the frames played."""
     from learning.rl import AgentConfig, RLConfig
     from learning.rl import train_rl as train
-    from worlds.tasks import TASKS
+    from tamp.tasks import load_task
 
     if bc is None:  # DrQ-v2's schedule and no anchor: there is no BC to explore around
         agent = AgentConfig(mode="scratch", kl_alpha=0.0, std_start=1.0, std_end=0.1)
     else:
         agent = AgentConfig(mode="init")
     seconds, frames = 0.0, 0
-    for action in TASKS[row["task"]].learned:
+    for action in load_task(row["task"]).learned:
         config = RLConfig(
             task=row["task"],
             action=action,

@@ -56,11 +56,11 @@ def fingerprint(row: dict[str, Any]) -> str:
 
 
 def main() -> None:
-    from worlds.tasks import TASKS
+    from tamp.tasks import builtin_tasks
 
     parser = argparse.ArgumentParser()
     parser.add_argument("--seeds", type=int, default=8)
-    parser.add_argument("--tasks", default=",".join(TASKS))
+    parser.add_argument("--tasks", default=",".join(builtin_tasks()))
     parser.add_argument("--load", type=int, default=3, help="busy processes in the second pass")
     parser.add_argument(
         "--out", type=Path, default=ROOT / "benchmarks" / "results" / "repeatability.json"

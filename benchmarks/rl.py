@@ -108,7 +108,7 @@ def finetune(
     """Train every learned action of `task` in `mode`; the training seconds, and per action
     its validations and the frame of the policy deployed (with `--select-every`)."""
     from learning.rl import AgentConfig, RLConfig, train_rl
-    from worlds.tasks import TASKS
+    from tamp.tasks import load_task
 
     agent = AgentConfig(mode=mode, kl_alpha=0.0) if mode == "scratch" else AgentConfig(mode=mode)
     if mode == "scratch":
@@ -128,7 +128,7 @@ def finetune(
     with_demos = args.with_demos and mode != "scratch"
     start = time.perf_counter()
     selections: dict[str, Any] = {}
-    for action in TASKS[task].learned:
+    for action in load_task(task).learned:
         if args.actions and action not in args.actions.split(","):
             out.mkdir(parents=True, exist_ok=True)  # evaluated on the whole task: it keeps BC
             shutil.copy(bc / f"{action}.pt", out / f"{action}.pt")

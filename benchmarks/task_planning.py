@@ -19,7 +19,7 @@ from pathlib import Path
 from provenance import table, write_result
 
 from tamp.streams import SolveConfig, solve
-from worlds.tasks import TASKS, VARIANTS, sample_task
+from tamp.tasks import VARIANTS, builtin_tasks, load_task, sample_task
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -30,7 +30,7 @@ def main() -> None:
     )
     parser.add_argument("--seeds", type=int, default=20)
     parser.add_argument("--max-time", type=float, default=60.0)
-    parser.add_argument("--tasks", default=",".join(TASKS))
+    parser.add_argument("--tasks", default=",".join(builtin_tasks()))
     parser.add_argument(
         "--out", type=Path, default=ROOT / "benchmarks" / "results" / "task_planning.json"
     )
@@ -40,7 +40,7 @@ def main() -> None:
         for variant in VARIANTS:
             times, solved = [], 0
             for seed in range(args.seeds):
-                instance = sample_task(TASKS[name], seed, variant)
+                instance = sample_task(load_task(name), seed, variant)
                 start = time.perf_counter()
                 result = solve(
                     instance.stream_problem(instance.scene()),

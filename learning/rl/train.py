@@ -41,7 +41,7 @@ from learning.scheduler import BACKENDS, STRATEGIES, SchedulerConfig, TampSchedu
 from learning.seeds import VALIDATION, SeedRange, SeedRanges, require_seeds, spans
 from skills.observation import Observation
 from tamp.errors import SkillError, TampError, mismatches, require
-from tamp.tasks import VARIANTS, load_task
+from tamp.tasks import load_task
 
 COLUMNS = (
     "frame",
@@ -68,7 +68,7 @@ class RLConfig:
     action: str = ""
     """The learned action; empty: the task's first."""
     variant: str = "default"
-    """The task's placement ranges (`tamp.tasks.VARIANTS`): the section starts, the
+    """The task's placement ranges (its world's variants): the section starts, the
     validations and the evaluations are all drawn from it."""
     bc: Path | None = None
     """The folder of BC policies (``<action>.pt``) to start from and stay near; None with
@@ -150,7 +150,6 @@ class RLConfig:
         positive = ("frames", "update_every", "checkpoint_every", "window", "workers", "repeats")
         for option in positive:
             require(getattr(self, option) >= 1, self, option, "at least 1")
-        require(self.variant in VARIANTS, self, "variant", f"one of {', '.join(VARIANTS)}")
         require(self.backend in BACKENDS, self, "backend", f"one of {', '.join(BACKENDS)}")
         require(self.strategy in STRATEGIES, self, "strategy", f"one of {', '.join(STRATEGIES)}")
         require(0.0 <= self.demo_fraction < 1.0, self, "demo_fraction", "in [0, 1)")
@@ -331,6 +330,7 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     start = time.perf_counter()  # the scheduler's start-up counts as training time
     try:
         definition = load_task(config.task)
+        definition.world_variant(config.variant)
     except TampError as error:
         raise SkillError(str(error)) from None
     action = config.action or definition.learned[0]

@@ -11,13 +11,17 @@ if TYPE_CHECKING:
     from tamp.tasks import TaskDefinition
 
 
-def task_named(command: str, task: str) -> TaskDefinition | None:
-    """The task `task` names, read and checked; None after saying on stderr why there is none
-    (no such task, or the error its folder holds, at its file, line and column)."""
+def task_named(command: str, task: str, variant: str | None = None) -> TaskDefinition | None:
+    """The task `task` names, read and checked (with its `variant`, when given); None after
+    saying on stderr why there is none (no such task or variant, or the error its folder holds,
+    at its file, line and column)."""
     from tamp.tasks import load_task
 
     try:
-        return load_task(task)
+        definition = load_task(task)
+        if variant is not None:
+            definition.world_variant(variant)
     except (SpecError, PddlError) as error:
         refuse(command, str(error))
         return None
+    return definition

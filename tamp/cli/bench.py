@@ -45,9 +45,8 @@ def _motion_flags(flags: ConfigFlags) -> None:
 
 def _execution_flags(flags: ConfigFlags) -> None:
     from tamp.bench import ExecutionBenchConfig
-    from tamp.tasks import VARIANTS
 
-    flags.add(ExecutionBenchConfig, *EXECUTION, choices={"variant": VARIANTS})
+    flags.add(ExecutionBenchConfig, *EXECUTION)
 
 
 def _scheduler_flags(flags: ConfigFlags) -> None:
@@ -59,7 +58,8 @@ def _scheduler_flags(flags: ConfigFlags) -> None:
 
 def run(args: argparse.Namespace) -> int:
     tasks = getattr(args, "tasks", ()) + ((args.task,) if "task" in args else ())
-    if any(task_named("bench", task) is None for task in tasks):
+    variant = given(args, "variant").get("variant", "default")
+    if any(task_named("bench", task, variant) is None for task in tasks):
         return BAD_INPUT
     if not writable("bench", args.out):
         return BAD_INPUT

@@ -19,11 +19,10 @@ SOURCES = ("scripted", "keyboard")
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from learning.datasets.collect import CollectConfig
     from tamp.execution import RunConfig
-    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)
-    choices = {"source": SOURCES, "variant": VARIANTS}
+    choices = {"source": SOURCES}
     flags.add(CollectConfig, *FIELDS, choices=choices, required=("out",))
     flags.add(RunConfig, "max_seconds")
     parser.add_argument("--counted", action="store_true", help=COUNTED_HELP)
@@ -35,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     from tamp.errors import DatasetError
     from tamp.execution import RunConfig
 
-    if task_named("collect", args.task) is None:
+    if task_named("collect", args.task, given(args, "variant").get("variant", "default")) is None:
         return BAD_INPUT
     try:
         limits = budgets(RunConfig(**given(args, "max_seconds")), args)

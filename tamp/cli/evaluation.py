@@ -17,14 +17,12 @@ FIELDS = ("skills", "episodes", "workers", "seed", "variant", "fill_scripted", "
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from learning.eval import EvalConfig
-    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)
     flags.add(
         EvalConfig,
         *FIELDS,
-        choices={"variant": VARIANTS},
         rename={"counted": "--timed"},
         helps={"counted": "planning budgets in seconds, as tamp run's (default: counted in work)"},
     )
@@ -37,7 +35,8 @@ def run(args: argparse.Namespace) -> int:
     from learning.eval import EvalConfig, evaluate, markdown_table
     from tamp.errors import SeedError, SkillError
 
-    if task_named("eval", args.task) is None or not writable("eval", args.out):
+    variant = given(args, "variant").get("variant", "default")
+    if task_named("eval", args.task, variant) is None or not writable("eval", args.out):
         return BAD_INPUT
     lines = episode_lines(quiet=args.json)
     try:

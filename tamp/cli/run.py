@@ -25,11 +25,10 @@ LIMITS = ("max_plans", "max_seconds")
 def add_arguments(parser: argparse.ArgumentParser) -> None:
     from learning.episode import EpisodeConfig
     from tamp.execution import RunConfig
-    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)
-    flags.add(EpisodeConfig, *EPISODE, choices={"variant": VARIANTS})
+    flags.add(EpisodeConfig, *EPISODE)
     flags.add(RunConfig, *LIMITS)
     parser.add_argument("--counted", action="store_true", help=COUNTED_HELP)
     parser.add_argument("--json", action="store_true", help="print the episode as JSON")
@@ -47,7 +46,10 @@ def run(args: argparse.Namespace) -> int:
     from tamp.execution import RunConfig
 
     gif = given(args, "gif").get("gif")
-    if task_named("run", args.task) is None or not writable("run", gif, suffixes=(".gif",)):
+    variant = given(args, "variant").get("variant", "default")
+    if task_named("run", args.task, variant) is None or not writable(
+        "run", gif, suffixes=(".gif",)
+    ):
         return BAD_INPUT
     try:
         limits = budgets(RunConfig(**given(args, *LIMITS)), args)

@@ -15,11 +15,10 @@ LARGEST = 4096
 
 
 def add_arguments(parser: argparse.ArgumentParser) -> None:
-    from tamp.tasks import VARIANTS
     from worlds.pybullet_world import Camera
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
-    parser.add_argument("--variant", choices=VARIANTS, default="default", help="placement ranges")
+    parser.add_argument("--variant", default="default", help="placement ranges (the world's)")
     parser.add_argument("--seed", type=seed, default=0, help="the initial state's seed")
     parser.add_argument("--out", type=Path, default=Path("scene.png"), help="the image (PNG, JPEG)")
     camera = Camera()
@@ -35,7 +34,7 @@ def run(args: argparse.Namespace) -> int:
     from tamp.tasks import sample_task
     from worlds.pybullet_world import Camera, PyBulletWorld
 
-    definition = task_named("show", args.task)
+    definition = task_named("show", args.task, args.variant)
     if definition is None:
         return BAD_INPUT
     for option in ("width", "height"):  # pybullet aborts the process on a negative size

@@ -10,14 +10,14 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    from tamp.tasks import VARIANTS, builtin_tasks, load_task
+    from tamp.tasks import builtin_tasks, load_task
 
     names = builtin_tasks()
     width = max(len(name) for name in names)
     for name in names:
         definition = load_task(name)
         learned = ", ".join(definition.learned)
-        variants = ", ".join(VARIANTS)
+        variants = ", ".join(["default", *definition.world.variants])
         print(
             f"{name:{width}s}  {definition.description} (learned: {learned}; variants: {variants})"
         )

@@ -78,11 +78,10 @@ def _add_rl(parser: argparse.ArgumentParser) -> None:
     from learning.rl import AgentConfig, RLConfig
     from learning.rl.agent import NOISES
     from learning.scheduler import BACKENDS, STRATEGIES
-    from tamp.tasks import VARIANTS
 
     parser.add_argument("task", help="the task's name (tamp tasks lists them)")
     flags = ConfigFlags(parser)
-    choices = {"backend": BACKENDS, "strategy": STRATEGIES, "variant": VARIANTS}
+    choices = {"backend": BACKENDS, "strategy": STRATEGIES}
     flags.add(RLConfig, *RL, choices=choices, required=("action", "out"))
     flags.add(AgentConfig, *AGENT, choices={"noise": NOISES})
     parser.add_argument(
@@ -96,7 +95,7 @@ def _add_rl(parser: argparse.ArgumentParser) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
-    definition = task_named("train", args.task)
+    definition = task_named("train", args.task, given(args, "variant").get("variant", "default"))
     if definition is None:
         return BAD_INPUT
     if args.action not in definition.learned:
