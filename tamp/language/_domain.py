@@ -3,7 +3,7 @@ derived predicates (stratified)."""
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Sequence
 
 from tamp.errors import (
     ArityError,
@@ -24,13 +24,17 @@ from tamp.language._reader import (
 from tamp.language._sexpr import SExpr, SList, Symbol
 from tamp.language._strata import StratificationFailure, literals, stratify
 from tamp.language._syntax import (
+    OBJECT,
     TOTAL_COST,
     Action,
     And,
     Axiom,
     ConjunctiveEffect,
     Domain,
+    Exists,
+    Formula,
     Function,
+    Parameter,
     Predicate,
 )
 from tamp.language._vocabulary import (
@@ -70,6 +74,8 @@ def parse_domain(text: str, file: str = "<string>", *, strict: bool = False) -> 
 
     derived_sections = [s for key, s in found.items() if key.startswith(":derived#")]
     axiom_heads = [read_axiom_head(s, bare, predicates) for s in derived_sections]
+    # A cost function the domain uses without declaring it (PDDLStream's stream files declare
+    # them) is declared by its use; an undeclared predicate stays an error, as in Fast Downward.
     vocabulary = Vocabulary(
         checks,
         types,
@@ -77,13 +83,10 @@ def parse_domain(text: str, file: str = "<string>", *, strict: bool = False) -> 
         functions,
         {c.name: c for c in constants},
         frozenset(head.name for head, _ in axiom_heads),
+        implicit=frozenset({"function"}),
     )
     axioms = tuple(
-        Axiom(
-            head,
-            vocabulary.formula(body, {p.name: p.types for p in head.parameters}, "axiom"),
-            section.location,
-        )
+        Axiom(head, read_axiom_body(head, body, vocabulary), section.location)
         for (head, body), section in zip(axiom_heads, derived_sections, strict=True)
     )
     check_stratified(axioms)
@@ -104,7 +107,7 @@ def parse_domain(text: str, file: str = "<string>", *, strict: bool = False) -> 
         types=types,
         constants=tuple(constants),
         predicates=tuple(predicates.values()),
-        functions=tuple(functions.values()),
+        functions=tuple(vocabulary.functions.values()),
         actions=tuple(actions),
         axioms=axioms,
         source=file,
@@ -125,7 +128,7 @@ def check_stratified(axioms: Sequence[Axiom]) -> None:
 
 
 def read_axiom_head(
-    section: SList, vocabulary: Vocabulary, predicates: Mapping[str, Predicate]
+    section: SList, vocabulary: Vocabulary, predicates: dict[str, Predicate]
 ) -> tuple[Predicate, SExpr]:
     vocabulary.checks.use(":derived-predicates", section.items[0])
     items = Items(section, "the :derived section")
@@ -136,16 +139,19 @@ def read_axiom_head(
     if not head.items or not isinstance(head.items[0], Symbol):
         fail("expected the derived predicate '(name ?x ...)'", head)
     name = name_of(head.items[0], "a predicate name")
-    declared = predicates.get(name)
-    if declared is None:
-        fail(
-            f"derived predicate '{name}' is not declared in :predicates{suggestion(name, predicates)}",
-            head.items[0],
-            UndeclaredNameError,
-        )
     parameters = vocabulary.parameters(
         SList(head.items[1:], head.location), f"derived predicate '{name}'"
     )
+    declared = predicates.get(name)
+    if declared is None:
+        # Fast Downward (and so PDDLStream) takes an axiom's head as its declaration.
+        vocabulary.checks.warn(
+            f"derived predicate '{name}' is not declared in :predicates"
+            f"{suggestion(name, predicates)}; taken as declared by its :derived head",
+            head.items[0],
+            UndeclaredNameError,
+        )
+        declared = predicates[name] = Predicate(name, parameters, head.location)
     if len(parameters) != declared.arity:
         fail(
             f"predicate '{name}' takes {declared.arity} argument(s), found {len(parameters)}",
@@ -153,6 +159,21 @@ def read_axiom_head(
             ArityError,
         )
     return Predicate(name, parameters, head.location), body
+
+
+def read_axiom_body(head: Predicate, body: SExpr, vocabulary: Vocabulary) -> Formula:
+    """The axiom's body; a variable bound nowhere in it is existentially quantified (with a
+    warning), as in Fast Downward, whose rules take such variables so."""
+    vocabulary.free = {}
+    try:
+        formula = vocabulary.formula(body, {p.name: p.types for p in head.parameters}, "axiom")
+        free = vocabulary.free
+    finally:
+        vocabulary.free = None
+    if not free:
+        return formula
+    variables = tuple(Parameter(name, (OBJECT,), at.location) for name, at in free.items())
+    return Exists(variables, formula, body.location)
 
 
 def read_action(section: SList, vocabulary: Vocabulary) -> Action:

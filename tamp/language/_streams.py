@@ -8,20 +8,29 @@
         :certified (and (Pose ?b ?p) (Contained ?b ?p ?r))
         :fluents (AtPose))         ; optional: the stream also sees these facts of the state
       (:function (Distance ?q1 ?q2) (and (Conf ?q1) (Conf ?q2)))
-      (:predicate (PoseCollision ?b1 ?p1 ?b2 ?p2) (and (Pose ?b1 ?p1) (Pose ?b2 ?p2))))
+      (:predicate (PoseCollision ?b1 ?p1 ?b2 ?p2) (and (Pose ?b1 ?p1) (Pose ?b2 ?p2)))
+      (:rule :inputs (?q ?p) :domain (Kin ?q ?p) :certified (and (Conf ?q) (Pose ?p))))
 
-Every name is checked against the domain, with the location of the offending token.
+Every name is checked against the domain, with the location of the offending token. What
+PDDLStream accepts is read, with a located warning where it is loose: a predicate that only the
+stream file uses is declared by its first use (`StreamFile.implicit_predicates`, which
+`StreamFile.extend` adds to the domain so that a problem can state such facts); a name that is not
+a domain constant is taken as an object of the problem (`StreamFile.objects`, checked against the
+problem later); a ``:function`` or ``:predicate`` the domain does not declare is one no action can
+use, so it is ignored (`StreamFile.ignored`). A ``:rule`` is a stream without outputs that always succeeds, named ``rule1``, ``rule2``...
+in file order, bound by the planner itself.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from tamp.errors import (
     ArityError,
     DuplicateNameError,
     ParseError,
+    PddlSyntaxError,
     SourceLocation,
     UndeclaredNameError,
 )
@@ -41,6 +50,7 @@ from tamp.language._syntax import (
     Diagnostic,
     Domain,
     Parameter,
+    Predicate,
     TypedObject,
 )
 from tamp.language._task import read_text
@@ -57,6 +67,8 @@ class StreamDeclaration:
     fluents: tuple[str, ...] = ()
     """Fluent predicates whose current facts the stream receives."""
     location: SourceLocation | None = field(default=None, compare=False, repr=False)
+    rule: bool = False
+    """A ``:rule``: its certified facts follow from its domain facts; no binding is called."""
 
     @property
     def is_test(self) -> bool:
@@ -92,6 +104,20 @@ class StreamFile:
     predicates: tuple[PredicateDeclaration, ...]
     source: str = "<string>"
     warnings: tuple[Diagnostic, ...] = field(default=(), compare=False)
+    implicit_predicates: tuple[Predicate, ...] = ()
+    """Predicates the stream file uses that the domain does not declare (see the module
+    docstring); `extend` adds them to the domain."""
+    objects: tuple[TypedObject, ...] = ()
+    """Names the stream file uses that are not domain constants: they must be problem objects."""
+    ignored: tuple[str, ...] = ()
+    """The ``:function`` and ``:predicate`` declarations ignored because the domain does not
+    declare them (so no action can use them); bindings of them are not needed, nor refused."""
+
+    def extend(self, domain: Domain) -> Domain:
+        """`domain` with the stream file's implicit predicates declared (itself if none)."""
+        if not self.implicit_predicates:
+            return domain
+        return replace(domain, predicates=domain.predicates + self.implicit_predicates)
 
     @property
     def names(self) -> tuple[str, ...]:
@@ -124,7 +150,9 @@ class _StreamReader:
             domain.functions_by_name,
             constants,
             domain.derived_predicates,
+            implicit=frozenset({"predicate", "object"}),
         )
+        self.ignored: list[str] = []
 
     def conjunction(
         self, expr: SExpr, scope: dict[str, tuple[str, ...]], what: str
@@ -138,24 +166,39 @@ class _StreamReader:
             atoms.append(part)
         return tuple(atoms)
 
-    def check_static(self, atoms: tuple[Atom, ...], what: str, sources: tuple[SExpr, ...]) -> None:
+    def check_static(
+        self, atoms: tuple[Atom, ...], what: str, sources: tuple[SExpr, ...], *, certified: bool
+    ) -> None:
         for atom, source in zip(atoms, sources, strict=True):
-            if atom.predicate in self.fluent:
+            if atom.predicate in self.fluent and certified:
+                # PDDLStream adds such facts to the initial state, where actions may change them.
+                self.checks.warn(
+                    f"the {what} mention '{atom.predicate}', which actions change: each certified "
+                    "fact holds in the initial state, and actions may change it from there",
+                    source,
+                    PddlSyntaxError,
+                )
+            elif atom.predicate in self.fluent:
                 fail(
-                    f"the {what} cannot mention '{atom.predicate}': actions change it, and streams "
-                    "can only certify facts no action changes",
+                    f"the {what} cannot mention '{atom.predicate}': actions change it, so it "
+                    "cannot be a test of its inputs alone",
                     source,
                 )
             if atom.predicate in self.domain.derived_predicates:
                 fail(f"the {what} cannot mention derived predicate '{atom.predicate}'", source)
 
-    def stream(self, section: SList) -> StreamDeclaration:
+    def stream(self, section: SList, rule_name: str = "") -> StreamDeclaration:
+        """A ``:stream`` section, or a ``:rule`` one named `rule_name`."""
         items = Items(section, "the stream")
-        items.next("':stream'")
-        name = name_of(items.symbol("the stream name"), "the stream name")
-        what = f"stream '{name}'"
+        items.next("':rule'" if rule_name else "':stream'")
+        name = rule_name or name_of(items.symbol("the stream name"), "the stream name")
+        what = f"rule {rule_name[4:]}" if rule_name else f"stream '{name}'"
         parts: dict[str, SExpr] = {}
-        allowed = (":inputs", ":domain", ":outputs", ":certified", ":fluents")
+        allowed = (
+            (":inputs", ":domain", ":certified")
+            if rule_name
+            else (":inputs", ":domain", ":outputs", ":certified", ":fluents")
+        )
         while not items.done():
             key = items.symbol(f"one of {', '.join(allowed)} in {what}")
             if key.text not in allowed:
@@ -164,7 +207,9 @@ class _StreamReader:
                 fail(f"'{key.text}' appears twice in {what}", key, DuplicateNameError)
             parts[key.text] = items.next(f"the value of '{key.text}' in {what}")
         if ":certified" not in parts:
-            fail(f"{what} has no ':certified' facts", section)
+            self.checks.warn(
+                f"{what} has no ':certified' facts, so no plan can need it", section, ParseError
+            )
         inputs = self.vocabulary.parameters(
             parts.get(":inputs", SList((), section.location)), f"the inputs of {what}"
         )
@@ -182,18 +227,27 @@ class _StreamReader:
         domain_expr = parts.get(":domain", SList((), section.location))
         domain_atoms = self.conjunction(domain_expr, scope, f"domain of {what}")
         self._check_inputs_used(inputs, domain_atoms, domain_expr, what)
-        certified_expr = parts[":certified"]
+        certified_expr = parts.get(":certified", SList((), section.location))
         certified = self.conjunction(
             certified_expr,
             {**scope, **{p.name: p.types for p in outputs}},
             f"certified facts of {what}",
         )
-        self.check_static(certified, f"certified facts of {what}", _operands(certified_expr))
+        self.check_static(
+            certified, f"certified facts of {what}", _operands(certified_expr), certified=True
+        )
         fluents: tuple[str, ...] = ()
         if ":fluents" in parts:
             fluents = self._fluents(parts[":fluents"], what)
         return StreamDeclaration(
-            name, inputs, domain_atoms, outputs, certified, fluents, section.location
+            name,
+            inputs,
+            domain_atoms,
+            outputs,
+            certified,
+            fluents,
+            section.location,
+            bool(rule_name),
         )
 
     def _check_inputs_used(
@@ -248,16 +302,20 @@ class _StreamReader:
         )
         return name, parameters, domain
 
-    def function(self, section: SList) -> FunctionDeclaration:
+    def function(self, section: SList) -> FunctionDeclaration | None:
+        """The function, or None if the domain does not declare it (so nothing can use it)."""
         name, inputs, domain_expr = self.head(section, "function")
         declared = self.domain.functions_by_name.get(name.text)
         if declared is None:
-            fail(
+            self.checks.warn(
                 f"function '{name.text}' is not declared in the domain's :functions"
-                f"{suggestion(name.text, self.domain.functions_by_name)}",
+                f"{suggestion(name.text, self.domain.functions_by_name)}; no action can use it, "
+                "so it is ignored",
                 name,
                 UndeclaredNameError,
             )
+            self.ignored.append(name.text)
+            return None
         if declared.arity != len(inputs):
             fail(
                 f"function '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
@@ -269,16 +327,20 @@ class _StreamReader:
         self._check_inputs_used(inputs, domain, domain_expr, f"function '{name.text}'")
         return FunctionDeclaration(name.text, inputs, domain, section.location)
 
-    def predicate(self, section: SList) -> PredicateDeclaration:
+    def predicate(self, section: SList) -> PredicateDeclaration | None:
+        """The external predicate, or None if the domain does not declare it."""
         name, inputs, domain_expr = self.head(section, "predicate")
         declared = self.domain.predicates_by_name.get(name.text)
         if declared is None:
-            fail(
+            self.checks.warn(
                 f"predicate '{name.text}' is not declared in the domain's :predicates"
-                f"{suggestion(name.text, self.domain.predicates_by_name)}",
+                f"{suggestion(name.text, self.domain.predicates_by_name)}; no action can use it, "
+                "so it is ignored",
                 name,
                 UndeclaredNameError,
             )
+            self.ignored.append(name.text)
+            return None
         if declared.arity != len(inputs):
             fail(
                 f"predicate '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
@@ -286,7 +348,10 @@ class _StreamReader:
                 ArityError,
             )
         self.check_static(
-            (Atom(name.text, tuple(p.name for p in inputs)),), f"predicate '{name.text}'", (name,)
+            (Atom(name.text, tuple(p.name for p in inputs)),),
+            f"predicate '{name.text}'",
+            (name,),
+            certified=False,
         )
         scope = {p.name: p.types for p in inputs}
         domain = self.conjunction(domain_expr, scope, f"domain of predicate '{name.text}'")
@@ -323,23 +388,23 @@ def parse_streams(
     functions: list[FunctionDeclaration] = []
     predicates: list[PredicateDeclaration] = []
     seen: dict[str, SList] = {}
+    rules = 0
     for key, section in found.items():
         kind = key.split("#")[0]
-        if kind == ":rule":
-            fail(
-                "':rule' sections are not supported; write the rule as a :derived predicate",
-                section,
-                ParseError,
-            )
-        declaration: StreamDeclaration | FunctionDeclaration | PredicateDeclaration
-        if kind == ":stream":
-            declaration = reader.stream(section)
+        declaration: StreamDeclaration | FunctionDeclaration | PredicateDeclaration | None
+        if kind in (":stream", ":rule"):
+            rules += kind == ":rule"
+            declaration = reader.stream(section, f"rule{rules}" if kind == ":rule" else "")
             streams.append(declaration)
         elif kind == ":function":
             declaration = reader.function(section)
+            if declaration is None:
+                continue
             functions.append(declaration)
         else:
             declaration = reader.predicate(section)
+            if declaration is None:
+                continue
             predicates.append(declaration)
         if declaration.name in seen:
             fail(
@@ -348,8 +413,17 @@ def parse_streams(
                 DuplicateNameError,
             )
         seen[declaration.name] = section
+    declared = reader.vocabulary.declared
     return StreamFile(
-        name.text, tuple(streams), tuple(functions), tuple(predicates), file, tuple(checks.warnings)
+        name.text,
+        tuple(streams),
+        tuple(functions),
+        tuple(predicates),
+        file,
+        tuple(checks.warnings),
+        tuple(p for p in declared["predicate"].values() if isinstance(p, Predicate)),
+        tuple(o for o in declared["object"].values() if isinstance(o, TypedObject)),
+        tuple(reader.ignored),
     )
 
 

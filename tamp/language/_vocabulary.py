@@ -27,6 +27,7 @@ from tamp.language._reader import (
 from tamp.language._sexpr import SExpr, SList, Symbol, describe
 from tamp.language._syntax import (
     EQUALITY,
+    OBJECT,
     TOTAL_COST,
     AddEffect,
     And,
@@ -65,8 +66,18 @@ _ARITHMETIC = frozenset({"+", "-", "*", "/"})
 _NUMERIC_UPDATES = frozenset({"assign", "decrease", "scale-up", "scale-down"})
 
 
+IMPLICIT_KINDS = frozenset({"predicate", "function", "object"})
+
+
 class Vocabulary:
-    """The names a formula may use, and the checks applied to each use."""
+    """The names a formula may use, and the checks applied to each use.
+
+    A name of a kind in `implicit` that is used without being declared is declared by its first
+    use (all arguments of type ``object``), with a warning at that use; later uses must agree
+    with it. PDDLStream's files rely on this: a stream file's predicates that no action mentions
+    (``Placeable``), a cost function only the stream file declares, a constant of the problem in a
+    stream's facts. `declared` keeps what was declared so.
+    """
 
     def __init__(
         self,
@@ -76,13 +87,42 @@ class Vocabulary:
         functions: Mapping[str, Function],
         objects: Mapping[str, TypedObject],
         derived: frozenset[str] = frozenset(),
+        implicit: frozenset[str] = frozenset(),
     ) -> None:
+        assert implicit <= IMPLICIT_KINDS, implicit
         self.checks = checks
         self.types = types
-        self.predicates = predicates
-        self.functions = functions
-        self.objects = objects
+        self.predicates = dict(predicates)
+        self.functions = dict(functions)
+        self.objects = dict(objects)
         self.derived = derived
+        self.implicit = implicit
+        self.declared: dict[str, dict[str, Predicate | Function | TypedObject]] = {
+            kind: {} for kind in implicit
+        }
+        self.free: dict[str, Symbol] | None = None
+        """While reading an axiom's body: its variables bound nowhere, where first used."""
+
+    def _declare(self, kind: str, name: str, arity: int, at: Symbol, where: str) -> bool:
+        """Declare `name` by its use at `at`, if names of `kind` may be implicit."""
+        if kind not in self.implicit:
+            return False
+        self.checks.warn(
+            f"{kind} '{name}' in {where} is not declared; taken as declared here"
+            + (f" with {arity} argument(s) of type object" if kind != "object" else ", an object"),
+            at,
+            UndeclaredNameError,
+        )
+        parameters = tuple(Parameter(f"?x{i}", (OBJECT,), at.location) for i in range(arity))
+        declared: Predicate | Function | TypedObject
+        if kind == "predicate":
+            declared = self.predicates[name] = Predicate(name, parameters, at.location)
+        elif kind == "function":
+            declared = self.functions[name] = Function(name, parameters, at.location)
+        else:
+            declared = self.objects[name] = TypedObject(name, OBJECT, at.location)
+        self.declared[kind][name] = declared
+        return True
 
     # -- types and parameters --
 
@@ -174,7 +214,10 @@ class Vocabulary:
         items = Items(expr, "the atom")
         head = items.symbol("a predicate name")
         name = name_of(head, "a predicate name")
-        terms = [self.term(items.symbol("a term"), scope) for _ in range(len(expr.items) - 1)]
+        where = "the goal" if context == "goal" else f"the {context}"
+        terms = [
+            self.term(items.symbol("a term"), scope, where) for _ in range(len(expr.items) - 1)
+        ]
         args = tuple(t for t, _ in terms)
         if name == EQUALITY:
             self.checks.use(":equality", head)
@@ -182,8 +225,9 @@ class Vocabulary:
                 fail(f"'=' takes two terms, found {len(args)}", expr, ArityError)
             return Atom(name, args, expr.location)
         predicate = self.predicates.get(name)
+        if predicate is None and self._declare("predicate", name, len(args), head, where):
+            predicate = self.predicates[name]
         if predicate is None:
-            where = "the goal" if context == "goal" else f"the {context}"
             fail(
                 f"predicate '{name}' in {where} is not declared in :predicates"
                 f"{suggestion(name, self.predicates)}",
@@ -208,9 +252,22 @@ class Vocabulary:
                 )
         return Atom(name, args, expr.location)
 
-    def term(self, symbol: Symbol, scope: Scope) -> tuple[str, tuple[str, ...]]:
+    def term(
+        self, symbol: Symbol, scope: Scope, where: str = "a formula"
+    ) -> tuple[str, tuple[str, ...]]:
         text = symbol.text
         if is_variable(text):
+            if text not in scope and self.free is not None:
+                if text not in self.free:
+                    self.checks.warn(
+                        f"variable '{text}' is not bound here (bound: {', '.join(scope) or 'none'}); "
+                        "taken as existentially quantified over the axiom's body, as Fast "
+                        "Downward reads it",
+                        symbol,
+                        UndeclaredNameError,
+                    )
+                    self.free[text] = symbol
+                return text, (OBJECT,)
             if text not in scope:
                 bound = ", ".join(scope) or "none"
                 fail(
@@ -220,6 +277,8 @@ class Vocabulary:
                 )
             return text, scope[text]
         obj = self.objects.get(text)
+        if obj is None and self._declare("object", text, 0, symbol, where):
+            obj = self.objects[text]
         if obj is None:
             fail(
                 f"'{text}' is not a declared constant or object{suggestion(text, self.objects)}",
@@ -321,6 +380,8 @@ class Vocabulary:
             self.term(items.symbol("a term"), scope)[0] for _ in range(len(expr.items) - 1)
         )
         function = self.functions.get(name)
+        if function is None and self._declare("function", name, len(args), head, "a cost"):
+            function = self.functions[name]
         if function is None:
             fail(
                 f"function '{name}' is not declared in :functions{suggestion(name, self.functions)}",
@@ -407,8 +468,16 @@ def read_signatures(
         name = name_of(head, f"a {what} name")
         if name == EQUALITY:
             fail("'=' is built in and cannot be declared", head)
-        if name in result:
-            fail(f"{what} '{name}' is declared twice", head, DuplicateNameError)
         parameters = vocabulary.parameters(SList(item.items[1:], item.location), f"{what} '{name}'")
+        earlier = result.get(name)
+        if earlier is not None:
+            if [p.types for p in earlier.parameters] != [p.types for p in parameters]:
+                fail(
+                    f"{what} '{name}' is declared twice, with different arguments",
+                    head,
+                    DuplicateNameError,
+                )
+            vocabulary.checks.warn(f"{what} '{name}' is declared twice", head, DuplicateNameError)
+            continue
         result[name] = make(name, parameters, item.location)
     return result

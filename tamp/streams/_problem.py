@@ -22,7 +22,7 @@ from typing import Any
 
 from tamp.errors import ParseError, SourceLocation
 from tamp.language import StreamFile, Task, load_domain, load_problem, load_streams, parse_streams
-from tamp.streams._bindings import Binding, Kind, as_binding
+from tamp.streams._bindings import Binding, Kind, as_binding, from_test
 
 
 class StreamBindingError(ParseError):
@@ -55,7 +55,7 @@ class StreamProblem:
         generator functions and tests as `as_binding` does."""
         stream_file = parse_streams(streams, task.domain) if isinstance(streams, str) else streams
         return cls(
-            task,
+            Task(stream_file.extend(task.domain), task.problem),
             stream_file,
             _adapt(stream_file, bindings, None),
             dict(functions or {}),
@@ -63,11 +63,19 @@ class StreamProblem:
         )
 
 
+def _always(*_inputs: object) -> bool:
+    """The binding of a ``:rule``: its certified facts follow from its domain."""
+    return True
+
+
+RULE = from_test(_always, eager=True)
+
+
 def _adapt(
     streams: StreamFile, bindings: Mapping[str, object], module: str | None
 ) -> dict[str, Binding]:
     tests = {s.name for s in streams.streams if s.is_test} | {p.name for p in streams.predicates}
-    result = {}
+    result = {s.name: RULE for s in streams.streams if s.rule}
     for name, value in bindings.items():
         key = name.lower()
         binding = as_binding(value, test=key in tests)
@@ -113,6 +121,8 @@ def check_bindings(problem: StreamProblem) -> None:
             )
         _check_arity(name, len(predicate.inputs), binding, predicate.location)
     for name, binding in problem.bindings.items():
+        if name in problem.streams.ignored:
+            continue
         if name not in declared and name not in externals:
             raise StreamBindingError(
                 f"STREAMS binds '{name}' ({binding.name}), but the stream file declares no "
@@ -132,12 +142,19 @@ def check_bindings(problem: StreamProblem) -> None:
             function.location,
         )
     for name, callable_ in problem.functions.items():
-        if name not in functions:
+        if name not in functions and name not in problem.streams.ignored:
             raise StreamBindingError(
                 f"FUNCTIONS binds '{name}', but the stream file declares no ':function' of that name",
                 Binding(callable_, Kind.FUNCTION).location,
             )
     objects = {o.name for o in problem.task.objects}
+    for named in problem.streams.objects:
+        if named.name not in objects:
+            raise StreamBindingError(
+                f"the stream file names '{named.name}', which is neither a constant of the domain "
+                "nor an object of the problem",
+                named.location,
+            )
     for name in problem.values:
         if name not in objects:
             raise StreamBindingError(
@@ -194,8 +211,9 @@ def load_task_directory(
                 f"{folder} has no {required}", SourceLocation(str(folder / required), 1, 1)
             )
     domain = load_domain(folder / "domain.pddl", strict=strict)
-    task = Task(domain, load_problem(folder / problem, domain, strict=strict))
     streams = load_streams(str(folder / "stream.pddl"), domain, strict=strict)
+    domain = streams.extend(domain)  # the problem may state facts only streams use
+    task = Task(domain, load_problem(folder / problem, domain, strict=strict))
     module = _import(folder / "streams.py")
     path = str(folder / "streams.py")
     bindings = getattr(module, "STREAMS", None)

@@ -93,6 +93,7 @@ def read_task(folder: Path) -> TaskDefinition:
     world = load_world(folder / "world.yaml")
     domain = load_domain(folder / "domain.pddl")
     streams = load_streams(str(folder / "stream.pddl"), domain)
+    domain = streams.extend(domain)
     file = folder / "task.yaml"
     return _TaskFile(str(file), folder, world, domain, streams).read(read_text(file))
 
@@ -392,7 +393,7 @@ class _TaskFile(Reader):
                     declared[stream].location,
                 )
         for name, stream in declared.items():
-            if name not in bindings:
+            if name not in bindings and not stream.rule:  # the planner binds rules
                 raise SpecError(
                     f"stream '{name}' has no binding: name its sampler under 'streams' in"
                     f" task.yaml ({', '.join(SAMPLERS)}), or a learned action's start or outcome",

@@ -18,6 +18,7 @@ from tamp.language import (
     ConditionalEffect,
     ConjunctiveEffect,
     CostEffect,
+    Domain,
     Exists,
     ForAll,
     FunctionTerm,
@@ -291,6 +292,63 @@ def test_type_mismatch_is_a_warning_or_an_error_under_strict() -> None:
     assert any("can never be a a" in w.message for w in domain.warnings)
     with pytest.raises(TypeMismatchError):
         parse_domain(text, strict=True)
+
+
+def warned_at(kind: type[ParseError], text: str, line: int, column: int) -> Domain:
+    """Fast Downward's parser (so PDDLStream) accepts `text`: one warning at (line, column);
+    strict refuses it there."""
+    domain = parse_domain(text, "d.pddl")
+    assert [(w.location.line, w.location.column) for w in domain.warnings] == [(line, column)]
+    error = error_at(kind, text, line, column, strict=True)
+    assert error.message == domain.warnings[0].message
+    return domain
+
+
+def test_what_fast_downward_accepts_is_read_with_a_warning() -> None:
+    domain = warned_at(
+        DuplicateNameError, "(define (domain d) (:predicates (p ?x) (q) (p ?y)))", 1, 45
+    )
+    assert [p.name for p in domain.predicates] == ["p", "q"]
+    # A cost function only the stream file declares (PDDLStream's namo).
+    domain = warned_at(
+        UndeclaredNameError,
+        """(define (domain d) (:requirements :action-costs) (:predicates (p ?x))
+      (:action go :parameters (?x ?y) :effect (and (p ?y) (increase (total-cost) (Cost ?x ?y)))))""",
+        2,
+        83,
+    )
+    assert domain.functions_by_name["cost"].arity == 2
+    # A derived predicate declared by its head (PDDLStream's pr2_rel).
+    domain = warned_at(
+        UndeclaredNameError,
+        """(define (domain d) (:requirements :derived-predicates) (:predicates (p ?x))
+      (:derived (above ?x) (p ?x)))""",
+        2,
+        18,
+    )
+    assert domain.predicates_by_name["above"].arity == 1
+    # A variable bound nowhere in an axiom is existential (PDDLStream's ffrob).
+    domain = warned_at(
+        UndeclaredNameError,
+        """(define (domain d) (:requirements :derived-predicates) (:predicates (p ?x ?y) (q ?x))
+      (:derived (q ?x) (p ?x ?z)))""",
+        2,
+        30,
+    )
+    body = domain.axioms[0].body
+    assert isinstance(body, Exists) and [v.name for v in body.variables] == ["?z"]
+
+
+def test_what_fast_downward_refuses_stays_an_error() -> None:
+    error_at(DuplicateNameError, "(define (domain d) (:predicates (p ?x) (p ?x ?y)))", 1, 41)
+    # An undeclared predicate in an action, and an unbound variable outside axioms.
+    error_at(UndeclaredNameError, "(define (domain d) (:action a :precondition (p)))", 1, 46)
+    error_at(
+        UndeclaredNameError,
+        "(define (domain d) (:predicates (p ?x)) (:action a :precondition (p ?x)))",
+        1,
+        69,
+    )
 
 
 def test_derived_predicates_must_be_stratifiable() -> None:
