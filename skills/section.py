@@ -32,8 +32,8 @@ class Section:
     """The object the action carries, when its start has the hand carry one (the first
     parameter that names a movable object)."""
     holder: str = ""
-    """What the action acts on: the last parameter naming a body other than `held` (the peg,
-    the lid's machine, the drawer's cabinet)."""
+    """What the action acts on: the first body other than `held` in the facts it achieves (the
+    peg, the lid's machine, the drawer's cabinet), else the last parameter naming a body."""
 
     @classmethod
     def of(cls, instance: RobotTaskInstance, action: PlanAction, step_limit: int) -> Section:
@@ -58,8 +58,14 @@ class Section:
         held = None
         if spec is None or spec.holding:
             held = next((b for b in bound.values() if b in movable), None)
-        others = [b for b in bound.values() if b != held]
-        holder = others[-1] if others else ""
+        # What it acts on: the first body other than the held one in the facts it achieves
+        # (DrawerOpen's cabinet, not the pod that the drawer carries along), else the last
+        # body parameter.
+        achieved = [
+            a for e in effects if e.added and e.fact in tests for a in e.args if a in bodies
+        ]
+        others = [b for b in (*achieved, *bound.values()) if b != held]
+        holder = others[0] if set(achieved) - {held} else (others[-1] if others else "")
         return cls(instance, action, bound, facts, releases, step_limit, effects, held, holder)
 
     @property

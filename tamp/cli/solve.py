@@ -4,6 +4,7 @@ problem.pddl and the Python bindings in streams.py)."""
 from __future__ import annotations
 
 import argparse
+import ast
 import json
 import sys
 from pathlib import Path
@@ -22,13 +23,36 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
     flags = ConfigFlags(parser)
     flags.add(SolveConfig, *FIELDS, choices={"algorithm": ALGORITHMS})
     parser.add_argument(
-        "--problem", default="problem.pddl", help="the problem file in the task folder"
+        "--problem",
+        default="problem.pddl",
+        help="a problem file of the task folder, or a generator of its streams.py's PROBLEMS",
+    )
+    parser.add_argument(
+        "--problem-args",
+        type=keywords,
+        default={},
+        metavar="KEY=VALUE,...",
+        help="the generator's arguments, e.g. blocks=4,seed=2",
     )
     parser.add_argument("--json", action="store_true", help="print one JSON object, with the trace")
     parser.add_argument(
         "--strict", action="store_true", help="undeclared requirements and type clashes are errors"
     )
     parser.set_defaults(run=run)
+
+
+def keywords(text: str) -> dict[str, object]:
+    """``blocks=4,name=red`` as keyword arguments; a value is a Python literal or else text."""
+    result: dict[str, object] = {}
+    for part in filter(None, text.split(",")):
+        key, equals, value = part.partition("=")
+        if not equals or not key.strip().isidentifier():
+            raise argparse.ArgumentTypeError(f"{part!r}: expected KEY=VALUE")
+        try:
+            result[key.strip()] = ast.literal_eval(value.strip())
+        except (ValueError, SyntaxError):
+            result[key.strip()] = value.strip()
+    return result
 
 
 def run(args: argparse.Namespace) -> int:
@@ -40,7 +64,9 @@ def run(args: argparse.Namespace) -> int:
     except ValueError as error:
         return refuse("solve", refusal(error, args))
     try:
-        problem = load_task_directory(args.task, strict=args.strict, problem=args.problem)
+        problem = load_task_directory(
+            args.task, strict=args.strict, problem=args.problem, arguments=args.problem_args
+        )
     except PddlError as error:
         return refuse("solve", str(error))
     for warning in (*problem.task.warnings, *problem.streams.warnings):

@@ -20,7 +20,13 @@ from tamp.streams._bindings import (
     from_test,
 )
 from tamp.streams._config import ALGORITHMS, SolveConfig
-from tamp.streams._problem import StreamBindingError, StreamProblem, load_task_directory
+from tamp.streams._problem import (
+    GeneratedProblem,
+    StreamBindingError,
+    StreamProblem,
+    load_task_directory,
+    problem_names,
+)
 from tamp.streams._trace import (
     Deferred,
     IterationTrace,
@@ -37,6 +43,7 @@ __all__ = [
     "ALGORITHMS",
     "Binding",
     "Deferred",
+    "GeneratedProblem",
     "IterationTrace",
     "Kind",
     "PlanAction",
@@ -55,5 +62,6 @@ __all__ = [
     "from_test",
     "jsonable",
     "load_task_directory",
+    "problem_names",
     "solve",
 ]

@@ -25,9 +25,17 @@ from tamp.grounding import Database
 from tamp.search import PlanResult, PlanStep, plan
 from tamp.streams._config import SolveConfig
 from tamp.streams._context import SolveContext
+from tamp.streams._effort import is_stream_action, priced_task, prices, uses
 from tamp.streams._optimistic import Optimistic, build_task, domain_join, instantiate, make_joins
 from tamp.streams._problem import StreamProblem
-from tamp.streams._skeleton import PartialBinding, Skeleton, advance, finish, retrace
+from tamp.streams._skeleton import (
+    PartialBinding,
+    Skeleton,
+    advance,
+    finish,
+    remaining_effort,
+    retrace,
+)
 from tamp.streams._trace import IterationTrace, PlanAction, SolveResult, SolveStatus
 
 _MIN_SAMPLE_SECONDS = 0.002
@@ -58,6 +66,7 @@ class _Search:
         self.context = context
         self.config = config
         self.joins = make_joins(context)
+        self.uses = uses(context.problem.task)
         self.iteration = 0
         self.cost_bound = math.inf
 
@@ -66,29 +75,43 @@ class _Search:
         _count_search(self.config, self.iteration)
         self.iteration += 1
         start = time.perf_counter()
+        config = self.config
         optimistic = instantiate(context, limit, self.joins)
+        found = prices(optimistic, self.uses, config.effort_weight, config.effort_threshold)
         instantiated = time.perf_counter()
         trace.add_time("instantiate", instantiated - start)
-        task = build_task(
-            context,
-            {**optimistic.real, **optimistic.facts},
-            optimistic.function_values,
-            "optimistic",
-        )
         # Until there is a plan to improve on, optimistic problems are searched by length, as
         # lama-first does: the first plan comes sooner, and its real cost is known only after
-        # binding anyway. Once costs are to be improved, they are searched by cost.
-        by_length = self.config.unit_costs or (
-            math.isinf(self.cost_bound) and math.isinf(self.config.success_cost)
+        # binding anyway. Once costs are to be improved, they are searched by cost. Either way
+        # stream efforts are costs too: with a price to pay, unit costs are compiled in.
+        by_length = config.unit_costs or (
+            math.isinf(self.cost_bound) and math.isinf(config.success_cost)
         )
+        cost_type = "unit" if by_length else config.planner.cost_type
+        if found.any:
+            task = priced_task(context, optimistic, self.uses, found, unit_costs=by_length)
+            cost_type = "action"
+        else:
+            task = build_task(
+                context,
+                {**optimistic.real, **optimistic.facts},
+                optimistic.function_values,
+                "optimistic",
+            )
         planner = replace(
-            self.config.planner,
-            cost_type="unit" if by_length else self.config.planner.cost_type,
+            config.planner,
+            cost_type=cost_type,
             timeout=max(context.deadline.remaining(), 0.001),
             cost_bound=self.cost_bound,
         )
         result = plan(task, planner)
+        if result.solved:
+            result = replace(
+                result, plan=tuple(s for s in result.plan if not is_stream_action(s.name))
+            )
         searched = time.perf_counter()
+        context.search_seconds += searched - instantiated
+        context.searches += 1
         trace.add_time("search", searched - instantiated)
         trace.iterations.append(
             IterationTrace(
@@ -107,13 +130,7 @@ class _Search:
         start = time.perf_counter()
         trace = self.context.trace
         skeleton = retrace(
-            self.context,
-            optimistic,
-            result.plan,
-            result.cost or 0.0,
-            len(trace.skeletons),
-            self.iteration,
-            self.config,
+            self.context, optimistic, result.plan, len(trace.skeletons), self.iteration, self.config
         )
         trace.skeletons.append(skeleton.trace)
         trace.iterations[-1].skeleton = skeleton.trace.index
@@ -157,16 +174,20 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
     search = _Search(context, config)
     deadline = context.deadline
     limit = config.initial_complexity
-    queue: list[tuple[int, int, int, PartialBinding]] = []
+    queue: list[tuple[float, int, int, PartialBinding]] = []
     counter = itertools.count()
     skeletons: dict[tuple[str, ...], Skeleton] = {}
     order: list[Skeleton] = []
     stale_version: tuple[int, int] | None = None
 
     def push(binding: PartialBinding) -> None:
-        heapq.heappush(
-            queue, (binding.skeleton.trace.attempts, -binding.index, next(counter), binding)
-        )
+        # Fewest visits plus least remaining effort first: a new skeleton is bound at once, a
+        # binding whose sampler keeps giving values that fail downstream yields to its parents
+        # (depth first on an endless sampler never came back up: Tight's second block sampled
+        # for ever beside a first one placed where it left no room), and a skeleton whose
+        # remaining streams keep failing yields to others.
+        priority = binding.visits + remaining_effort(context, binding)
+        heapq.heappush(queue, (priority, -binding.index, next(counter), binding))
 
     progressed = False  # a binding got further than any before it in the last round
     search_seconds = _MIN_SAMPLE_SECONDS
@@ -218,17 +239,15 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
         processed = 0
         progressed = False
         while queue and _round_on(config, processed, sample_until) and not deadline.expired():
-            attempts, _, _, binding = heapq.heappop(queue)
+            _, _, _, binding = heapq.heappop(queue)
             skeleton = binding.skeleton
             if skeleton.optimistic_cost >= search.cost_bound:
                 skeleton.retire("pruned: cannot beat the best plan")
             if skeleton.retired:
                 skeleton.alive -= 1
                 continue
-            if attempts < skeleton.trace.attempts:
-                push(binding)  # its skeleton was served meanwhile: queue it at its current turn
-                continue
             skeleton.trace.attempts += 1
+            binding.visits += 1
             processed += 1
             reached = skeleton.trace.bound
             child: PartialBinding | None
@@ -398,7 +417,12 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
     config = config or SolveConfig()
     _check_names(problem, config)
     start = time.perf_counter()
-    context = SolveContext(problem, config.seed, Deadline.after(config.timeout))
+    context = SolveContext(
+        problem,
+        config.seed,
+        Deadline.after(config.timeout),
+        timed=config.round_attempts is None,
+    )
     try:
         outcome = _ALGORITHMS[config.algorithm](context, config)
     except DeadlineExceeded:

@@ -15,7 +15,11 @@ binding has nothing more to give. The adapters say how a function turns into bat
   bound to a test stream (no outputs) or to an external predicate is taken as this.
 
 Every adapter takes ``eager=True`` for streams cheap enough to call as soon as their inputs are
-real objects, rather than planning optimistically with them (collision tests, region tests).
+real objects, rather than planning optimistically with them (collision tests, region tests), and
+``optimistic=False`` (with ``eager``) for one never assumed to succeed on inputs that are not
+real yet: its facts come only from its calls on real values (PDDLStream's ``p_success=0``). That
+suits a test that rarely holds on another stream's samples when a sampler certifies the same
+fact directly, and lets a problem it can never satisfy be found infeasible.
 
 A binding that has an ``rng`` parameter receives the solve's seeded ``numpy.random.Generator``
 as ``rng=``; a fluent stream's binding receives ``fluents=``, the list of the current state's
@@ -53,6 +57,14 @@ class Binding:
     eager: bool = False
     """Call it as soon as an instance's inputs are all real, instead of assuming it succeeds:
     right for cheap tests (collision checks), whose answers then guide the optimistic planner."""
+    optimistic: bool = True
+    """Assume it succeeds on inputs not real yet; False: its facts come only from eager calls."""
+
+    def __post_init__(self) -> None:
+        if not self.optimistic and not self.eager:
+            raise ValueError(
+                f"{self.name}: a binding that is not optimistic must be eager, or it is never called"
+            )
 
     @property
     def name(self) -> str:
@@ -121,24 +133,34 @@ class Binding:
             yield [()] if function(*inputs, **keywords) else []
 
 
-def from_gen_fn(function: Callable[..., Iterator[Any]], *, eager: bool = False) -> Binding:
-    return Binding(function, Kind.GENERATOR, eager)
+def from_gen_fn(
+    function: Callable[..., Iterator[Any]], *, eager: bool = False, optimistic: bool = True
+) -> Binding:
+    return Binding(function, Kind.GENERATOR, eager, optimistic)
 
 
-def from_fn(function: Callable[..., Any], *, eager: bool = False) -> Binding:
-    return Binding(function, Kind.FUNCTION, eager)
+def from_fn(
+    function: Callable[..., Any], *, eager: bool = False, optimistic: bool = True
+) -> Binding:
+    return Binding(function, Kind.FUNCTION, eager, optimistic)
 
 
-def from_sampler(function: Callable[..., Any], *, eager: bool = False) -> Binding:
-    return Binding(function, Kind.SAMPLER, eager)
+def from_sampler(
+    function: Callable[..., Any], *, eager: bool = False, optimistic: bool = True
+) -> Binding:
+    return Binding(function, Kind.SAMPLER, eager, optimistic)
 
 
-def from_list_fn(function: Callable[..., Any], *, eager: bool = False) -> Binding:
-    return Binding(function, Kind.LIST, eager)
+def from_list_fn(
+    function: Callable[..., Any], *, eager: bool = False, optimistic: bool = True
+) -> Binding:
+    return Binding(function, Kind.LIST, eager, optimistic)
 
 
-def from_test(function: Callable[..., Any], *, eager: bool = False) -> Binding:
-    return Binding(function, Kind.TEST, eager)
+def from_test(
+    function: Callable[..., Any], *, eager: bool = False, optimistic: bool = True
+) -> Binding:
+    return Binding(function, Kind.TEST, eager, optimistic)
 
 
 def as_binding(value: object, *, test: bool) -> Binding | None:

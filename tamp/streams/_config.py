@@ -46,6 +46,13 @@ class SolveConfig:
     success_cost: float = math.inf
     """Return the first plan whose cost is at most this; until then, keep improving while time
     remains (the default, infinity, returns the first plan found)."""
+    effort_weight: float = 1.0
+    """What one unit of stream effort (an expected failed call, `tamp.streams._statistics`) costs
+    in the optimistic search, in action-cost units (in plan steps while searching by length);
+    0 plans as if every stream always succeeded."""
+    effort_threshold: float = 0.5
+    """Optimistic results of less effort are free facts; the others are paid for by stream
+    actions (a rate of success of 2/3 or less, for a stream whose calls are cheap)."""
     seed: int = 0
     """Seeds the ``numpy.random.Generator`` passed to bindings that take ``rng``."""
     planner: PlannerConfig = field(default_factory=PlannerConfig)
@@ -66,6 +73,8 @@ class SolveConfig:
         require(self.algorithm in ALGORITHMS, self, "algorithm", f"one of {', '.join(ALGORITHMS)}")
         require(self.timeout > 0, self, "timeout", "positive")
         require(self.search_sample_ratio >= 0, self, "search_sample_ratio", "not negative")
+        require(self.effort_weight >= 0, self, "effort_weight", "not negative")
+        require(self.effort_threshold >= 0, self, "effort_threshold", "not negative")
         for option in ("round_attempts", "max_searches", "max_skeletons"):
             value = getattr(self, option)
             require(value is None or value >= 1, self, option, "at least 1, or None")

@@ -6,6 +6,7 @@ in two threads) each have their own `SolveContext`.
 
 from __future__ import annotations
 
+import math
 import time
 from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -18,6 +19,7 @@ from tamp.language import OBJECT, GroundAtom, Parameter, StreamDeclaration
 from tamp.search import PlanStep
 from tamp.streams._bindings import Binding
 from tamp.streams._problem import StreamProblem
+from tamp.streams._statistics import StreamStatistics, instance_effort
 from tamp.streams._trace import StreamCall, Trace
 
 OPTIMISTIC_PREFIX = "#"
@@ -65,6 +67,8 @@ class StreamInstance:
     fluent_facts: frozenset[GroundAtom] = frozenset()
     results: list[StreamResult] = field(default_factory=list)
     calls: int = 0
+    successes: int = 0
+    """Calls that gave at least one new output tuple (a test: held)."""
     exhausted: bool = False
     input_complexity: int = -1
     """The complexity of its domain facts, once computed (they never change)."""
@@ -81,6 +85,16 @@ class StreamInstance:
         return f"{self.stream.name}({' '.join(self.inputs)})"
 
 
+def later(instance: StreamInstance) -> int:
+    """How far back a new result of `instance` goes: one step per earlier result. Failed calls
+    count in its effort instead (a generator that yields nothing 99 times in 100 must stay in
+    the optimistic problem, where it only grows expensive: counted here, it left at the
+    complexity limit, and a solvable problem was reported infeasible). A fluent stream's
+    optimistic instance is never called itself: its calls are the times it was planned again
+    where it is known to have nothing more (`advance`), and they count."""
+    return instance.calls if instance.stream.fluents else instance.successes
+
+
 @dataclass
 class FunctionValue:
     name: str
@@ -92,7 +106,9 @@ class FunctionValue:
 class SolveContext:
     """Objects, instances, facts and the trace of one solve."""
 
-    def __init__(self, problem: StreamProblem, seed: int, deadline: Deadline) -> None:
+    def __init__(
+        self, problem: StreamProblem, seed: int, deadline: Deadline, *, timed: bool = True
+    ) -> None:
         self.problem = problem
         self.rng = np.random.default_rng(seed)
         self.deadline = deadline
@@ -127,6 +143,16 @@ class SolveContext:
         self.external: dict[GroundAtom, bool] = {}
         """Evaluated external predicate atoms."""
         self.bindings: Mapping[str, Binding] = problem.bindings
+        self.statistics: dict[str, StreamStatistics] = {
+            stream.name: StreamStatistics() for stream in problem.streams.streams
+        }
+        """Each stream's record in this solve (`tamp.streams._statistics`)."""
+        self.search_seconds = 0.0
+        """Seconds of optimistic search so far, and how many searches: what a replan costs."""
+        self.searches = 0
+        self.timed = timed
+        """Whether efforts weigh call times (a counted solve, `SolveConfig.round_attempts`, must
+        not read the clock into its decisions)."""
 
     def elapsed(self) -> float:
         return time.perf_counter() - self.started
@@ -186,18 +212,43 @@ class SolveContext:
             instance._placeholders = tuple(self.placeholder(p) for p in instance.stream.outputs)
         return instance._placeholders
 
+    def effort(self, instance: StreamInstance) -> float:
+        """What planning with a new result of `instance` is expected to cost beyond one call
+        (`instance_effort`); rules cost nothing."""
+        if instance.stream.rule:
+            return 0.0
+        return instance_effort(
+            self.statistics[instance.stream.name],
+            instance.calls,
+            instance.successes,
+            self._search_seconds(),
+        )
+
+    def fresh_effort(self, stream: StreamDeclaration) -> float:
+        """The effort of an instance of `stream` never called yet."""
+        if stream.rule:
+            return 0.0
+        return instance_effort(self.statistics[stream.name], 0, 0, self._search_seconds())
+
+    def _search_seconds(self) -> float:
+        """What an optimistic search takes, the unit of a call's time in its effort (infinite,
+        so that time weighs nothing, in a counted solve)."""
+        if not self.timed:
+            return math.inf
+        return self.search_seconds / self.searches if self.searches else 0.0
+
     def input_complexity(self, atoms: Iterable[GroundAtom]) -> int:
         return max((self.facts.get(a, 0) for a in atoms), default=0)
 
     def complexity(self, instance: StreamInstance) -> int:
         """What a new result of `instance` costs: its domain facts' complexity, plus one, plus
-        one per earlier call (so a sampler's later samples come later)."""
+        one per earlier result (so a sampler's later samples come later)."""
         if instance.input_complexity < 0:
             stream = instance.stream
             mapping = dict(zip((p.name for p in stream.inputs), instance.inputs, strict=True))
             domain = ((a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.domain)
             instance.input_complexity = self.input_complexity(domain)
-        return instance.input_complexity + 1 + instance.calls
+        return instance.input_complexity + 1 + later(instance)
 
     def call(self, instance: StreamInstance) -> list[StreamResult]:
         """Call `instance` once; record the call; new real facts join `facts`."""
@@ -210,6 +261,7 @@ class SolveContext:
         inputs = [self.values[name] for name in instance.inputs]
         start = time.perf_counter()
         error = ""
+        stopped = False
         batch: list[tuple[Any, ...]] = []
         try:
             if instance._batches is None:
@@ -231,12 +283,16 @@ class SolveContext:
                     )
         except StopIteration:
             instance.exhausted = True
+            stopped = True
         except Exception as exception:  # user code failed: record it and go on with other samples
             instance.exhausted = True
             error = f"{type(exception).__name__}: {exception}"
             batch = []
         seconds = time.perf_counter() - start
         instance.calls += 1
+        instance.successes += bool(batch)
+        if not stopped:  # finding out that a generator has ended is no failed attempt
+            self.statistics[stream.name].record(len(batch), seconds, bool(error))
         if stream.is_test and not error:
             instance.exhausted = True
         results = []

@@ -3,8 +3,11 @@
 Each stream instance whose domain facts hold (over real or optimistic facts) contributes one
 optimistic result: placeholder outputs, the same ones every iteration, and its certified facts.
 A result's complexity is the largest complexity of its domain facts plus one, plus one for each
-earlier call of the instance; results above the limit are left out, which keeps the optimistic
-problem small and prefers short chains of streams and instances that have not failed yet.
+earlier result of the instance (`later`); results above the limit are left out, which keeps the
+optimistic problem small and prefers short chains of streams and samples drawn early.
+
+Each result's effort (`SolveContext.effort`) is recorded with it; `tamp.streams._effort` turns
+them into what the optimistic planner pays.
 """
 
 from __future__ import annotations
@@ -15,7 +18,7 @@ from dataclasses import dataclass, field
 
 from tamp.grounding import Database, Join, Literal
 from tamp.language import Atom, GroundAtom, Parameter, Problem, StreamDeclaration, Task, TypedObject
-from tamp.streams._context import SolveContext, StreamResult
+from tamp.streams._context import SolveContext, StreamResult, later
 
 
 class _Typed:
@@ -65,6 +68,9 @@ class Optimistic:
     function_values: dict[tuple[str, tuple[str, ...]], float] = field(default_factory=dict)
     cut: bool = False
     """Some instance was left out for exceeding the complexity limit."""
+    efforts: dict[StreamResult, float] = field(default_factory=dict)
+    """Each optimistic result's effort, in the order the results were made (every result comes
+    after the results its domain facts need)."""
 
 
 def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Optimistic:
@@ -79,6 +85,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
     # complexity k or more) only join the optimistic problem as the limit rises, which keeps it
     # from growing with every sample ever drawn.
     optimistic = Optimistic(real={a: c for a, c in context.facts.items() if c <= limit})
+    optimistic.cut = len(optimistic.real) < len(context.facts)
     database = Database()
     # Facts in the database, whose complexity is final; facts waiting to enter, by complexity,
     # each with its optimistic certifier (None: real); and the complexity each waits at.
@@ -102,6 +109,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
         offer(atom, level, None)
     streams = context.problem.streams.streams
     eager = {s.name: context.bindings[s.name].eager for s in streams}
+    optimistic_streams = {s.name for s in streams if context.bindings[s.name].optimistic}
     made: set[int] = set()
 
     def visit(stream: StreamDeclaration, binding: dict[str, str], floor: int) -> None:
@@ -119,10 +127,10 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
                         optimistic.real[atom] = real.complexity
                     # Facts below the current complexity still enter next, not in the past.
                     offer(atom, max(real.complexity, floor), None)
-        if instance.exhausted or id(instance) in made:
+        if instance.exhausted or id(instance) in made or stream.name not in optimistic_streams:
             return
         domain = _domain_facts(stream, binding)
-        level = max((complexity[a] for a in domain), default=0) + 1 + instance.calls
+        level = max((complexity[a] for a in domain), default=0) + 1 + later(instance)
         if level > limit:
             optimistic.cut = True
             return
@@ -133,6 +141,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
             (a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.certified
         )
         result = StreamResult(instance, outputs, certified, level, optimistic=True)
+        optimistic.efforts[result] = context.effort(instance)
         for placeholder in outputs:
             optimistic.producers[placeholder] = result
         for atom in certified:

@@ -1,11 +1,15 @@
 """A stream problem: a task, its stream declarations, and the Python that implements them.
 
     problem = load_task_directory("examples/continuous_2d")
+    problem = load_task_directory("examples/pddlstream/continuous_tamp", problem="tight",
+                                  arguments={"blocks": 4})
 
 A task directory holds ``domain.pddl``, ``stream.pddl``, ``problem.pddl`` and ``streams.py``;
 ``streams.py`` defines ``STREAMS`` (stream or external predicate name -> binding), optionally
 ``FUNCTIONS`` (function name -> callable returning a number) and ``VALUES`` (object name in the
-problem -> its Python value). Every mismatch between the files is an error with a location.
+problem -> its Python value). It may also define ``PROBLEMS``: generators of problems by name,
+each a function of keyword arguments (sizes, a ``seed``) returning a `GeneratedProblem`, the
+problem's PDDL text and its values. Every mismatch between the files is an error with a location.
 """
 
 from __future__ import annotations
@@ -21,12 +25,33 @@ from pathlib import Path
 from typing import Any
 
 from tamp.errors import ParseError, SourceLocation
-from tamp.language import StreamFile, Task, load_domain, load_problem, load_streams, parse_streams
+from tamp.language import (
+    StreamFile,
+    Task,
+    load_domain,
+    load_problem,
+    load_streams,
+    parse_problem,
+    parse_streams,
+)
 from tamp.streams._bindings import Binding, Kind, as_binding, from_test
 
 
 class StreamBindingError(ParseError):
     """The Python bindings do not match the stream declarations."""
+
+
+@dataclass(frozen=True)
+class GeneratedProblem:
+    """What a problem generator of ``streams.py`` (``PROBLEMS``) returns."""
+
+    pddl: str
+    """The problem's text, ``(define (problem ...) ...)``."""
+    values: Mapping[str, Any] = field(default_factory=dict)
+    """The Python value of each object that stands for more than its name."""
+    streams: Mapping[str, object] = field(default_factory=dict)
+    """Bindings that replace those of ``STREAMS`` in this problem (as PDDLStream passes each
+    problem its own stream map), by stream name."""
 
 
 @dataclass(frozen=True)
@@ -200,12 +225,28 @@ def _import(path: Path) -> types.ModuleType:
     return module
 
 
-def load_task_directory(
-    directory: str | Path, *, strict: bool = False, problem: str = "problem.pddl"
-) -> StreamProblem:
-    """Read ``domain.pddl``, ``stream.pddl``, a problem file and ``streams.py`` from `directory`."""
+def problem_names(directory: str | Path) -> tuple[list[str], list[str]]:
+    """The problem files of a task folder and the generators its ``streams.py`` defines."""
     folder = Path(directory)
-    for required in ("domain.pddl", "stream.pddl", problem, "streams.py"):
+    files = sorted(
+        p.name for p in folder.glob("*.pddl") if p.name not in ("domain.pddl", "stream.pddl")
+    )
+    generators = getattr(_import(folder / "streams.py"), "PROBLEMS", {})
+    return files, sorted(generators) if isinstance(generators, Mapping) else []
+
+
+def load_task_directory(
+    directory: str | Path,
+    *,
+    strict: bool = False,
+    problem: str = "problem.pddl",
+    arguments: Mapping[str, Any] | None = None,
+) -> StreamProblem:
+    """Read ``domain.pddl``, ``stream.pddl`` and ``streams.py`` from `directory`, and the problem:
+    a file of the folder, or a generator of ``streams.py``'s ``PROBLEMS`` called with
+    `arguments`."""
+    folder = Path(directory)
+    for required in ("domain.pddl", "stream.pddl", "streams.py"):
         if not (folder / required).exists():
             raise ParseError(
                 f"{folder} has no {required}", SourceLocation(str(folder / required), 1, 1)
@@ -213,17 +254,24 @@ def load_task_directory(
     domain = load_domain(folder / "domain.pddl", strict=strict)
     streams = load_streams(str(folder / "stream.pddl"), domain, strict=strict)
     domain = streams.extend(domain)  # the problem may state facts only streams use
-    task = Task(domain, load_problem(folder / problem, domain, strict=strict))
     module = _import(folder / "streams.py")
     path = str(folder / "streams.py")
+    generated = _generate(folder, module, problem, arguments)
+    if generated is None:
+        task = Task(domain, load_problem(folder / problem, domain, strict=strict))
+    else:
+        source = f"{path}:PROBLEMS[{problem!r}]({_call_text(arguments)})"
+        task = Task(domain, parse_problem(generated.pddl, domain, source, strict=strict))
     bindings = getattr(module, "STREAMS", None)
     if not isinstance(bindings, Mapping):
         raise StreamBindingError(
             "streams.py must define STREAMS, a dict from stream names to bindings",
             SourceLocation(path, 1, 1),
         )
+    if generated is not None:
+        bindings = {**bindings, **generated.streams}
     functions = getattr(module, "FUNCTIONS", {})
-    values = getattr(module, "VALUES", {})
+    values = getattr(module, "VALUES", {}) if generated is None else generated.values
     if not isinstance(functions, Mapping) or not isinstance(values, Mapping):
         raise StreamBindingError(
             "FUNCTIONS and VALUES in streams.py must be dicts", SourceLocation(path, 1, 1)
@@ -240,3 +288,68 @@ def load_task_directory(
         {k.lower(): v for k, v in functions.items()},
         {k.lower(): v for k, v in values.items()},
     )
+
+
+def _call_text(arguments: Mapping[str, Any] | None) -> str:
+    return ", ".join(f"{k}={v!r}" for k, v in (arguments or {}).items())
+
+
+def _generate(
+    folder: Path, module: types.ModuleType, problem: str, arguments: Mapping[str, Any] | None
+) -> GeneratedProblem | None:
+    """The generated problem named `problem`, or None if `problem` is one of the folder's files."""
+    path = folder / "streams.py"
+    generators = getattr(module, "PROBLEMS", {})
+    if not isinstance(generators, Mapping):
+        raise StreamBindingError(
+            "PROBLEMS in streams.py must be a dict from problem names to generators",
+            SourceLocation(str(path), 1, 1),
+        )
+    generator = generators.get(problem)
+    if generator is None:
+        if (folder / problem).is_file():
+            if arguments:
+                raise ParseError(
+                    f"{problem} is a problem file: it takes no arguments (given: "
+                    f"{_call_text(arguments)})",
+                    SourceLocation(str(folder / problem), 1, 1),
+                )
+            return None
+        files, names = problem_names(folder)
+        raise ParseError(
+            f"{folder} has no problem '{problem}': its problem files are "
+            f"{', '.join(files) or 'none'}, its generators (PROBLEMS in streams.py) "
+            f"{', '.join(names) or 'none'}",
+            SourceLocation(str(folder / problem), 1, 1),
+        )
+    where = Binding(generator, Kind.FUNCTION).location or SourceLocation(str(path), 1, 1)
+    try:
+        signature = inspect.signature(generator)
+        signature.bind(**(arguments or {}))
+    except TypeError as error:
+        accepted = ", ".join(
+            f"{p.name}={p.default!r}" if p.default is not inspect.Parameter.empty else p.name
+            for p in signature.parameters.values()
+        )
+        raise StreamBindingError(
+            f"PROBLEMS[{problem!r}] cannot take ({_call_text(arguments)}): {error}; "
+            f"it takes ({accepted})",
+            where,
+        ) from None
+    try:
+        generated = generator(**(arguments or {}))
+    except Exception as error:
+        frames = [f for f in traceback.extract_tb(error.__traceback__) if Path(f.filename) == path]
+        at = SourceLocation(str(path), frames[-1].lineno or 1, 1) if frames else where
+        raise StreamBindingError(
+            f"PROBLEMS[{problem!r}]({_call_text(arguments)}) raised "
+            f"{type(error).__name__}: {error}",
+            at,
+        ) from None
+    if not isinstance(generated, GeneratedProblem):
+        raise StreamBindingError(
+            f"PROBLEMS[{problem!r}] returned {type(generated).__name__}; a generator returns a "
+            "tamp.streams.GeneratedProblem(pddl, values)",
+            where,
+        )
+    return generated

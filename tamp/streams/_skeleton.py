@@ -62,7 +62,6 @@ def retrace(
     context: SolveContext,
     optimistic: Optimistic,
     plan: Sequence[PlanStep],
-    optimistic_cost: float,
     index: int,
     iteration: int,
     config: SolveConfig,
@@ -78,6 +77,7 @@ def retrace(
     explanation = semantics.explain(plan)
     if not explanation.valid:  # the symbolic planner and the interpreter disagree: a bug
         raise AssertionError(f"optimistic plan does not validate: {explanation.message}")
+    optimistic_cost = _cost(semantics, plan)
     needed: dict[StreamResult, int] = {}
 
     def need(result: StreamResult, step: int) -> None:
@@ -122,7 +122,8 @@ def retrace(
         placed.add(choice)
         ordered.append(choice)
     negatives = tuple(sorted(atom for positive, atom in explanation.support if not positive))
-    functions = tuple(sorted(explanation.functions))
+    computed = {f.name for f in context.problem.streams.functions}  # the others are in :init
+    functions = tuple(sorted(f for f in explanation.functions if f[0] in computed))
     deferred = _deferred(ordered, needed, plan, negatives, functions, config)
     trace = SkeletonTrace(
         index=index,
@@ -141,6 +142,17 @@ def retrace(
         trace,
         deferred,
     )
+
+
+def _cost(semantics: Semantics, plan: Sequence[PlanStep]) -> float:
+    """The plan's cost under the domain's own costs (the searched ones may include effort)."""
+    state, total = semantics.initial_state(), 0.0
+    for step in plan:
+        outcome = semantics.step(state, step.name, step.args)
+        assert not isinstance(outcome, str), outcome
+        state, cost = outcome
+        total += cost
+    return total
 
 
 def _deferred(
@@ -182,6 +194,8 @@ class PartialBinding:
     """Facts certified by fluent streams: they hold only in this binding's plan."""
     consumed: int = 0
     """How many results of the current entry's instance this binding has branched on."""
+    visits: int = 0
+    """How many times the adaptive queue has advanced it."""
 
     @property
     def complete(self) -> bool:
@@ -189,6 +203,22 @@ class PartialBinding:
 
     def real(self, names: Sequence[str]) -> tuple[str, ...]:
         return tuple(self.mapping.get(n, n) for n in names)
+
+
+def remaining_effort(context: SolveContext, binding: PartialBinding) -> float:
+    """The effort of the entries `binding` has still to bind: the next one's instance's, if its
+    inputs are real, and each later one's stream's as for a fresh instance."""
+    total = 0.0
+    for index in range(binding.index, len(binding.skeleton.stream_plan)):
+        if binding.skeleton.deferred[index]:
+            continue
+        result = binding.skeleton.stream_plan[index]
+        inputs = binding.real(result.instance.inputs)
+        if index == binding.index and not any(context.is_placeholder(i) for i in inputs):
+            total += context.effort(context.instance(result.instance.stream, inputs))
+        else:
+            total += context.fresh_effort(result.instance.stream)
+    return total
 
 
 def _state_before(
