@@ -46,7 +46,11 @@ def continuous_tamp(job: dict[str, Any]) -> tuple[Any, dict[str, Any]]:
     )
     from examples.continuous_tamp.run import pddlstream_from_tamp
     from pddlstream.algorithms.downward import get_cost_scale
-    from pddlstream.language.external import defer_shared, get_defer_all_unbound, get_defer_any_unbound
+    from pddlstream.language.external import (
+        defer_shared,
+        get_defer_all_unbound,
+        get_defer_any_unbound,
+    )
     from pddlstream.language.function import FunctionInfo
     from pddlstream.language.generator import from_gen_fn
     from pddlstream.language.stream import StreamInfo
