@@ -26,6 +26,7 @@ from tamp.language._syntax import (
     And,
     Arithmetic,
     Atom,
+    Axiom,
     ConditionalEffect,
     ConjunctiveEffect,
     CostEffect,
@@ -199,6 +200,8 @@ class Semantics:
             tuple[str, tuple[int, ...]], dict[tuple[str, ...], list[GroundAtom]]
         ] = {}
         self._last: StateView | None = None
+        self._anchors: dict[int, list[tuple[Atom, tuple[int, ...]]]] = {}
+        """Per axiom, the body atoms that bind every head variable (`_head_anchors`)."""
 
     # -- states --
 
@@ -219,7 +222,7 @@ class Semantics:
             while True:
                 added = False
                 for axiom in layer:
-                    for binding in self._bindings(axiom.head.parameters):
+                    for binding in self._head_bindings(axiom, view):
                         atom = (axiom.head.name, *(binding[p.name] for p in axiom.head.parameters))
                         if atom in view.derived:
                             continue
@@ -238,6 +241,34 @@ class Semantics:
     def derive(self, state: State) -> State:
         """`state` with every derived atom that holds in it (static atoms not included)."""
         return state | frozenset(self.view(state).derived)
+
+    def _head_bindings(self, axiom: Axiom, view: StateView) -> Iterator[dict[str, str]]:
+        """The bindings of `axiom`'s head that its body could hold for: those of the matching
+        atoms of the body's conjunct (past its outer ``exists``) over every head variable with
+        the fewest atoms, else every binding of the head's types. Enumerating the types alone
+        was quadratic in the objects for a two-place head (Kitchen's ``On``, over 12,000
+        placeholder objects: minutes per optimistic plan)."""
+        anchors = self._anchors.get(id(axiom))
+        if anchors is None:
+            anchors = self._anchors[id(axiom)] = _head_anchors(axiom, self._derived_predicates)
+        parameters = axiom.head.parameters
+        if not anchors:
+            yield from self._bindings(parameters)
+            return
+        atom, positions = min(anchors, key=lambda a: len(view.of(a[0].predicate)))
+        seen: set[tuple[str, ...]] = set()
+        for ground in view.of(atom.predicate):
+            values = tuple(ground[i] for i in positions)
+            if values in seen or any(
+                atom.args[i - 1] == atom.args[j - 1] and ground[i] != ground[j]
+                for i in positions
+                for j in positions
+            ):
+                continue
+            seen.add(values)
+            binding = {p.name: v for p, v in zip(parameters, values, strict=True)}
+            if all(self.task.is_of(v, p.types) for p, v in zip(parameters, values, strict=True)):
+                yield binding
 
     def _bindings(self, parameters: Sequence[Parameter]) -> Iterator[dict[str, str]]:
         pools = [self.task.objects_of(p.types) for p in parameters]
@@ -338,8 +369,9 @@ class Semantics:
         names = {v.name for v in formula.variables}
         exists = isinstance(formula, Exists)
         body = formula.body
-        # The anchor: for exists, a positive conjunct; for forall, the antecedent of an implication.
-        anchor: Atom | None = None
+        # The anchors: for exists, the positive conjuncts; for forall, the antecedent of an
+        # implication; the variables are bound by joining them, fewest matches first.
+        conjuncts: tuple[Formula, ...] = ()
         if exists:
             conjuncts = body.operands if isinstance(body, And) else (body,)
             outer = [f for f in conjuncts if not _mentions(f, names)]
@@ -347,15 +379,37 @@ class Semantics:
                 value, support = self._all(self.support(f, view, binding) for f in outer)
                 if not value:
                     return False, support
-            anchor = self._anchor(conjuncts, names, view, binding)
         elif isinstance(body, Imply):
-            antecedents = (
-                body.antecedent.operands if isinstance(body.antecedent, And) else (body.antecedent,)
-            )
-            anchor = self._anchor(antecedents, names, view, binding)
-        candidates = self._candidates(formula.variables, anchor, view, binding)
+            antecedent = body.antecedent
+            conjuncts = antecedent.operands if isinstance(antecedent, And) else (antecedent,)
+        candidates = self._join(conjuncts, formula.variables, view, binding)
         evaluations = (self.support(body, view, {**binding, **extra}) for extra in candidates)
         return self._any(evaluations) if exists else self._all(evaluations)
+
+    def _join(
+        self,
+        conjuncts: tuple[Formula, ...],
+        variables: tuple[Parameter, ...],
+        view: StateView,
+        binding: Mapping[str, str],
+    ) -> Iterator[dict[str, str]]:
+        """Bindings of `variables` that could make the positive atoms among `conjuncts` hold: the
+        atom with the fewest matches binds its variables, then the next one the rest. Binding
+        the rest over every object of their types instead took minutes on Kitchen's ``On``
+        (``AtPose ?c ?p`` bound ``?p``, and ``?p2`` ran over 12,000 objects)."""
+        if not variables:
+            yield {}
+            return
+        names = {v.name for v in variables}
+        anchor = self._anchor(conjuncts, names, view, binding)
+        if anchor is None:
+            yield from self._bindings(variables)
+            return
+        for extra in self._candidates(variables, anchor, view, binding):
+            rest = tuple(v for v in variables if v.name not in extra)
+            inner = {**binding, **extra}
+            for more in self._join(conjuncts, rest, view, inner):
+                yield {**extra, **more}
 
     def _anchor(
         self,
@@ -417,9 +471,7 @@ class Semantics:
                     )
                     for name, value in extra.items()
                 ):
-                    rest = [v for v in variables if v.name not in extra]
-                    for more in self._bindings(rest):
-                        yield {**extra, **more}
+                    yield extra
 
     # -- actions and plans --
 
@@ -576,3 +628,26 @@ def validate_plan(task: Task, plan: Sequence[Step]) -> ValidationResult:
     if not semantics.holds(task.problem.goal, state, {}):
         return ValidationResult(False, total, "the plan does not reach the goal")
     return ValidationResult(True, total, "")
+
+
+def _head_anchors(
+    axiom: Axiom, derived: frozenset[str]
+) -> list[tuple[Atom, tuple[int, ...]]]:
+    """The positive atoms of ordinary predicates among the conjuncts of `axiom`'s body (inside
+    one outer ``exists``) that mention every head variable, each with the position (1-based in
+    the ground atom) of each head variable."""
+    body = axiom.body
+    if isinstance(body, Exists):
+        body = body.body
+    conjuncts = body.operands if isinstance(body, And) else (body,)
+    head = [p.name for p in axiom.head.parameters]
+    anchors = []
+    for formula in conjuncts:
+        if (
+            isinstance(formula, Atom)
+            and formula.predicate != EQUALITY
+            and formula.predicate not in derived
+            and all(name in formula.args for name in head)
+        ):
+            anchors.append((formula, tuple(formula.args.index(name) + 1 for name in head)))
+    return anchors

@@ -46,6 +46,14 @@ class Task:
     def object_types(self) -> Mapping[str, str]:
         return {o.name: o.type for o in self.objects}
 
+    def is_of(self, name: str, types: tuple[str, ...]) -> bool:
+        """Whether object `name` has one of `types` (or a subtype)."""
+        kind = self.object_types.get(name)
+        if kind is None:
+            return False
+        ancestors = self.domain.types.ancestors(kind)
+        return any(t in ancestors for t in types)
+
     @property
     def warnings(self) -> tuple[Diagnostic, ...]:
         return self.domain.warnings + self.problem.warnings

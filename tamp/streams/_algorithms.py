@@ -23,6 +23,7 @@ from tamp.deadline import Deadline
 from tamp.errors import DeadlineExceeded, PlannerError
 from tamp.grounding import Database
 from tamp.search import PlanResult, PlanStep, plan
+from tamp.streams._blocked import blocked_task
 from tamp.streams._config import SolveConfig
 from tamp.streams._context import SolveContext
 from tamp.streams._effort import is_stream_action, priced_task, prices, uses
@@ -104,6 +105,7 @@ class _Search:
             timeout=max(context.deadline.remaining(), 0.001),
             cost_bound=self.cost_bound,
         )
+        task = blocked_task(task, context.problem.streams.streams, context.blocked)
         result = plan(task, planner)
         if result.solved:
             result = replace(

@@ -151,6 +151,9 @@ class SolveContext:
         """Seconds of optimistic search so far, and how many searches: what a replan costs."""
         self.searches = 0
         self.timed = timed
+        self.blocked: dict[tuple[str, tuple[str, ...]], set[frozenset[GroundAtom]]] = {}
+        """Fluent stream instances (stream, inputs) with the states (their fluent facts) where
+        they gave nothing (`tamp.streams._blocked`)."""
         """Whether efforts weigh call times (a counted solve, `SolveConfig.round_attempts`, must
         not read the clock into its decisions)."""
 

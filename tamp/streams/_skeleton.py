@@ -273,6 +273,8 @@ def advance(
                 # every optimistic plan (Coffee: 5900 plans in 60 s, all the same). Counted only
                 # on such a repeat: a first failure in one state says little about the others.
                 context.instance(stream, inputs).calls += 1
+            if stream.fluents and not instance.results:  # `tamp.streams._blocked`
+                context.blocked.setdefault((stream.name, inputs), set()).add(fluent_facts)
             return None, False
         context.call(instance)
         if binding.consumed >= len(instance.results):

@@ -284,7 +284,9 @@ def unreliable(blocks: int = 2) -> GeneratedProblem:
     """`tight` whose inverse kinematics fails on 99 calls in 100."""
     problem = tight(blocks)
     streams = {"inverse-kinematics": from_gen_fn(unreliable_kinematics)}
-    return GeneratedProblem(problem.pddl.replace("tight-", "unreliable-", 1), problem.values, streams)
+    return GeneratedProblem(
+        problem.pddl.replace("tight-", "unreliable-", 1), problem.values, streams
+    )
 
 
 PROBLEMS = {

@@ -1,0 +1,1 @@
+(define (stream blocksworld))

@@ -1,0 +1,5 @@
+(define (problem into-region) (:domain defer)
+  (:objects block1 region1 p0 q0)
+  (:init (Conf q0) (AtConf q0) (HandEmpty) (Block block1) (Pose p0) (AtPose block1 p0)
+         (Region region1))
+  (:goal (In block1 region1)))

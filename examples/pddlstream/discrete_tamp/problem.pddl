@@ -1,0 +1,5 @@
+(define (problem shift-one-2) (:domain discrete-tamp)
+  (:objects b0 b1 c0 c1 q0)
+  (:init (CanMove) (HandEmpty) (Conf q100) (Conf q0) (AtConf q0) (Block b0) (Block b1) (Pose c0) (Pose c1) (AtPose b0 c0) (AtPose b1 c1) (= (total-cost) 0))
+  (:goal (and (AtPose b0 c1)))
+  (:metric minimize (total-cost)))

@@ -1,0 +1,5 @@
+(define (problem reach) (:domain motion)
+  (:objects q0 env green)
+  (:init (Conf q0) (AtConf q0) (Region env) (Region green) (= (total-cost) 0))
+  (:goal (In green))
+  (:metric minimize (total-cost)))

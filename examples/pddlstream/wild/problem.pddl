@@ -1,0 +1,6 @@
+(define (problem locations-3) (:domain wild)
+  (:objects carrot loc0 loc1 loc2)
+  (:init (Carrot carrot) (AtLoc carrot loc0) (Loc loc0) (Loc loc1) (Loc loc2)
+         (= (total-cost) 0))
+  (:goal (and (exists (?c) (and (Loc loc0) (AtLoc ?c loc0))) (exists (?c) (and (Loc loc1) (AtLoc ?c loc1))) (exists (?c) (and (Loc loc2) (AtLoc ?c loc2)))))
+  (:metric minimize (total-cost)))
