@@ -12,9 +12,9 @@ fresh working directory each time, this project in one process per (problem, alg
 seconds are those of the solve alone, this project's including reading the task folder. A run
 that overruns its limit by 10 s is killed and counted as a timeout at that time.
 
-For each problem and algorithm it writes the runs solved (for an unsolvable problem: the runs
-that ended in no plan before the limit), the median and the largest seconds, and the ratio of
-the medians (ours / PDDLStream's). Goals: on every problem, our adaptive solves at least as many
+For each problem and algorithm it writes the runs answered (solved; for an unsolvable problem:
+ended in no plan before the limit), the median and the largest seconds (a run not answered
+counts as the whole limit), and the ratio of the medians (ours / PDDLStream's). Goals: on every problem, our adaptive solves at least as many
 runs as PDDLStream's adaptive, in at most half its median time; our focused solves at least as
 many as PDDLStream's adaptive. The suite's seeds start at 1000: the planner was developed on
 seeds 0-4. Results are written after every problem, and a rerun skips the problems already
@@ -197,11 +197,18 @@ def theirs(
 
 
 def summarize(runs: list[dict[str, Any]], solvable: bool, timeout: float) -> dict[str, Any]:
-    seconds = [r["seconds"] for r in runs]
+    """Runs answered well (solved; for an unsolvable problem: no plan before the limit), and
+    the median and largest seconds, a run answered badly counting as the whole limit (else a
+    planner that fails fast would look fast)."""
     if solvable:
-        good = sum(r["solved"] for r in runs)
-    else:  # an unsolvable problem is answered by a no-plan result before the limit
-        good = sum(not r["solved"] and r["seconds"] < timeout for r in runs)
+        answered = [bool(r["solved"]) for r in runs]
+    else:
+        answered = [not r["solved"] and r["seconds"] < timeout for r in runs]
+    seconds = [
+        r["seconds"] if ok else max(r["seconds"], timeout)
+        for r, ok in zip(runs, answered, strict=True)
+    ]
+    good = sum(answered)
     return {
         "runs": len(runs),
         "good": good,

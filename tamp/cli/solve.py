@@ -73,7 +73,7 @@ def run(args: argparse.Namespace) -> int:
         print(warning, file=sys.stderr)
     try:
         result = solve(problem, config)
-    except PlannerError as error:
+    except (PlannerError, PddlError) as error:  # a binding that breaks its declaration
         return refuse("solve", str(error))
     if args.json:
         print(json.dumps(result.to_json(), indent=2))

@@ -630,9 +630,7 @@ def validate_plan(task: Task, plan: Sequence[Step]) -> ValidationResult:
     return ValidationResult(True, total, "")
 
 
-def _head_anchors(
-    axiom: Axiom, derived: frozenset[str]
-) -> list[tuple[Atom, tuple[int, ...]]]:
+def _head_anchors(axiom: Axiom, derived: frozenset[str]) -> list[tuple[Atom, tuple[int, ...]]]:
     """The positive atoms of ordinary predicates among the conjuncts of `axiom`'s body (inside
     one outer ``exists``) that mention every head variable, each with the position (1-based in
     the ground atom) of each head variable."""

@@ -16,6 +16,7 @@ from __future__ import annotations
 import heapq
 import itertools
 import math
+import sys
 import time
 from dataclasses import dataclass, replace
 
@@ -27,6 +28,7 @@ from tamp.streams._blocked import blocked_task
 from tamp.streams._config import SolveConfig
 from tamp.streams._context import SolveContext
 from tamp.streams._effort import is_stream_action, priced_task, prices, uses
+from tamp.streams._guard import GRACE, HardStop, hard_limit
 from tamp.streams._optimistic import Optimistic, build_task, domain_join, instantiate, make_joins
 from tamp.streams._problem import StreamProblem
 from tamp.streams._skeleton import (
@@ -424,14 +426,26 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
         config.seed,
         Deadline.after(config.timeout),
         timed=config.round_attempts is None,
+        isolate=config.isolate_bindings,
+        on_error=_to_stderr if config.report_binding_errors else None,
     )
+    outcome: _Outcome | None = None
     try:
-        outcome = _ALGORITHMS[config.algorithm](context, config)
+        with hard_limit(config.timeout + GRACE):
+            outcome = _ALGORITHMS[config.algorithm](context, config)
     except DeadlineExceeded:
         outcome = _timed_out(context, config)
     except _SearchesSpent:
         reason = f"the search limit of {config.max_searches} was reached"
         outcome = _no_plan(context.best, SolveStatus.SEARCH_LIMIT, reason)
+    except HardStop:
+        if outcome is None:  # else the limit passed just as the solve ended
+            outcome = _stopped(context, config)
+    finally:
+        if context.isolated is not None:
+            context.isolated.close()
+    assert outcome is not None
+    outcome = _blame_errors(context, outcome)
     context.trace.seconds["total"] = time.perf_counter() - start
     steps = tuple(PlanAction(s.name, s.args, context.describe_values(s.args)) for s in outcome.plan)
     made = {a for s in outcome.plan for a in s.args if a in set(context.new_objects)}
@@ -443,6 +457,42 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
         outcome.reason,
         {name: context.values[name] for name in sorted(made)},
     )
+
+
+def _to_stderr(message: str) -> None:
+    print(message, file=sys.stderr, flush=True)
+
+
+def _stopped(context: SolveContext, config: SolveConfig) -> _Outcome:
+    """The outcome of a solve stopped from outside (`hard_limit`): what was running, and why."""
+    reason = f"the time limit of {config.timeout:g} s was reached"
+    instance = context.calling
+    if instance is not None:
+        reason += (
+            f" while the binding of '{instance.stream.name}' ran on ({' '.join(instance.inputs)}):"
+            " it did not return"
+        )
+        if not config.isolate_bindings:
+            reason += (
+                " (a binding in native code that holds the interpreter needs isolate_bindings)"
+            )
+    return _no_plan(context.best, SolveStatus.TIMEOUT, reason)
+
+
+def _blame_errors(context: SolveContext, outcome: _Outcome) -> _Outcome:
+    """If every stream failure was a binding raising, the outcome says so, not "infeasible"."""
+    if outcome.status is SolveStatus.SOLVED or not context.errors:
+        return outcome
+    first = context.errors[0]
+    if outcome.status is SolveStatus.INFEASIBLE and context.failures == context.error_failures:
+        return _Outcome(
+            SolveStatus.BINDING_ERROR,
+            [],
+            None,
+            f"every stream call that failed raised ({len(context.errors)}); the first: {first}",
+        )
+    note = f"; {len(context.errors)} binding call(s) raised, the first: {first}"
+    return _Outcome(outcome.status, outcome.plan, outcome.cost, outcome.reason + note)
 
 
 def _check_names(problem: StreamProblem, config: SolveConfig) -> None:

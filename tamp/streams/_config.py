@@ -55,6 +55,13 @@ class SolveConfig:
     actions (a rate of success of 2/3 or less, for a stream whose calls are cheap)."""
     seed: int = 0
     """Seeds the ``numpy.random.Generator`` passed to bindings that take ``rng``."""
+    isolate_bindings: bool = False
+    """Run the bindings in a forked worker process (Linux), killed at the time limit: needed
+    only for bindings that spend long in native code holding the interpreter, which nothing
+    else can interrupt (a Python binding that sleeps or loops is stopped anyway, shortly after
+    `timeout`). Inputs and outputs must pickle; calls cost a round trip each."""
+    report_binding_errors: bool = True
+    """Print each distinct error a binding raises to stderr, the first time it occurs."""
     planner: PlannerConfig = field(default_factory=PlannerConfig)
     """The symbolic planner used on the optimistic problems."""
     deferred_streams: frozenset[str] = frozenset()

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import time
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -17,8 +17,9 @@ import numpy as np
 from tamp.deadline import Deadline
 from tamp.language import OBJECT, GroundAtom, Parameter, StreamDeclaration
 from tamp.search import PlanStep
-from tamp.streams._bindings import Binding
-from tamp.streams._problem import StreamProblem
+from tamp.streams._bindings import Binding, Kind
+from tamp.streams._guard import GRACE, HardStop, IsolatedCalls
+from tamp.streams._problem import StreamBindingError, StreamProblem
 from tamp.streams._statistics import StreamStatistics, instance_effort
 from tamp.streams._trace import StreamCall, Trace
 
@@ -35,6 +36,15 @@ def _value_key(value: Any) -> object:
     except TypeError:
         return ("id", id(value))
     return (type(value).__name__, value)
+
+
+class _Raised(Exception):
+    """An error the isolated worker reported, as its text."""
+
+
+def describe(error: BaseException) -> str:
+    """An exception as ``Type: message`` (``SystemExit: 3`` for a binding's ``sys.exit(3)``)."""
+    return f"{type(error).__name__}: {error}"
 
 
 @dataclass
@@ -107,7 +117,14 @@ class SolveContext:
     """Objects, instances, facts and the trace of one solve."""
 
     def __init__(
-        self, problem: StreamProblem, seed: int, deadline: Deadline, *, timed: bool = True
+        self,
+        problem: StreamProblem,
+        seed: int,
+        deadline: Deadline,
+        *,
+        timed: bool = True,
+        isolate: bool = False,
+        on_error: Callable[[str], None] | None = None,
     ) -> None:
         self.problem = problem
         self.rng = np.random.default_rng(seed)
@@ -151,11 +168,43 @@ class SolveContext:
         """Seconds of optimistic search so far, and how many searches: what a replan costs."""
         self.searches = 0
         self.timed = timed
+        self.calling: StreamInstance | None = None
+        """The instance whose binding runs now (what a hard stop interrupted)."""
+        self.failures = 0
+        """Calls that gave nothing (a generator's end aside), and how many of them raised."""
+        self.error_failures = 0
+        self.errors: list[str] = []
+        """Every binding error, as ``stream(inputs): last line``."""
+        self._reported: set[tuple[str, str]] = set()
+        self.on_error = on_error
+        self.isolated = IsolatedCalls(self.open_batches) if isolate else None
+        """The worker process that runs the bindings (`SolveConfig.isolate_bindings`)."""
         self.blocked: dict[tuple[str, tuple[str, ...]], set[frozenset[GroundAtom]]] = {}
         """Fluent stream instances (stream, inputs) with the states (their fluent facts) where
         they gave nothing (`tamp.streams._blocked`)."""
         """Whether efforts weigh call times (a counted solve, `SolveConfig.round_attempts`, must
         not read the clock into its decisions)."""
+
+    def open_batches(self, stream: str, inputs: list[Any], keywords: dict[str, Any]) -> Any:
+        """The batches of a new instance of `stream` (in the isolated worker, if there is one:
+        it has this context's rng, as it was at the fork)."""
+        binding = self.bindings[stream]
+        if binding.wants_rng:
+            keywords = {**keywords, "rng": self.rng}
+        return binding.open(inputs, keywords)
+
+    def report(self, name: str, inputs: tuple[str, ...], error: str) -> None:
+        """Tell the user, once per distinct error, that their binding `name` raised."""
+        last = error.strip().splitlines()[-1] if error.strip() else error
+        self.errors.append(f"{name}({' '.join(inputs)}): {last}")
+        if (name, last) in self._reported:
+            return
+        self._reported.add((name, last))
+        if self.on_error is not None:
+            self.on_error(
+                f"tamp: the binding of '{name}' raised on ({' '.join(inputs)}): {last} "
+                "(reported once; the planner goes on with other samples)"
+            )
 
     def elapsed(self) -> float:
         return time.perf_counter() - self.started
@@ -266,34 +315,52 @@ class SolveContext:
         error = ""
         stopped = False
         batch: list[tuple[Any, ...]] = []
+        keywords: dict[str, Any] = {}
+        if stream.fluents:
+            keywords["fluents"] = [
+                (fact[0], *(self.values.get(a, a) for a in fact[1:]))
+                for fact in sorted(instance.fluent_facts)
+            ]
+        self.calling = instance
         try:
-            if instance._batches is None:
-                keywords: dict[str, Any] = {}
-                if binding.wants_rng:
-                    keywords["rng"] = self.rng
-                if stream.fluents:
-                    keywords["fluents"] = [
-                        (fact[0], *(self.values.get(a, a) for a in fact[1:]))
-                        for fact in sorted(instance.fluent_facts)
-                    ]
-                instance._batches = binding.open(inputs, keywords)
-            batch = next(instance._batches)
-            for output in batch:
-                if not isinstance(output, tuple | list) or len(output) != len(stream.outputs):
-                    raise TypeError(
-                        f"yielded {output!r}; expected a tuple of {len(stream.outputs)} value(s) "
-                        f"for ({' '.join(p.name for p in stream.outputs)})"
-                    )
+            if self.isolated is not None:
+                kind, value = self.isolated.call(
+                    stream.name, id(instance), inputs, keywords, self.deadline.remaining() + GRACE
+                )
+                if kind == "stop":
+                    raise StopIteration
+                if kind == "error":
+                    raise _Raised(value)
+                batch = value
+            else:
+                if instance._batches is None:
+                    instance._batches = self.open_batches(stream.name, inputs, keywords)
+                batch = next(instance._batches)
         except StopIteration:
             instance.exhausted = True
             stopped = True
-        except Exception as exception:  # user code failed: record it and go on with other samples
+        except (KeyboardInterrupt, HardStop):
+            raise
+        except BaseException as exception:  # the user's code failed (even by sys.exit): go on
             instance.exhausted = True
-            error = f"{type(exception).__name__}: {exception}"
+            error = str(exception) if isinstance(exception, _Raised) else describe(exception)
             batch = []
+            self.report(stream.name, instance.inputs, error)
+        self.calling = None  # (left set when stopped from outside: what `solve` reports)
+        for output in batch:
+            if not isinstance(output, tuple | list) or len(output) != len(stream.outputs):
+                raise StreamBindingError(
+                    f"stream '{stream.name}': its binding {binding.name} gave {output!r} for "
+                    f"({' '.join(instance.inputs)}); it must give a tuple of "
+                    f"{len(stream.outputs)} value(s), for ({' '.join(p.name for p in stream.outputs)})",
+                    binding.location or stream.location,
+                )
         seconds = time.perf_counter() - start
         instance.calls += 1
         instance.successes += bool(batch)
+        if not batch and not stopped:
+            self.failures += 1
+            self.error_failures += bool(error)
         if not stopped:  # finding out that a generator has ended is no failed attempt
             self.statistics[stream.name].record(len(batch), seconds, bool(error))
         if stream.is_test and not error:
@@ -337,14 +404,23 @@ class SolveContext:
             entry.evaluated = True
             start = time.perf_counter()
             error = ""
+            function = self.problem.functions[name]
+            self.calling = None
             try:
-                value = self.problem.functions[name](*(self.values[i] for i in inputs))
+                value = function(*(self.values[i] for i in inputs))
                 entry.value = float(value)
-                if not entry.value >= 0:
-                    raise ValueError(f"returned {value!r}; costs must be numbers >= 0")
-            except Exception as exception:
+            except (KeyboardInterrupt, HardStop):
+                raise
+            except BaseException as exception:  # the user's code: say so, and go on without it
                 entry.value = None
-                error = f"{type(exception).__name__}: {exception}"
+                error = describe(exception)
+                self.report(name, inputs, error)
+            if entry.value is not None and not entry.value >= 0:  # negative, or NaN
+                raise StreamBindingError(
+                    f"cost function '{name}' returned {value!r} for ({' '.join(inputs)}); "
+                    "costs must be numbers of at least 0",
+                    Binding(function, Kind.FUNCTION).location,
+                )
             self.trace.calls.append(
                 StreamCall(
                     name,
@@ -364,8 +440,11 @@ class SolveContext:
             error = ""
             try:
                 known = bool(self.bindings[atom[0]].function(*(self.values[a] for a in atom[1:])))
-            except Exception as exception:
-                known, error = True, f"{type(exception).__name__}: {exception}"  # unknown: unsafe
+            except (KeyboardInterrupt, HardStop):
+                raise
+            except BaseException as exception:  # unknown is unsafe: taken to hold
+                known, error = True, describe(exception)
+                self.report(atom[0], tuple(atom[1:]), error)
             self.external[atom] = known
             if known:
                 self.facts.setdefault(atom, 0)

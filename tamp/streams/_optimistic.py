@@ -130,6 +130,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
         if instance.exhausted or id(instance) in made or stream.name not in optimistic_streams:
             return
         domain = _domain_facts(stream, binding)
+        effort = context.effort(instance)
         level = max((complexity[a] for a in domain), default=0) + 1 + later(instance)
         if level > limit:
             optimistic.cut = True
@@ -141,7 +142,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
             (a.predicate, *(mapping.get(t, t) for t in a.args)) for a in stream.certified
         )
         result = StreamResult(instance, outputs, certified, level, optimistic=True)
-        optimistic.efforts[result] = context.effort(instance)
+        optimistic.efforts[result] = effort
         for placeholder in outputs:
             optimistic.producers[placeholder] = result
         for atom in certified:

@@ -18,6 +18,8 @@ class SolveStatus(enum.Enum):
     TIMEOUT = "timeout"
     SEARCH_LIMIT = "search limit"
     """`SolveConfig.max_searches` optimistic searches were made without a plan."""
+    BINDING_ERROR = "binding error"
+    """No plan, and every stream call that failed raised: the bindings are broken."""
 
 
 @dataclass(frozen=True)

@@ -21,6 +21,7 @@ from tamp.streams import (
     SolveConfig,
     SolveResult,
     SolveStatus,
+    StreamBindingError,
     StreamProblem,
     from_fn,
     from_sampler,
@@ -234,11 +235,10 @@ def test_a_stream_that_raises_is_reported_and_the_planner_goes_on() -> None:
         assert "RuntimeError: the camera is unplugged" in errors[0].error
 
 
-def test_wrong_outputs_are_reported_like_errors() -> None:
+def test_wrong_outputs_are_an_error_at_the_binding() -> None:
     problem = spots_problem({"sample-right": from_sampler(lambda item: 0.7)})
-    result = solve(problem, SolveConfig(timeout=3))
-    errors = [c for c in result.trace.calls if c.stream == "sample-right" and c.error]
-    assert errors and "expected a tuple of 1 value(s)" in errors[0].error
+    with pytest.raises(StreamBindingError, match=r"stream 'sample-right'.* gave 0\.7"):
+        solve(problem, SolveConfig(timeout=3))
 
 
 def test_external_predicates_are_checked_on_real_values() -> None:
