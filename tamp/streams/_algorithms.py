@@ -33,6 +33,7 @@ from tamp.streams._optimistic import Optimistic, build_task, domain_join, instan
 from tamp.streams._problem import StreamProblem
 from tamp.streams._skeleton import (
     PartialBinding,
+    SharedConflict,
     Skeleton,
     advance,
     finish,
@@ -130,12 +131,25 @@ class _Search:
         )
         return optimistic, result, searched - start
 
-    def skeleton(self, optimistic: Optimistic, result: PlanResult) -> Skeleton:
+    def skeleton(self, optimistic: Optimistic, result: PlanResult) -> Skeleton | None:
+        """The plan's skeleton; None if it used a stream's shared placeholders for two things,
+        which makes those streams' placeholders their instances' own from now on (the next
+        search plans with them)."""
         start = time.perf_counter()
         trace = self.context.trace
-        skeleton = retrace(
-            self.context, optimistic, result.plan, len(trace.skeletons), self.iteration, self.config
-        )
+        try:
+            skeleton = retrace(
+                self.context,
+                optimistic,
+                result.plan,
+                len(trace.skeletons),
+                self.iteration,
+                self.config,
+            )
+        except SharedConflict as conflict:
+            self.context.unique_streams |= conflict.streams
+            trace.add_time("retrace", time.perf_counter() - start)
+            return None
         trace.skeletons.append(skeleton.trace)
         trace.iterations[-1].skeleton = skeleton.trace.index
         trace.add_time("retrace", time.perf_counter() - start)
@@ -207,6 +221,8 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
             optimistic, result, search_seconds = search.plan(limit)
             if result.solved:
                 skeleton = search.skeleton(optimistic, result)
+                if skeleton is None:
+                    continue  # search again, with the conflated streams' placeholders apart
                 existing = skeletons.get(skeleton.key)
                 if existing is None or existing.alive <= 0 or existing.retired:
                     skeletons[skeleton.key] = skeleton
@@ -259,6 +275,7 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
                 child, alive = binding, False
             else:
                 child, alive = advance(context, binding)
+                skeleton.tried(context, binding.index, child is not None)
             if skeleton.trace.bound > reached:
                 skeleton.progressed_at = skeleton.trace.attempts
                 progressed = True
@@ -269,6 +286,8 @@ def _adaptive(context: SolveContext, config: SolveConfig) -> _Outcome:
                 # No binding got further for a long time: set it aside. Its instances were called,
                 # so their complexity rose and the optimistic planner will look elsewhere.
                 skeleton.retire("stalled")
+            elif skeleton.hopeless(context, config.stall_attempts_per_stream):
+                skeleton.retire("stalled: an entry keeps failing")
             if alive:
                 push(binding)
             else:
@@ -320,6 +339,8 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
                 context.best, SolveStatus.INFEASIBLE, _infeasible(optimistic, limit, config)
             )
         skeleton = search.skeleton(optimistic, result)
+        if skeleton is None:
+            continue
         start = time.perf_counter()
         binding: PartialBinding | None = PartialBinding(skeleton)
         while binding is not None and not binding.complete and not context.deadline.expired():
@@ -427,6 +448,7 @@ def solve(problem: StreamProblem, config: SolveConfig | None = None) -> SolveRes
         Deadline.after(config.timeout),
         timed=config.round_attempts is None,
         isolate=config.isolate_bindings,
+        shared=config.shared_placeholders,
         on_error=_to_stderr if config.report_binding_errors else None,
     )
     outcome: _Outcome | None = None

@@ -55,6 +55,10 @@ class SolveConfig:
     actions (a rate of success of 2/3 or less, for a stream whose calls are cheap)."""
     seed: int = 0
     """Seeds the ``numpy.random.Generator`` passed to bindings that take ``rng``."""
+    shared_placeholders: bool = True
+    """Begin with one set of optimistic outputs per stream, shared by all its instances (as
+    PDDLStream does), which keeps the optimistic problem small; a stream whose shared outputs an
+    optimistic plan uses for two things gets one set per instance from then on."""
     isolate_bindings: bool = False
     """Run the bindings in a forked worker process (Linux), killed at the time limit: needed
     only for bindings that spend long in native code holding the interpreter, which nothing

@@ -125,6 +125,7 @@ class SolveContext:
         timed: bool = True,
         isolate: bool = False,
         on_error: Callable[[str], None] | None = None,
+        shared: bool = True,
     ) -> None:
         self.problem = problem
         self.rng = np.random.default_rng(seed)
@@ -168,6 +169,12 @@ class SolveContext:
         """Seconds of optimistic search so far, and how many searches: what a replan costs."""
         self.searches = 0
         self.timed = timed
+        self.unique_streams: set[str] = set() if shared else {
+            s.name for s in problem.streams.streams
+        }
+        """Streams whose instances each have their own placeholders; the others share one set
+        per stream (`tamp.streams._optimistic`)."""
+        self._shared: dict[str, tuple[str, ...]] = {}
         self.calling: StreamInstance | None = None
         """The instance whose binding runs now (what a hard stop interrupted)."""
         self.failures = 0
@@ -234,8 +241,8 @@ class SolveContext:
         self.new_objects.append(name)
         return name
 
-    def placeholder(self, parameter: Parameter) -> str:
-        name = self._fresh_name(f"{OPTIMISTIC_PREFIX}{parameter.name.lstrip('?')}")
+    def placeholder(self, parameter: Parameter, stem: str = "") -> str:
+        name = self._fresh_name(OPTIMISTIC_PREFIX + (stem or parameter.name.lstrip("?")))
         self.types[name] = parameter.types[0] if len(parameter.types) == 1 else OBJECT
         return name
 
@@ -259,9 +266,19 @@ class SolveContext:
         return instance
 
     def placeholders(self, instance: StreamInstance) -> tuple[str, ...]:
-        """The instance's placeholder outputs, the same ones on every iteration."""
-        if not instance._placeholders and instance.stream.outputs:
-            instance._placeholders = tuple(self.placeholder(p) for p in instance.stream.outputs)
+        """The instance's placeholder outputs, the same ones on every iteration: its stream's
+        shared ones until the stream is made unique (`tamp.streams._optimistic`), then its own."""
+        stream = instance.stream
+        if stream.name not in self.unique_streams:
+            shared = self._shared.get(stream.name)
+            if shared is None:
+                shared = self._shared[stream.name] = tuple(
+                    self.placeholder(p, f"{p.name.lstrip('?')}-{stream.name}-")
+                    for p in stream.outputs
+                )
+            return shared
+        if not instance._placeholders and stream.outputs:
+            instance._placeholders = tuple(self.placeholder(p) for p in stream.outputs)
         return instance._placeholders
 
     def effort(self, instance: StreamInstance) -> float:

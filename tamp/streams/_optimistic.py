@@ -63,8 +63,8 @@ class Optimistic:
     """The real facts within the complexity limit (all of the initial state among them)."""
     facts: dict[GroundAtom, StreamResult] = field(default_factory=dict)
     """Optimistic facts and the optimistic result certifying each."""
-    producers: dict[str, StreamResult] = field(default_factory=dict)
-    """Each placeholder and the result that makes it."""
+    producers: dict[str, list[StreamResult]] = field(default_factory=dict)
+    """Each placeholder and the results that make it (several for a stream's shared ones)."""
     function_values: dict[tuple[str, tuple[str, ...]], float] = field(default_factory=dict)
     cut: bool = False
     """Some instance was left out for exceeding the complexity limit."""
@@ -144,7 +144,7 @@ def instantiate(context: SolveContext, limit: int, joins: dict[str, Join]) -> Op
         result = StreamResult(instance, outputs, certified, level, optimistic=True)
         optimistic.efforts[result] = effort
         for placeholder in outputs:
-            optimistic.producers[placeholder] = result
+            optimistic.producers.setdefault(placeholder, []).append(result)
         for atom in certified:
             offer(atom, level, result)
 

@@ -28,6 +28,14 @@ from tamp.streams._optimistic import Optimistic, build_task
 from tamp.streams._trace import Deferred, SkeletonTrace
 
 
+class SharedConflict(Exception):
+    """An optimistic plan that uses one of a stream's shared placeholders for two things."""
+
+    def __init__(self, streams: set[str]) -> None:
+        super().__init__(", ".join(sorted(streams)))
+        self.streams = streams
+
+
 @dataclass
 class Skeleton:
     actions: tuple[PlanStep, ...]
@@ -47,6 +55,30 @@ class Skeleton:
     """Why the skeleton was set aside ("" while it is worked on)."""
     progressed_at: int = 0
     """The attempt at which a binding last got further than any before."""
+    entry_attempts: list[int] = field(default_factory=list)
+    """Per stream plan entry: the attempts to bind it, over all the skeleton's bindings, and
+    how many succeeded."""
+    entry_successes: list[int] = field(default_factory=list)
+
+    def tried(self, context: SolveContext, index: int, bound: bool) -> None:
+        if not self.entry_attempts:
+            self.entry_attempts = [0] * len(self.stream_plan)
+            self.entry_successes = [0] * len(self.stream_plan)
+        self.entry_attempts[index] += 1
+        self.entry_successes[index] += bound
+
+    def hopeless(self, context: SolveContext, minimum: int) -> bool:
+        """Whether some entry has failed so often that, were it like its stream's other
+        instances, the chance of it would be under one in a thousand: the skeleton asks for
+        something its streams cannot give (two blocks in a region with room for one: the
+        collision test between them failed 250 times while 60 % of the others held)."""
+        for index, attempts in enumerate(self.entry_attempts):
+            if attempts < minimum or self.entry_successes[index]:
+                continue
+            p = context.statistics[self.stream_plan[index].instance.stream.name].p_success
+            if p < 1 and attempts * math.log1p(-p) < math.log(1e-3):
+                return True
+        return False
 
     def retire(self, reason: str) -> None:
         if not self.retired:
@@ -79,28 +111,53 @@ def retrace(
         raise AssertionError(f"optimistic plan does not validate: {explanation.message}")
     optimistic_cost = _cost(semantics, plan)
     needed: dict[StreamResult, int] = {}
-
-    def need(result: StreamResult, step: int) -> None:
-        if needed.get(result, math.inf) <= step:
-            return
-        needed[result] = step
-        for name in result.instance.inputs:
-            producer = optimistic.producers.get(name)
-            if producer is not None:
-                need(producer, step)
-
     for step, support in enumerate((*explanation.step_support, explanation.support)):
         for positive, atom in sorted(support):  # sorted: the same stream plan in every process
             if positive and atom in optimistic.facts:
-                need(optimistic.facts[atom], step)
+                result = optimistic.facts[atom]
+                needed[result] = min(needed.get(result, step), step)
+    conflicts: set[str] = set()
+
+    def producer(name: str) -> StreamResult | None:
+        """The result that makes placeholder `name` in this plan: the one already needed, or
+        the only one; several candidates (a stream's shared placeholders) is a conflict."""
+        candidates = optimistic.producers.get(name, [])
+        chosen = next((r for r in candidates if r in needed), None)
+        if chosen is None and len(candidates) > 1:
+            conflicts.update(r.instance.stream.name for r in candidates)
+        return chosen or (candidates[0] if candidates else None)
+
+    def need(result: StreamResult, step: int) -> None:
+        if needed.get(result, math.inf) <= step and result in closed:
+            return
+        needed[result] = min(needed.get(result, step), step)
+        closed.add(result)
+        for name in result.instance.inputs:
+            source = producer(name)
+            if source is not None:
+                need(source, needed[result])
+
+    closed: set[StreamResult] = set()
+    for result, step in sorted(needed.items(), key=lambda item: (item[1], str(item[0]))):
+        need(result, step)
     for step, action in enumerate(plan):
         for arg in action.args:
-            if arg in optimistic.producers:
-                need(optimistic.producers[arg], step)
+            if (source := producer(arg)) is not None:
+                need(source, step)
     for _, args in explanation.functions:
         for arg in args:
-            if arg in optimistic.producers:
-                need(optimistic.producers[arg], len(plan))
+            if (source := producer(arg)) is not None:
+                need(source, len(plan))
+    makers: dict[str, list[StreamResult]] = {}
+    for result in needed:
+        for name in result.outputs:
+            makers.setdefault(name, []).append(result)
+    for results in makers.values():
+        if len(results) > 1:  # one shared placeholder in two roles: the plan conflates them
+            conflicts.update(r.instance.stream.name for r in results)
+    if conflicts:
+        raise SharedConflict(conflicts)
+    source_of = {name: results[0] for name, results in makers.items()}
 
     # Topological order, choosing among the ready results tests first (cheap, and they prune),
     # then by the step that needs them: a sample is tested before IK and motions are spent on it.
@@ -111,11 +168,7 @@ def retrace(
         ready = [
             r
             for r in remaining
-            if all(
-                optimistic.producers.get(n) in placed
-                for n in r.instance.inputs
-                if n in optimistic.producers
-            )
+            if all(source_of[n] in placed for n in r.instance.inputs if n in source_of)
         ]
         choice = min(ready, key=lambda r: (not r.instance.stream.is_test, needed[r], r.complexity))
         remaining.remove(choice)
