@@ -147,6 +147,17 @@ def test_solve_json_has_values_and_trace(capsys: pytest.CaptureFixture[str]) -> 
     assert payload["trace"]["calls"] and payload["trace"]["iterations"]
 
 
+def test_solve_a_generated_problem(capsys: pytest.CaptureFixture[str]) -> None:
+    folder = EXAMPLES.parent / "pddlstream" / "blocksworld"
+    code, out, _ = run(capsys, "solve", folder, "--problem", "tower", "--problem-args", "blocks=3")
+    assert code == 0 and out.count("(stack ") == 2
+    with pytest.raises(SystemExit) as exited:  # argparse refuses the flag
+        run(capsys, "solve", folder, "--problem", "tower", "--problem-args", "blocks")
+    assert exited.value.code == 2 and "'blocks': expected KEY=VALUE" in capsys.readouterr().err
+    code, _, err = run(capsys, "solve", folder, "--problem", "towr")
+    assert code == 2 and "no problem 'towr'" in err and "swap, tower" in err
+
+
 def test_solve_exit_codes_for_no_plan_and_bad_input(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:

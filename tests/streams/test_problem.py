@@ -156,3 +156,51 @@ def test_errors_in_streams_py_point_into_it(tmp_path: Path) -> None:
     (folder / "stream.pddl").unlink()
     with pytest.raises(ParseError, match=r"has no stream\.pddl"):
         load_task_directory(folder)
+
+
+# -- generated problems (PROBLEMS in streams.py) --
+
+
+def _generators(tmp_path: Path, body: str) -> Path:
+    folder = copy_example(tmp_path, "continuous_2d")
+    source = folder / "streams.py"
+    source.write_text(source.read_text() + "\n" + body)
+    return folder
+
+
+def test_a_generated_problem_loads_with_its_values_and_streams(tmp_path: Path) -> None:
+    folder = _generators(
+        tmp_path,
+        "from tamp.streams import GeneratedProblem\n"
+        "def two(blocks=2, seed=0):\n"
+        "    text, values = generate(blocks, seed)\n"
+        "    return GeneratedProblem(text, values, {'plan-motion': from_fn(plan_motion)})\n"
+        "PROBLEMS = {'two': two}\n",
+    )
+    problem = load_task_directory(folder, problem="two", arguments={"blocks": 4, "seed": 1})
+    assert len([o for o in problem.task.objects if o.type == "block"]) == 4
+    assert problem.task.problem.source.endswith("PROBLEMS['two'](blocks=4, seed=1)")
+    assert "p-b3" in problem.values
+
+
+def test_generated_problem_errors_name_the_generator(tmp_path: Path) -> None:
+    folder = _generators(
+        tmp_path,
+        "from tamp.streams import GeneratedProblem\n"
+        "def broken(size=1):\n"
+        "    raise ValueError('no room')\n"
+        "def wrong():\n"
+        "    return 'text'\n"
+        "PROBLEMS = {'broken': broken, 'wrong': wrong}\n",
+    )
+    with pytest.raises(ParseError, match=r"no problem 'three'.*problem\.pddl.*broken, wrong"):
+        load_task_directory(folder, problem="three")
+    with pytest.raises(StreamBindingError, match=r"cannot take \(blocks=2\).*it takes \(size=1\)"):
+        load_task_directory(folder, problem="broken", arguments={"blocks": 2})
+    with pytest.raises(StreamBindingError, match="raised ValueError: no room") as raised:
+        load_task_directory(folder, problem="broken")
+    assert raised.value.location is not None and raised.value.location.line > 1
+    with pytest.raises(StreamBindingError, match="returned str"):
+        load_task_directory(folder, problem="wrong")
+    with pytest.raises(ParseError, match=r"problem\.pddl is a problem file: it takes no arguments"):
+        load_task_directory(folder, problem="problem.pddl", arguments={"blocks": 2})
