@@ -7,9 +7,9 @@
 Every problem of `SUITE` is a task folder of examples/pddlstream/ (this project's files and
 bindings) and the same problem built from PDDLStream's example (benchmarks/pddlstream_side.py,
 run by the anchor's Python: ../shared/anchors/pddlstream/setup.sh). Each (problem, algorithm,
-seed) runs once per planner, the two one after the other, PDDLStream in a fresh process and a
-fresh working directory each time, this project in one process per (problem, algorithm); a run's
-seconds are those of the solve alone, this project's including reading the task folder. A run
+seed) runs once per planner, the two one after the other, each in a fresh process (PDDLStream
+in a fresh working directory too); a run's seconds are those of the solve alone, this project's
+including reading the task folder. A run
 that overruns its limit by 10 s is killed and counted as a timeout at that time.
 
 For each problem and algorithm it writes the runs answered (solved; for an unsolvable problem:
@@ -92,23 +92,23 @@ SUITE = (
 )
 
 
-def ours(
-    problem: Problem, algorithm: str, seeds: list[int], timeout: float
-) -> list[dict[str, Any]]:
-    """This project's runs, in a worker process (`--worker`)."""
-    job = {"problem": vars(problem), "algorithm": algorithm, "seeds": seeds, "timeout": timeout}
-    limit = (timeout + 10) * len(seeds) + 30
-    process = subprocess.run(
-        [sys.executable, __file__, "--worker", json.dumps(job)],
-        capture_output=True,
-        text=True,
-        timeout=limit,
-        check=False,
-    )
+def ours(problem: Problem, algorithm: str, seed: int, timeout: float) -> dict[str, Any]:
+    """One run of this project's planner, in a fresh process (`--worker`), as PDDLStream's."""
+    job = {"problem": vars(problem), "algorithm": algorithm, "seeds": [seed], "timeout": timeout}
+    try:
+        process = subprocess.run(
+            [sys.executable, __file__, "--worker", json.dumps(job)],
+            capture_output=True,
+            text=True,
+            timeout=timeout + 10,
+            check=False,
+        )
+    except subprocess.TimeoutExpired:
+        return {"seed": seed, "solved": False, "status": "killed", "seconds": timeout + 10}
     runs = [json.loads(line) for line in process.stdout.splitlines() if line.startswith("{")]
-    if len(runs) != len(seeds):
+    if len(runs) != 1:
         raise RuntimeError(f"the worker for {problem.name} failed:\n{process.stderr[-3000:]}")
-    return runs
+    return dict(runs[0])
 
 
 def worker(text: str) -> None:
@@ -258,11 +258,11 @@ def main() -> int:
             continue
         entry: dict[str, Any] = {"solvable": problem.solvable, "ours": {}, "pddlstream": {}}
         for algorithm in algorithms:
-            mine = ours(problem, algorithm, seeds, args.timeout)
-            other = [
-                theirs(problem, algorithm, r["seed"], args.timeout, args.anchor, r.get("poses"))
-                for r in mine
-            ]
+            mine, other = [], []
+            for seed in seeds:  # the two planners one after the other, seed by seed
+                mine.append(ours(problem, algorithm, seed, args.timeout))
+                poses = mine[-1].get("poses")
+                other.append(theirs(problem, algorithm, seed, args.timeout, args.anchor, poses))
             entry["ours"][algorithm] = summarize(mine, problem.solvable, args.timeout)
             entry["pddlstream"][algorithm] = summarize(other, problem.solvable, args.timeout)
             entry["ours"][algorithm]["statuses"] = _count(r["status"] for r in mine)
