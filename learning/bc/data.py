@@ -11,7 +11,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from learning.datasets import read_demos
-from learning.datasets.hdf5 import Demo, demo_file
+from learning.datasets.hdf5 import Demo, demo_file, mask_names
 from learning.features import stack_history
 from skills.observation import CAMERAS, ObservationSpec
 from tamp.errors import DatasetError, TampError
@@ -140,10 +140,12 @@ def _flatten(spec: ObservationSpec, demo: Demo) -> NDArray[np.float32]:
 def read_sections(path: Path, action: str, successful_only: bool) -> list[Demo]:
     """The non-empty sections of `action` in one demo file, in episode order."""
     with demo_file(path) as f:
-        mask = f["mask"]
-        names = [n.decode() for n in mask[action][()]] if action in mask else []
+        names = mask_names(f, action, str(path))
         if successful_only:
-            good = {n.decode() for n in mask["success"][()]} if "success" in mask else set()
+            good = set(mask_names(f, "success", str(path)))
             names = [n for n in names if n in good]
-    names.sort(key=lambda n: int(n.split("_")[1]))
+    try:
+        names.sort(key=lambda n: int(n.split("_")[1]))
+    except (IndexError, ValueError):
+        raise DatasetError(f"mask/{action} names demos not called demo_K", str(path)) from None
     return [d for d in read_demos(path, names) if len(d.actions)]

@@ -4,6 +4,7 @@ section is recorded and written to the demo file as soon as it ends."""
 
 from __future__ import annotations
 
+import sys
 from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -13,14 +14,14 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from learning.datasets.hdf5 import Demo, DemoWriter
+from learning.datasets.hdf5 import Demo, DemoWriter, recorded_seeds
 from learning.episode import EpisodeConfig, run_task
-from learning.seeds import DEMONSTRATIONS, require_seeds
+from learning.seeds import DEMONSTRATIONS, require_seeds, spans
 from skills.experts import ExpertConfig
 from skills.observation import Observation
 from skills.section import Section
 from skills.skill import SectionResult, Step
-from tamp.errors import require
+from tamp.errors import DatasetError, require
 from tamp.execution import RunConfig
 
 
@@ -30,7 +31,9 @@ class CollectConfig:
     episodes: int = 10
     """Episodes run (each gives one demo per handoff section it reaches)."""
     out: Path = Path("demos.hdf5")
-    """The demo file: created, or appended to."""
+    """The demo file: created, or appended to. A run into a file that holds some of its episodes
+    already plays only the others (an episode a kill cut short is played again), so no seed is
+    ever written twice."""
     source: str = "scripted"
     """``scripted`` experts or a person at the ``keyboard``."""
     variant: str = "default"
@@ -90,12 +93,29 @@ def collect(config: CollectConfig, progress: Callable[[str], None] | None = None
         # Timed budgets let a loaded machine change the plans, and so the demos.
         "planning": "counted" if config.run.is_counted else "timed",
     }
-    writer = DemoWriter(config.out, env_args)
+    if config.source == "keyboard" and not sys.stdin.isatty():
+        raise DatasetError(
+            "--source keyboard reads the keys of a terminal, and stdin is not one", str(config.out)
+        )
+    return _collect(config, DemoWriter(config.out, env_args), progress)
+
+
+def _collect(
+    config: CollectConfig, writer: DemoWriter, progress: Callable[[str], None] | None
+) -> dict[str, Any]:
     sections: Counter[str] = Counter()
     successes: Counter[str] = Counter()
     outcomes: Counter[str] = Counter()
+    done = writer.episodes
+    recorded = recorded_seeds(writer.path)
+    skipped = []
     for k in range(config.episodes):
         seed = config.seed + k
+        if seed in done:
+            skipped.append(seed)
+            continue
+        if seed in recorded:  # cut short by a kill: its sections are played again
+            writer.forget(seed)
         recorder = DemoRecorder(writer, seed)
         episode = EpisodeConfig(
             task=config.task,
@@ -106,6 +126,7 @@ def collect(config: CollectConfig, progress: Callable[[str], None] | None = None
             experts=config.experts,
         )
         _, report = run_task(episode, recorder)
+        writer.episode_done(seed)
         outcomes[report.outcome.value] += 1
         for name, success in recorder.written:
             sections[name] += 1
@@ -114,7 +135,8 @@ def collect(config: CollectConfig, progress: Callable[[str], None] | None = None
             progress(f"episode {k + 1}/{config.episodes} (seed {seed}): {report.outcome.value}")
     return {
         "file": str(config.out),
-        "episodes": config.episodes,
+        "episodes": config.episodes - len(skipped),
+        "already_in_file": [f"{r.first}-{r.last}" for r in spans(skipped)],
         "outcomes": dict(outcomes),
         "sections": dict(sections),
         "successful_sections": dict(successes),

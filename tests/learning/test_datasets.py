@@ -10,6 +10,7 @@ import sys
 import time
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import h5py
 import numpy as np
@@ -155,3 +156,149 @@ def test_a_killed_collection_leaves_a_readable_file(tmp_path: Path) -> None:
             demo.action == "insert"
             and len(demo.actions) == demo.observations["eef_pos"].shape[0] - 1
         )
+
+
+# -- damaged files: one validator names the file, the demo and the dataset (issue 47) --
+
+
+def _written(tmp_path: Path, *demos: Demo) -> Path:
+    path = tmp_path / "demos.hdf5"
+    writer = DemoWriter(path, {"env_name": "square"})
+    for demo in demos or (_demo(4),):
+        writer.add(demo)
+    return path
+
+
+def _damage(path: Path, change: Any) -> None:
+    with h5py.File(path, "a") as f:
+        change(f)
+
+
+@pytest.mark.parametrize(
+    ("change", "message"),
+    [
+        (
+            lambda f: f["data/demo_0/actions"].__setitem__((1, 2), np.nan),
+            r"'actions' is not finite at \(1, 2\)",
+        ),
+        (
+            lambda f: f["data/demo_0/obs/eef_pos"].__setitem__((0, 0), np.inf),
+            r"'eef_pos' is not finite",
+        ),
+        (
+            lambda f: f["data/demo_0"].__delitem__("actions"),
+            r"demo demo_0 has no dataset 'actions'",
+        ),
+        (
+            lambda f: f["data/demo_0"].__delitem__("next_obs"),
+            r"demo demo_0 has no 'next_obs' group",
+        ),
+        (
+            lambda f: f["data/demo_0"].attrs.__delitem__("seed"),
+            r"demo demo_0 has no attribute 'seed'",
+        ),
+        (
+            lambda f: f["data/demo_0"].attrs.__setitem__("seed", "three"),
+            r"attribute 'seed' is 'three'",
+        ),
+        (lambda f: f["data/demo_0"].attrs.__setitem__("num_samples", 9), r"num_samples is 9 but"),
+        (
+            lambda f: (
+                f["data/demo_0"].__delitem__("rewards"),
+                f["data/demo_0"].create_dataset("rewards", data=np.zeros(2)),
+            ),
+            r"'rewards' has shape \(2,\) for 4 steps",
+        ),
+        (
+            lambda f: (
+                f["data/demo_0"].__delitem__("actions"),
+                f["data/demo_0"].create_dataset("actions", data=np.zeros((4, 6))),
+            ),
+            r"'actions' has shape \(4, 6\), not \(T, 7\)",
+        ),
+        (
+            lambda f: (
+                f["data/demo_0/obs"].__delitem__("eef_pos"),
+                f["data/demo_0/obs"].create_dataset("eef_pos", data=np.zeros((3, 3))),
+            ),
+            r"obs/eef_pos has shape \(3, 3\)",
+        ),
+        (
+            lambda f: (
+                f["data/demo_0"].__delitem__("states"),
+                f["data/demo_0"].create_dataset("states", data=np.array([b"x"] * 4)),
+            ),
+            r"'states' holds \|S1, not numbers",
+        ),
+        (
+            lambda f: (
+                f["mask"].__delitem__("insert"),
+                f["mask"].create_dataset("insert", data=np.array([b"demo_7"])),
+            ),
+            r"a mask names demo_7",
+        ),
+    ],
+)
+def test_a_damaged_demo_file_is_refused_naming_the_demo_and_the_dataset(
+    tmp_path: Path, change: Any, message: str
+) -> None:
+    from learning.bc.data import read_sections
+
+    path = _written(tmp_path)
+    _damage(path, change)
+    with pytest.raises(DatasetError, match=message) as caught:
+        read_sections(path, "insert", successful_only=False)
+    assert str(caught.value).startswith(f"{path}: ")
+
+
+def test_a_stale_partial_is_never_merged(tmp_path: Path) -> None:
+    """A kill during a file's first write leaves its .partial; the next collection starts its own."""
+    stale = _written(tmp_path / "old", _demo(3), _demo(5))
+    path = tmp_path / "demos.hdf5"
+    (tmp_path / "demos.hdf5.partial").write_bytes(stale.read_bytes())  # valid, and another run's
+    DemoWriter(path, {"env_name": "square"}).add(_demo(4))
+    assert [d.seed for d in read_demos(path)] == [4]
+    (tmp_path / "demos.hdf5.partial").write_bytes(b"corrupt")  # and a damaged one
+    DemoWriter(path, {"env_name": "square"}).add(_demo(6))
+    assert [d.seed for d in read_demos(path)] == [4, 6]
+
+
+def test_a_killed_episode_is_forgotten_and_a_whole_one_kept(tmp_path: Path) -> None:
+    path = _written(tmp_path, _demo(3), _demo(4), _demo(3, action="close"))
+    writer = DemoWriter(path, {"env_name": "square"})
+    writer.episode_done(4)
+    assert writer.episodes == {4}
+    assert writer.forget(3) == 2
+    demos = read_demos(path)
+    assert [(d.seed, d.action) for d in demos] == [(4, "insert")]
+    with h5py.File(path, "r") as f:
+        assert sorted(f["data"]) == ["demo_0"] and f["data"].attrs["total"] == 4
+        assert [n.decode() for n in f["mask/insert"][()]] == ["demo_0"]
+
+
+@pytest.mark.integration
+def test_a_second_collection_into_a_file_writes_no_seed_twice(tmp_path: Path) -> None:
+    config = replace(
+        CollectConfig(task="square", episodes=2, out=tmp_path / "demos.hdf5"),
+        run=RunConfig().counted(),
+    )
+    collect(config)
+    again = collect(replace(config, episodes=3))
+    assert again["episodes"] == 1 and again["already_in_file"] == ["0-1"]
+    assert sorted(d.seed for d in read_demos(config.out)) == [0, 1, 2]
+
+
+def test_keyboard_collection_without_a_terminal_is_refused_before_any_episode(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.setattr(sys, "stdin", open(os.devnull))  # noqa: SIM115
+    out = tmp_path / "kb.hdf5"
+    with pytest.raises(DatasetError, match="stdin is not one"):
+        collect(CollectConfig(task="square", source="keyboard", out=out))
+    assert not out.exists()
+
+
+def test_a_folder_is_refused_as_a_demo_file(tmp_path: Path) -> None:
+    for call in (lambda: DemoWriter(tmp_path, {}), lambda: read_demos(tmp_path)):
+        with pytest.raises(DatasetError, match=r"is a folder; a demo file is one \.hdf5 file"):
+            call()
