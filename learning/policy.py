@@ -173,8 +173,27 @@ class TrainedPolicy:
         torch.nn.init.zeros_(residual.mean.bias)
         return residual
 
+    def nonfinite(self) -> str:
+        """What of the policy is not finite ("" if all is): the weights of a run whose loss
+        diverged, say, which must never be saved or deployed."""
+        for name, normalizer in (("observations", self.observations), ("actions", self.actions)):
+            if not (np.isfinite(normalizer.mean).all() and np.isfinite(normalizer.std).all()):
+                return f"its {name} normalisation"
+        networks = [("network", self.network)]
+        if self.residual is not None:
+            networks.append(("residual", self.residual))
+        for label, network in networks:
+            for key, tensor in network.state_dict().items():
+                if tensor.is_floating_point() and not torch.isfinite(tensor).all():
+                    return f"its {label}'s {key}"
+        return ""
+
     def save(self, path: Path | str) -> None:
-        """Write the policy to `path` atomically (a reader never sees half a file)."""
+        """Write the policy to `path` atomically (a reader never sees half a file); a policy
+        with anything not finite is refused, and nothing is written."""
+        bad = self.nonfinite()
+        if bad:
+            raise SkillError(f"{path}: not saved: {bad} is not finite")
         path = Path(path)
         path.parent.mkdir(parents=True, exist_ok=True)
         partial = path.with_name(path.name + ".partial")
@@ -192,23 +211,36 @@ class TrainedPolicy:
             raise SkillError(f"{path}: no such policy file")
         try:
             state = torch.load(path, weights_only=True)
-        except Exception as error:
+        except Exception as error:  # torch's own words, less its advice on weights_only
+            first = str(error).strip().splitlines()[0] if str(error).strip() else ""
+            if first.startswith("Weights only load failed"):
+                first = "it holds objects other than tensors and plain values"
             raise SkillError(
-                f"{path}: not a policy file ({type(error).__name__}: {error})"
-            ) from error
+                f"{path}: not a policy file (torch cannot read it: {first[:200]})"
+            ) from None
         if not isinstance(state, dict) or state.get("format") != FORMAT:
             raise SkillError(f"{path}: not a policy file of this stack (no '{FORMAT}' marker)")
-        if action is not None and state["action"] != action:
+        if action is not None and state.get("action") != action:
             raise SkillError(
                 f"{path}: this policy was trained for learned action '{state['action']}' "
                 f"of task {state['task']!r}, not for '{action}'"
             )
-        if task is not None and state["task"] != task:
+        if task is not None and state.get("task") != task:
             raise SkillError(
                 f"{path}: this policy was trained on task {state['task']!r}, not {task!r} "
                 "(its observations have that task's layout)"
             )
-        return cls.from_state(state)
+        try:
+            policy = cls.from_state(state)
+        except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as error:
+            text = str(error).strip().splitlines()[0] if str(error).strip() else ""
+            raise SkillError(
+                f"{path}: a damaged policy file ({type(error).__name__}: {text[:200]})"
+            ) from None
+        bad = policy.nonfinite()
+        if bad:
+            raise SkillError(f"{path}: a damaged policy file: {bad} is not finite")
+        return policy
 
 
 class _Deployed:

@@ -546,3 +546,27 @@ def test_the_readmes_command_lines_name_flags_the_commands_have() -> None:
             assert flag in known, f"{line.strip()}: {flag}"
         checked += 1
     assert checked >= 20
+
+
+def test_minor_refusals_say_what_to_type(
+    capsys: pytest.CaptureFixture[str], tmp_path: Path
+) -> None:
+    """Issue 47's minor cases: each refused in one line, with nothing left behind."""
+    code, _, err = run(capsys, "collect", "square", "--out", tmp_path)
+    assert code == 2 and "is a folder; a demo file is one .hdf5 file" in err
+    out = tmp_path / "new" / "policies"
+    code, _, err = run(
+        capsys,
+        "train",
+        "rl",
+        "square",
+        "--action",
+        "insert",
+        "--out",
+        out,
+        "--residual",
+        "--scratch",
+    )
+    assert code == 2 and "exclude each other" in err and not (tmp_path / "new").exists()
+    code, _, err = run(capsys, "plan", BW / "domain.pddl", BW / "p04.pddl", "--timeout", "-1")
+    assert code == 2 and "None" not in err and "leave --timeout out for none" in err

@@ -37,7 +37,7 @@ from learning.features import Normalizer
 from learning.network import NetworkConfig
 from learning.policy import INPUT_CLIP, TrainedPolicy
 from learning.seeds import VALIDATION, SeedRanges, require_seeds, spans
-from tamp.errors import SkillError, require
+from tamp.errors import SkillError, mismatches, require
 
 LR_SCHEDULES = ("constant", "cosine")
 COLUMNS = ("step", "loss", "eval_success", "eval_steps", "seconds")
@@ -106,6 +106,9 @@ class BCConfig:
     select_seed: int = VALIDATION.first
     """The validation rollouts' first seed: apart from evaluation's (1000..), so that the
     rollouts that choose the policy are not the ones that then measure it."""
+    restart: bool = False
+    """Start over in `out`, discarding a checkpoint there; without it, a run whose checkpoint
+    was made under other settings (data, network, rate, ...) is refused, naming them."""
 
     def __post_init__(self) -> None:
         positive = ("steps", "batch_size", "checkpoint_every", "threads", "candidates")
@@ -242,9 +245,13 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
     sampler = torch.Generator().manual_seed(config.seed)
     policy_path, folder = _paths(config)
     checkpoint = folder / "checkpoint.pt"
+    setting = _setting(config, data)
+    if config.restart:
+        for stale in (checkpoint, folder / "log.csv"):
+            stale.unlink(missing_ok=True)
     step = 0
     if checkpoint.is_file():
-        step, trained = _restore(checkpoint, config, policy, optimiser, sampler)
+        step, trained = _restore(checkpoint, config, setting, policy, optimiser, sampler)
         start -= trained  # the log's seconds run on across resumes
     log = CsvLog(folder / "log.csv", COLUMNS, resume_step=step)
     resumed_from = step
@@ -267,6 +274,12 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         optimiser.step()
         step += 1
         loss_value = loss.item()
+        if not math.isfinite(loss_value):
+            last_saved = (step - 1) // config.checkpoint_every * config.checkpoint_every
+            raise SkillError(
+                f"BC of {config.action}: the loss is {loss_value} at step {step}; stopped with "
+                f"nothing saved from this run after step {last_saved} (try a lower --lr)"
+            )
         row: dict[str, float] = {"step": step, "loss": loss_value}
         last = step == config.steps
         checkpoint_now = step % config.checkpoint_every == 0 or last
@@ -275,7 +288,14 @@ def _train(config: BCConfig, progress: Callable[[int, dict[str, float]], None] |
         )
         if checkpoint_now:
             _checkpoint(
-                checkpoint, config, policy, optimiser, sampler, step, time.perf_counter() - start
+                checkpoint,
+                config,
+                setting,
+                policy,
+                optimiser,
+                sampler,
+                step,
+                time.perf_counter() - start,
             )
         if checkpoint_now or evaluate_now:  # the evaluation loads the policy from its file
             policy.save(policy_path)
@@ -329,9 +349,29 @@ def _evaluate(config: BCConfig) -> dict[str, float]:
     }
 
 
+def _setting(config: BCConfig, data: Any) -> dict[str, Any]:
+    """What a resumed run must share with the run it resumes: the data (its actions' digest),
+    the network and the optimisation. The steps may grow between resumes."""
+    digest = hashlib.sha256(np.ascontiguousarray(data.actions).tobytes())
+    digest.update(repr(data.seeds).encode())
+    return {
+        "data": digest.hexdigest()[:16],
+        "max_demos": config.max_demos,
+        "history": config.history,
+        "relative": config.relative,
+        "lr": config.lr,
+        "lr_schedule": config.lr_schedule,
+        "batch_size": config.batch_size,
+        "weight_decay": config.weight_decay,
+        "seed": config.seed,
+        **{f"network.{k}": v for k, v in config.network.to_dict().items()},
+    }
+
+
 def _checkpoint(
     path: Path,
     config: BCConfig,
+    setting: dict[str, Any],
     policy: TrainedPolicy,
     optimiser: torch.optim.Optimizer,
     sampler: torch.Generator,
@@ -345,6 +385,7 @@ def _checkpoint(
             "step": step,
             "task": config.task,
             "action": config.action,
+            "setting": setting,
             "policy": policy.state(),
             "optimiser": optimiser.state_dict(),
             "sampler": sampler.get_state(),
@@ -359,16 +400,31 @@ def _checkpoint(
 def _restore(
     path: Path,
     config: BCConfig,
+    setting: dict[str, Any],
     policy: TrainedPolicy,
     optimiser: torch.optim.Optimizer,
     sampler: torch.Generator,
 ) -> tuple[int, float]:
     """Take on the checkpoint's state: the step it ended and the seconds trained to it."""
-    state: dict[str, Any] = torch.load(path, weights_only=True)
-    if (state["task"], state["action"]) != (config.task, config.action):
+    try:
+        state: dict[str, Any] = torch.load(path, weights_only=True)
+    except Exception as error:
+        first = (str(error).strip().splitlines() or [""])[0][:200]
         raise SkillError(
-            f"{path}: a checkpoint of {state['task']} {state['action']}, not of "
+            f"{path}: not a checkpoint torch can read ({first}); use another --out, or --restart"
+        ) from None
+    if not isinstance(state, dict) or "step" not in state:
+        raise SkillError(f"{path}: not a BC checkpoint; use another --out, or --restart")
+    if (state.get("task"), state.get("action")) != (config.task, config.action):
+        raise SkillError(
+            f"{path}: a checkpoint of {state.get('task')} {state.get('action')}, not of "
             f"{config.task} {config.action}; use another --out"
+        )
+    # A key the checkpoint does not hold (written before it was recorded) stays unchecked.
+    shown = mismatches(state.get("setting", {}), setting)
+    if shown:
+        raise SkillError(
+            f"{path}: a checkpoint of another run ({shown}); use another --out, or --restart"
         )
     saved = state["policy"]
     # The normalisation is the checkpoint's: the data may have grown since.

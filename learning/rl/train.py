@@ -139,6 +139,9 @@ class RLConfig:
     """The training seed: the agent's initialisation, exploration and batches."""
     threads: int = 1
     """Torch threads of the learner (the workers have the other cores)."""
+    restart: bool = False
+    """Start over in `out`, discarding a checkpoint there; without it, a run whose checkpoint
+    was made under other settings is refused, naming them."""
 
     def __post_init__(self) -> None:
         require(
@@ -326,6 +329,19 @@ def _setting(config: RLConfig, action: str) -> dict[str, Any]:
     }
 
 
+def _load_checkpoint(path: Path) -> dict[str, Any]:
+    try:
+        saved = torch.load(path, weights_only=False)  # the replay buffers are numpy arrays
+    except Exception as error:
+        first = (str(error).strip().splitlines() or [""])[0][:200]
+        raise SkillError(
+            f"{path}: not a checkpoint torch can read ({first}); use another --out, or --restart"
+        ) from None
+    if not isinstance(saved, dict) or "frame" not in saved:
+        raise SkillError(f"{path}: not an RL checkpoint; use another --out, or --restart")
+    return saved
+
+
 def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] | None) -> RLResult:
     start = time.perf_counter()  # the scheduler's start-up counts as training time
     try:
@@ -342,12 +358,16 @@ def _train(config: RLConfig, progress: Callable[[int, dict[str, float]], None] |
     reference = _reference(config, action)
     folder = config.out / action
     checkpoint = folder / "checkpoint.pt"
-    saved = torch.load(checkpoint, weights_only=False) if checkpoint.is_file() else None
+    if config.restart:
+        checkpoint.unlink(missing_ok=True)
+    saved = _load_checkpoint(checkpoint) if checkpoint.is_file() else None
     setting = _setting(config, action)
     # A key the checkpoint does not hold (written before it was recorded) stays unchecked.
     shown = mismatches(saved.get("setting", {}), setting) if saved is not None else ""
     if shown:
-        raise SkillError(f"{checkpoint}: a checkpoint of another run ({shown}); use another --out")
+        raise SkillError(
+            f"{checkpoint}: a checkpoint of another run ({shown}); use another --out, or --restart"
+        )
     frame = int(saved["frame"]) if saved else 0
     demos = (
         select_sections(config.demos, action, max_demos=config.max_demos) if config.demos else []

@@ -175,4 +175,7 @@ def refusal(error: Exception, args: argparse.Namespace) -> str:
     if isinstance(value, tuple):
         value = ",".join(map(str, value))
     given = flag if value is None or isinstance(value, bool) else f"{flag} {value}"
-    return f"{given}: {error.requirement}"
+    requirement = error.requirement
+    if requirement.endswith(", or None"):  # None is the flag left out, which cannot be typed
+        requirement = requirement[: -len(", or None")] + f" (leave {flag} out for none)"
+    return f"{given}: {requirement}"

@@ -25,6 +25,8 @@ def writable(
     if path is None:
         return True
     probe = path / ".probe" if folder else path.with_name(path.name + ".probe")
+    # Folders made for the probe are removed again: a command refused later leaves nothing.
+    made = [p for p in (probe.parent, *probe.parent.parents) if not p.exists()]
     try:
         if folder and path.exists() and not path.is_dir():
             raise NotADirectoryError(0, "a file, not a folder")
@@ -36,6 +38,12 @@ def writable(
     except OSError as error:
         refuse(command, f"{path}: cannot be written: {error.strerror or error}")
         return False
+    finally:
+        for folder_made in made:  # deepest first
+            try:
+                folder_made.rmdir()
+            except OSError:
+                break
     if suffixes and path.suffix.lower() not in suffixes:
         kinds = " or ".join(suffixes)
         refuse(command, f"{path}: cannot be written: the name must end in {kinds}")

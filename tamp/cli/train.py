@@ -28,6 +28,7 @@ BC = (
     "seed",
     "candidates",
     "select_episodes",
+    "restart",
 )
 RL = (
     "action",
@@ -51,6 +52,7 @@ RL = (
     "select_every",
     "select_episodes",
     "seed",
+    "restart",
 )
 AGENT = ("kl_alpha", "critic_warmup", "noise", "lr", "batch_size")
 

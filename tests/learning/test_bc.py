@@ -12,6 +12,7 @@ import torch
 
 from learning.bc import BCConfig, NetworkConfig, load_sections, train_bc
 from learning.datasets import DemoWriter
+from learning.features import Normalizer
 from learning.policy import TrainedPolicy, load_skills
 from learning.seeds import SeedRange, SeedRanges, spans
 from skills.observation import ObservationSpec
@@ -306,3 +307,84 @@ def test_a_candidate_is_validated_on_whole_task_rollouts(demos: Path, tmp_path: 
     assert [row["seed"] for row in result.selection] == [0, 1]
     assert all(row["success"] in (0.0, 1.0) for row in result.selection)  # one rollout each
     assert (config.out / "insert.pt").is_file()
+
+
+# -- issue 47: what a run is given, and what it saves --
+
+
+def test_a_diverging_loss_stops_the_run_and_saves_nothing_non_finite(
+    demos: Path, tmp_path: Path, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    from learning.network import GaussianPolicyNet
+
+    calls = {"n": 0}
+    nll = GaussianPolicyNet.nll
+
+    def diverging(self: GaussianPolicyNet, *args: object) -> torch.Tensor:
+        calls["n"] += 1
+        loss = nll(self, *args)  # type: ignore[arg-type]
+        return loss * float("nan") if calls["n"] > 120 else loss
+
+    monkeypatch.setattr(GaussianPolicyNet, "nll", diverging)
+    config = _config(tmp_path, demos)
+    with pytest.raises(SkillError, match=r"the loss is nan at step 121; .* after step 100"):
+        train_bc(config)
+    policy = TrainedPolicy.load(config.out / "insert.pt")  # the checkpoint of step 100, finite
+    assert not policy.nonfinite()
+
+
+def test_a_policy_with_non_finite_weights_is_never_saved_or_loaded(tmp_path: Path) -> None:
+    spec = ObservationSpec(("o", "h"))
+    policy = TrainedPolicy.create(
+        "square",
+        "insert",
+        spec,
+        Normalizer(np.zeros(28, np.float32), np.ones(28, np.float32)),
+        Normalizer(np.zeros(7, np.float32), np.ones(7, np.float32)),
+        NetworkConfig(hidden=8),
+        0,
+    )
+    good = tmp_path / "good.pt"
+    policy.save(good)
+    with torch.no_grad():
+        next(policy.network.parameters()).fill_(float("inf"))
+    with pytest.raises(SkillError, match=r"bad\.pt: not saved: its network's .* is not finite"):
+        policy.save(tmp_path / "bad.pt")
+    assert not (tmp_path / "bad.pt").exists()
+    state = torch.load(good, weights_only=True)
+    state["actions"]["std"][0] = float("nan")
+    torch.save(state, tmp_path / "nan.pt")
+    with pytest.raises(SkillError, match="its actions normalisation is not finite"):
+        TrainedPolicy.load(tmp_path / "nan.pt")
+    del state["weights"]
+    torch.save(state, tmp_path / "damaged.pt")
+    with pytest.raises(SkillError, match=r"damaged\.pt: a damaged policy file \(KeyError"):
+        TrainedPolicy.load(tmp_path / "damaged.pt")
+
+
+def test_a_random_file_is_not_a_policy_and_says_so_in_a_line(tmp_path: Path) -> None:
+    path = tmp_path / "insert.pt"
+    path.write_bytes(np.random.default_rng(0).bytes(4096))
+    with pytest.raises(SkillError) as caught:
+        TrainedPolicy.load(path)
+    message = str(caught.value)
+    assert message.startswith(f"{path}: not a policy file (torch cannot read it")
+    assert "weights_only" not in message and "\n" not in message
+
+
+@pytest.mark.integration
+def test_a_resume_under_other_settings_is_refused_by_name(demos: Path, tmp_path: Path) -> None:
+    config = _config(tmp_path, demos, steps=100)
+    train_bc(config)
+    for change, named in (
+        ({"lr": 3e-4}, "lr 0.001, not 0.0003"),
+        ({"network": NetworkConfig(hidden=64)}, "network.hidden 32, not 64"),
+        ({"max_demos": 3}, "max_demos None, not 3"),
+    ):
+        other = dataclasses.replace(config, steps=150, **change)  # type: ignore[arg-type]
+        with pytest.raises(SkillError, match=rf"another run \(.*{named}.*\); .* or --restart"):
+            train_bc(other)
+    restarted = train_bc(dataclasses.replace(config, lr=3e-4, steps=120, restart=True))
+    assert restarted.resumed_from == 0 and restarted.steps == 120
+    resumed = train_bc(dataclasses.replace(config, lr=3e-4, steps=150))  # same settings: resumes
+    assert resumed.resumed_from == 120
