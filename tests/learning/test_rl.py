@@ -536,7 +536,8 @@ def test_the_variant_reaches_the_workers_and_the_validations(
     with pytest.raises(Stop):
         learning.rl.train._evaluate(config, "insert", "scripted", _bc(), episodes=1)
     assert seen == {"workers": "broad", "validation": "broad"}
-    with pytest.raises(ValueError, match=r"RLConfig\.variant = 'wide': one of default, broad"):
-        RLConfig(bc=Path("bc"), variant="wide")
+    # A task's variants are its world's: one it lacks is refused when the task is loaded.
+    with pytest.raises(SkillError, match="has no variant 'wide'"):
+        train_rl(_square_insert(tmp_path, variant="wide"))
     with pytest.raises(ValueError, match=r"RLConfig\.strategy = 'curious': one of permissive"):
         RLConfig(bc=Path("bc"), strategy="curious")
