@@ -249,47 +249,62 @@ def test_steps_after_the_first_learned_action_are_left_to_the_replan(
 def test_a_plan_that_only_redoes_what_holds_is_made_again_with_every_step_checked(
     monkeypatch: pytest.MonkeyPatch,
 ) -> None:
-    """Piece 1 is in the base and piece 2 stands on its end, where no grasp of it lets the hand
-    lay it across piece 1. With the steps after the first learned action left unchecked, the
-    planner takes piece 1 out and inserts it again (the steps for piece 2 left to the replan,
-    which did the same, to the replan limit); checked in full, there is no plan."""
-    import math
+    """Piece 1 is in the base and piece 2 lies out of the arm's reach. The first plan (steps
+    after its learned action unchecked) takes piece 1 out and inserts it again, leaving piece 2
+    to the replan: the detour Three Piece's planner once made 7 or 8 times in a row. Today's
+    planner makes it only by chance, so the test hands the executor that plan in place of the
+    first solve's; the second solve is real, with every step checked, and finds none."""
     from dataclasses import replace
 
     from tamp.execution import _loop
-    from tamp.streams import SolveResult
-    from tamp.tasks import load_task, sample_task
+    from tamp.streams import SolveResult, SolveStatus
+    from tamp.tasks import sample_task
 
-    INSERTED = load_task("three_piece").pre_actions["insert"].outcome
+    task = load_task("three_piece")
+    INSERTED = task.pre_actions["insert"].outcome
     assert INSERTED is not None
-
+    args = ("piece_1", "g", "q", "base", "ph", "p", "insert-policy")
+    detour = PlanAction("insert", args, args)
     solves: list[tuple[frozenset[str] | None, SolveResult]] = []
 
     def recording(problem: object, config: SolveConfig) -> SolveResult:
-        solves.append((config.deferred_streams, solve(problem, config)))  # type: ignore[arg-type]
-        return solves[-1][1]
+        result = solve(problem, config)  # type: ignore[arg-type]
+        if not solves:
+            result = replace(result, status=SolveStatus.SOLVED, plan=(detour,), cost=1.0)
+        solves.append((config.deferred_streams, result))
+        return result
 
     monkeypatch.setattr(_loop, "solve", recording)
-    instance = sample_task(load_task("three_piece"), 0)
+    instance = sample_task(task, 0)
     with PyBulletWorld(instance.spec) as world:
         for name, pose in instance.poses.items():
             world.set_pose(name, pose)
         world.set_pose("piece_1", instance.poses["base"] @ INSERTED)
-        x, y, _ = instance.poses["piece_2"].xyz
-        world.set_pose("piece_2", Pose.from_rpy(xyz=(x, y, 0.04), rpy=(0.0, math.pi / 2, 0.0)))
+        x, y, z = instance.poses["piece_2"].xyz
+        world.set_pose("piece_2", Pose.from_rpy(xyz=(x + 1.5, y, z), rpy=(0.0, 0.0, 0.0)))
         config = replace(RunConfig().counted(searches=6), max_plans=3)
         report = run_episode(world, instance, nominal_outcomes(instance), config)
-    (deferred, detour), (checked, whole) = solves
-    assert deferred and [a.name for a in detour.plan][:4] == [
-        "move",
-        "pick",
-        "move_holding",
-        "insert",
-    ]
-    assert detour.plan[1].args[0] == "piece_1"
-    assert checked == frozenset() and not whole.solved
+    (deferred, _), (checked, whole) = solves
+    assert deferred and checked == frozenset() and not whole.solved
     assert report.outcome is Outcome.NO_PLAN and report.handoffs == [] and report.steps == []
-    assert report.reason == (
-        "the search limit of 6 was reached; the plan left unchecked redid"
-        " (inserted piece_1 base insert-policy), which held"
+    assert report.reason.endswith(
+        "; the plan left unchecked redid (inserted piece_1 base insert-policy), which held"
     )
+
+
+def test_redone_names_the_learned_facts_only_when_all_of_them_hold() -> None:
+    from tamp.execution._loop import _redone
+    from tamp.tasks import sample_task
+
+    task = load_task("three_piece")
+    instance = sample_task(task, 0)
+    learned = frozenset({"insert", "place-on"})
+    args = ("piece_1", "g", "q", "base", "ph", "p", "insert-policy")
+    insert = PlanAction("insert", args, args)
+    move = PlanAction("move", ("q0", "q1", "t"), ("q0", "q1", "t"))
+    held = ("(inserted piece_1 base insert-policy)",)
+    assert _redone(task.domain, instance, held, (move, insert), learned) == (
+        "(inserted piece_1 base insert-policy)",
+    )
+    assert _redone(task.domain, instance, (), (move, insert), learned) == ()
+    assert _redone(task.domain, instance, held, (move,), learned) == ()
