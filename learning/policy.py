@@ -232,7 +232,7 @@ class TrainedPolicy:
             )
         try:
             policy = cls.from_state(state)
-        except (KeyError, TypeError, ValueError, RuntimeError, AttributeError) as error:
+        except Exception as error:  # whatever a damaged state makes the decoding raise
             text = str(error).strip().splitlines()[0] if str(error).strip() else ""
             raise SkillError(
                 f"{path}: a damaged policy file ({type(error).__name__}: {text[:200]})"

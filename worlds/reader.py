@@ -74,7 +74,11 @@ class Reader:
             return Node(
                 [self.wrap(n, f"{path}[{i}]") for i, n in enumerate(node.value)], location, path
             )
-        return Node(self._constructor.construct_object(node), location, path)
+        try:
+            return Node(self._constructor.construct_object(node), location, path)
+        except yaml.YAMLError as error:  # a tag safe YAML does not construct (`!!python/...`)
+            problem = getattr(error, "problem", None) or error
+            raise SpecError(f"not valid YAML: {problem}", location, path) from None
 
     def parse(self, text: str) -> Node:
         """The root node of `text`; `SpecError` for YAML that does not parse, or no YAML."""
@@ -82,12 +86,17 @@ class Reader:
             root = yaml.compose(text)
         except yaml.YAMLError as error:
             mark = getattr(error, "problem_mark", None)
-            file = self.file
-            location = (
-                None if mark is None else SourceLocation(file, mark.line + 1, mark.column + 1)
-            )
+            if mark is not None:
+                line, column = mark.line + 1, mark.column + 1
+            else:  # a ReaderError (a character YAML forbids) has only the offset
+                offset = getattr(error, "position", 0)
+                line = text.count("\n", 0, offset) + 1
+                column = offset - (text.rfind("\n", 0, offset) + 1) + 1
+            problem = getattr(error, "problem", None) or getattr(error, "reason", None) or error
+            if isinstance(error, yaml.reader.ReaderError):
+                problem = f"character {error.character!r} is not allowed"
             raise SpecError(
-                f"not valid YAML: {getattr(error, 'problem', error)}", location
+                f"not valid YAML: {problem}", SourceLocation(self.file, line, column)
             ) from None
         if root is None:
             raise SpecError("the file is empty", SourceLocation(self.file, 1, 1))

@@ -111,7 +111,7 @@ class DemoWriter:
         def mark(f: h5py.File) -> None:
             data = f["data"]
             done = _episodes(f) | {seed}
-            data.attrs["episodes"] = json.dumps(sorted(done))
+            data.attrs["episodes"] = _text(json.dumps(sorted(done)))
 
         self._commit(mark)
 
@@ -148,7 +148,7 @@ class DemoWriter:
                 partial.unlink(missing_ok=True)  # one a killed run left: never merged
             with h5py.File(partial, "a") as f:
                 data = f.require_group("data")
-                data.attrs["env_args"] = json.dumps(self.env_args)
+                data.attrs["env_args"] = _text(json.dumps(self.env_args))
                 f.require_group("mask")
                 change(f)
                 data.attrs["total"] = int(sum(int(d.attrs["num_samples"]) for d in data.values()))
@@ -165,9 +165,9 @@ class DemoWriter:
             group.attrs.update(
                 {
                     "num_samples": len(demo.actions),
-                    "action": demo.action,
+                    "action": _text(demo.action),
                     "section": demo.section,
-                    "task": demo.task,
+                    "task": _text(demo.task),
                     "seed": demo.seed,
                     "success": demo.success,
                 }
@@ -190,6 +190,14 @@ class DemoWriter:
 
         self._commit(write)
         return names[0]
+
+
+def _text(value: str) -> np.bytes_:
+    """`value` as a fixed-length string attribute. h5py writes a Python str with variable length,
+    in the file's global heap, and libhdf5 spins for ever reading one whose heap a damaged byte
+    has broken (found by tests/learning/test_fuzz_files.py); a fixed-length one lies in the
+    attribute itself. Read back, it is bytes, as robomimic's readers expect of either."""
+    return np.bytes_(value.encode())
 
 
 @contextmanager
@@ -228,11 +236,15 @@ def demo_file(path: Path | str) -> Iterator[h5py.File]:
     except OSError as error:
         raise DatasetError(f"cannot be read as HDF5 ({error})", str(path)) from error
     with f:
-        if not all(isinstance(f.get(g), h5py.Group) for g in ("data", "mask")):
+        try:
+            groups = [f.get(g) for g in ("data", "mask")]
+        except (OSError, KeyError, RuntimeError, ValueError) as error:
+            raise DatasetError(f"is damaged ({error})", str(path)) from error
+        if not all(isinstance(g, h5py.Group) for g in groups):
             raise DatasetError("not a demo file (no data/ and mask/ groups)", str(path))
         try:
             yield f
-        except (OSError, KeyError, RuntimeError) as error:  # damage deeper in the file
+        except (OSError, KeyError, RuntimeError, ValueError, TypeError) as error:  # damage
             raise DatasetError(f"is damaged ({error})", str(path)) from error
 
 
