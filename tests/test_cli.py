@@ -528,6 +528,17 @@ def test_every_flag_has_its_help(tokens: list[str]) -> None:
         assert action.help and action.help != argparse.SUPPRESS, (tokens, action.dest)
 
 
+@pytest.mark.parametrize("tokens", _every_command(), ids=" ".join)
+def test_every_command_prints_its_help(
+    tokens: list[str], capsys: pytest.CaptureFixture[str]
+) -> None:
+    """Rendered, not only present: argparse %-formats each help text (a docstring's "40 %"
+    once made `tamp train bc --help` a traceback)."""
+    with pytest.raises(SystemExit) as exited:
+        main([*tokens, "--help"])
+    assert exited.value.code == 0 and "usage: tamp " in capsys.readouterr().out
+
+
 def test_the_readmes_command_lines_name_flags_the_commands_have() -> None:
     """Every ``tamp ...`` line of the README's code blocks: its command exists and takes every
     flag the line gives it."""

@@ -153,7 +153,8 @@ class ConfigFlags:
                 options["type"] = kind
             if choices and name in choices:
                 options["choices"] = tuple(choices[name])
-            self.parser.add_argument(flag, help=help_text, **options)
+            # argparse %-formats every help string: a docstring's "10 %" would break --help
+            self.parser.add_argument(flag, help=help_text.replace("%", "%%"), **options)
             self.flags[name] = flag
 
 
