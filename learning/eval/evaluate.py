@@ -144,8 +144,13 @@ def _episode(config: EpisodeConfig) -> dict[str, Any]:
 
 
 def _single_threaded() -> None:
-    # Two workers on two cores: each must not spread its tensor maths over both.
+    # Two workers on two cores: each must not spread its tensor maths over both. Ctrl-C is the
+    # parent's (leaving the pool terminates them), not a traceback from each worker.
+    import signal
+
     import torch
+
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
     torch.set_num_threads(1)
 

@@ -14,6 +14,7 @@ import contextlib
 import dataclasses
 import functools
 import itertools
+import signal
 import time
 import traceback
 from collections.abc import Callable
@@ -54,6 +55,9 @@ class PhysicsBlowUp(BaseException):
 def run_worker(number: int, config: SchedulerConfig, link: WorkerEnd) -> None:
     """The worker process: episodes until it is killed or the scheduler goes away; an error is
     reported, then raised."""
+    # Ctrl-C reaches the whole process group: the scheduler's to handle (it stops the workers),
+    # not a traceback from each worker.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     try:
         _Worker(number, config, link).serve()
     except LinkBroken:

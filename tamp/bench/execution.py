@@ -10,7 +10,9 @@ planning holds the GIL, and each process has its own PyBullet client.
 
 from __future__ import annotations
 
+import functools
 import multiprocessing
+import signal
 import statistics
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -104,7 +106,9 @@ def execution_benchmark(config: ExecutionBenchConfig | None = None) -> dict[str,
     start = time.perf_counter()
     if config.workers > 1:
         spawn = multiprocessing.get_context("spawn")  # no forked copies of Drake's threads
-        with ProcessPoolExecutor(config.workers, mp_context=spawn) as pool:
+        # Ctrl-C is this process's: the workers ignore it rather than each print a traceback.
+        ignore = functools.partial(signal.signal, signal.SIGINT, signal.SIG_IGN)
+        with ProcessPoolExecutor(config.workers, mp_context=spawn, initializer=ignore) as pool:
             futures = [
                 pool.submit(run_one, task, seed, config.variant, config.run) for task, seed in jobs
             ]
