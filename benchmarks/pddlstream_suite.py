@@ -228,6 +228,11 @@ def main() -> int:
     parser.add_argument("--timeout", type=float, default=30.0)
     parser.add_argument("--problems", default="", help="comma-separated names (default: all)")
     parser.add_argument("--algorithms", default="adaptive,focused,incremental")
+    parser.add_argument(
+        "--their-algorithms",
+        default="adaptive,focused,incremental",
+        help="those of --algorithms PDDLStream runs too (the goals need only its adaptive)",
+    )
     parser.add_argument("--anchor", type=Path, default=Path("/work/pddlstream-anchor"))
     parser.add_argument(
         "--out", type=Path, default=ROOT / "benchmarks" / "results" / "pddlstream_suite.json"
@@ -246,8 +251,14 @@ def main() -> int:
         return 2
     seeds = list(range(args.first_seed, args.first_seed + args.seeds))
     algorithms = args.algorithms.split(",")
+    compared = [a for a in args.their_algorithms.split(",") if a in algorithms]
     wanted = set(filter(None, args.problems.split(",")))
-    settings = {"seeds": seeds, "timeout": args.timeout, "algorithms": algorithms}
+    settings = {
+        "seeds": seeds,
+        "timeout": args.timeout,
+        "algorithms": algorithms,
+        "pddlstream_algorithms": compared,
+    }
     done: dict[str, Any] = {}
     if args.out.exists() and not args.fresh:
         previous = json.loads(args.out.read_text())
@@ -261,20 +272,22 @@ def main() -> int:
             mine, other = [], []
             for seed in seeds:  # the two planners one after the other, seed by seed
                 mine.append(ours(problem, algorithm, seed, args.timeout))
-                poses = mine[-1].get("poses")
-                other.append(theirs(problem, algorithm, seed, args.timeout, args.anchor, poses))
-            entry["ours"][algorithm] = summarize(mine, problem.solvable, args.timeout)
-            entry["pddlstream"][algorithm] = summarize(other, problem.solvable, args.timeout)
-            entry["ours"][algorithm]["statuses"] = _count(r["status"] for r in mine)
-            entry["pddlstream"][algorithm]["statuses"] = _count(r["status"] for r in other)
-            a, b = entry["ours"][algorithm], entry["pddlstream"][algorithm]
-            a["ratio"] = round(a["median_seconds"] / max(b["median_seconds"], 1e-4), 3)
-            print(
-                f"{problem.name:42s} {algorithm:11s} ours {a['good']:2d}/{a['runs']} "
-                f"{a['median_seconds']:7.3f} s | pddlstream {b['good']:2d}/{b['runs']} "
-                f"{b['median_seconds']:7.3f} s | ratio {a['ratio']:.2f}",
-                flush=True,
-            )
+                if algorithm in compared:
+                    poses = mine[-1].get("poses")
+                    other.append(theirs(problem, algorithm, seed, args.timeout, args.anchor, poses))
+            entry["ours"][algorithm] = a = summarize(mine, problem.solvable, args.timeout)
+            a["statuses"] = _count(r["status"] for r in mine)
+            line = f"{problem.name:42s} {algorithm:11s} ours {a['good']:2d}/{a['runs']} "
+            line += f"{a['median_seconds']:7.3f} s"
+            if other:
+                entry["pddlstream"][algorithm] = b = summarize(
+                    other, problem.solvable, args.timeout
+                )
+                b["statuses"] = _count(r["status"] for r in other)
+                a["ratio"] = round(a["median_seconds"] / max(b["median_seconds"], 1e-4), 3)
+                line += f" | pddlstream {b['good']:2d}/{b['runs']} {b['median_seconds']:7.3f} s"
+                line += f" | ratio {a['ratio']:.2f}"
+            print(line, flush=True)
         done[problem.name] = entry
         _write(args, settings, done)
     _write(args, settings, done)
@@ -309,19 +322,21 @@ def goals(done: dict[str, Any]) -> dict[str, Any]:
 
 
 def _write(args: argparse.Namespace, settings: dict[str, Any], done: dict[str, Any]) -> None:
-    rows = [
-        (
-            name,
-            algorithm,
-            f"{entry['ours'][algorithm]['good']}/{entry['ours'][algorithm]['runs']}",
-            entry["ours"][algorithm]["median_seconds"],
-            f"{entry['pddlstream'][algorithm]['good']}/{entry['pddlstream'][algorithm]['runs']}",
-            entry["pddlstream"][algorithm]["median_seconds"],
-            entry["ours"][algorithm]["ratio"],
-        )
-        for name, entry in done.items()
-        for algorithm in entry["ours"]
-    ]
+    rows = []
+    for name, entry in done.items():
+        for algorithm, a in entry["ours"].items():
+            b = entry["pddlstream"].get(algorithm)
+            rows.append(
+                (
+                    name,
+                    algorithm,
+                    f"{a['good']}/{a['runs']}",
+                    a["median_seconds"],
+                    f"{b['good']}/{b['runs']}" if b else "not run",
+                    b["median_seconds"] if b else "",
+                    a.get("ratio", ""),
+                )
+            )
     markdown = table(
         ("problem", "algorithm", "ours", "median s", "PDDLStream", "median s", "ratio"), rows
     )
