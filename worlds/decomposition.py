@@ -42,7 +42,7 @@ def _split_obj(text: str) -> list[str]:
 
 def convex_pieces(file: str) -> list[str]:
     """The paths of the convex pieces of the mesh in `file` (computed once per content)."""
-    from worlds.pybullet_world import p
+    from worlds.bullet import p  # deferred: a spec that has no mesh never loads Bullet
 
     content = Path(file).read_bytes()
     folder = _CACHE / hashlib.sha256(content).hexdigest()[:16]

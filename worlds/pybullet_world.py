@@ -8,17 +8,15 @@ URDF link frames (PyBullet's own base frame is the centre of mass; the conversio
 from __future__ import annotations
 
 import contextlib
-import os
-import sys
 import tempfile
 from collections.abc import Callable, Iterator, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from types import ModuleType
 
 import numpy as np
 from numpy.typing import NDArray
 
+from worlds.bullet import p
 from worlds.pose import Pose
 from worlds.robot import (
     ARM_JOINTS,
@@ -30,26 +28,6 @@ from worlds.robot import (
 )
 from worlds.spec import WorldSpec
 from worlds.urdf import body_urdf, table_body
-
-
-def _import_quietly() -> ModuleType:
-    """pybullet, imported without its banner (its build time, which it prints on stderr): a
-    command's output stays what the command says."""
-    sys.stderr.flush()
-    saved = os.dup(2)
-    try:
-        with open(os.devnull, "wb") as devnull:
-            os.dup2(devnull.fileno(), 2)
-            import pybullet
-    finally:
-        os.dup2(saved, 2)
-        os.close(saved)
-    module: ModuleType = pybullet
-    return module
-
-
-p = _import_quietly()
-"""The pybullet module: everything here that talks to Bullet imports it from this module."""
 
 FINGER_FRICTION = 1.5
 """The fingertips' friction coefficient (Bullet's default of 0.5 lets a 0.2 kg nut slip)."""

@@ -16,6 +16,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import NoReturn
 
+import tamp.language._requirements as _requirements
 from tamp.errors import (
     DuplicateNameError,
     ParseError,
@@ -24,7 +25,6 @@ from tamp.errors import (
     SourceLocation,
     UnsupportedFeatureError,
 )
-from tamp.language import _requirements
 from tamp.language._sexpr import SExpr, SList, Symbol, describe, read_sexprs
 from tamp.language._syntax import (
     OBJECT,

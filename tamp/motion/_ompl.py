@@ -11,16 +11,18 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterator
 from contextlib import contextmanager
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from ompl import base as ob
 from ompl import geometric as og
 from ompl import util as ou
 
-from tamp.motion._backends import Backend
 from tamp.motion._budget import Budget
 from tamp.motion._space import Array, MotionProblem
+
+if TYPE_CHECKING:  # _backends imports this module when OMPL is asked for
+    from tamp.motion._backends import Backend
 
 _PLANNERS: dict[str, Callable[[Any], Any]] = {
     "rrt-connect": og.RRTConnect,
