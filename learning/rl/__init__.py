@@ -3,8 +3,9 @@ BC policy (its weights, or a residual on its mean) and kept near it by a KL pena
 rewards from the action's PDDL effects, fed by the multi-worker TAMP scheduler."""
 
 from learning.rl.agent import Agent, AgentConfig
+from learning.rl.config import RLConfig
 from learning.rl.replay import Batch, ReplayBuffer, StoredEpisode
-from learning.rl.train import RLConfig, RLResult, TrainingState, train_rl
+from learning.rl.train import RLResult, TrainingState, train_rl
 
 __all__ = [
     "Agent",

@@ -19,12 +19,12 @@ from collections.abc import Collection, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Protocol
 
+from tamp.language._formulas import function_terms, head_anchors, mentions, substitute_numeric
 from tamp.language._strata import literals, stratify
 from tamp.language._syntax import (
     EQUALITY,
     AddEffect,
     And,
-    Arithmetic,
     Atom,
     Axiom,
     ConditionalEffect,
@@ -42,7 +42,6 @@ from tamp.language._syntax import (
     NumericExpression,
     Or,
     Parameter,
-    is_variable,
 )
 from tamp.language._task import Task
 
@@ -201,7 +200,7 @@ class Semantics:
         ] = {}
         self._last: StateView | None = None
         self._anchors: dict[int, list[tuple[Atom, tuple[int, ...]]]] = {}
-        """Per axiom, the body atoms that bind every head variable (`_head_anchors`)."""
+        """Per axiom, the body atoms that bind every head variable (`head_anchors`)."""
 
     # -- states --
 
@@ -250,7 +249,7 @@ class Semantics:
         placeholder objects: minutes per optimistic plan)."""
         anchors = self._anchors.get(id(axiom))
         if anchors is None:
-            anchors = self._anchors[id(axiom)] = _head_anchors(axiom, self._derived_predicates)
+            anchors = self._anchors[id(axiom)] = head_anchors(axiom, self._derived_predicates)
         parameters = axiom.head.parameters
         if not anchors:
             yield from self._bindings(parameters)
@@ -374,7 +373,7 @@ class Semantics:
         conjuncts: tuple[Formula, ...] = ()
         if exists:
             conjuncts = body.operands if isinstance(body, And) else (body,)
-            outer = [f for f in conjuncts if not _mentions(f, names)]
+            outer = [f for f in conjuncts if not mentions(f, names)]
             if outer:
                 value, support = self._all(self.support(f, view, binding) for f in outer)
                 if not value:
@@ -497,7 +496,7 @@ class Semantics:
             if value:
                 self._effects(effect.effect, view, binding, adds, deletes, costs, supports)
         elif isinstance(effect, CostEffect):
-            costs.append(_substitute_numeric(effect.amount, binding))
+            costs.append(substitute_numeric(effect.amount, binding))
         else:
             for extra in self._bindings(effect.variables):
                 self._effects(
@@ -570,7 +569,7 @@ class Semantics:
             state, costs, support = outcome
             supports.append(support)
             for cost in costs:
-                functions.update(_function_terms(cost))
+                functions.update(function_terms(cost))
         value, goal_support = self.support(self.task.problem.goal, self.view(state), {})
         if not value:
             return PlanExplanation(
@@ -578,39 +577,6 @@ class Semantics:
             )
         everything = frozenset().union(goal_support, *supports)
         return PlanExplanation(True, "", everything, frozenset(functions), tuple(supports))
-
-
-def _substitute_numeric(
-    expression: NumericExpression, binding: Mapping[str, str]
-) -> NumericExpression:
-    if isinstance(expression, NumericConstant):
-        return expression
-    if isinstance(expression, FunctionTerm):
-        return FunctionTerm(expression.function, tuple(binding.get(a, a) for a in expression.args))
-    return Arithmetic(
-        expression.operator, tuple(_substitute_numeric(o, binding) for o in expression.operands)
-    )
-
-
-def _function_terms(expression: NumericExpression) -> Iterator[tuple[str, tuple[str, ...]]]:
-    if isinstance(expression, FunctionTerm):
-        yield expression.function, expression.args
-    elif isinstance(expression, Arithmetic):
-        for operand in expression.operands:
-            yield from _function_terms(operand)
-
-
-def _mentions(formula: Formula, names: set[str]) -> bool:
-    if isinstance(formula, Atom):
-        return any(a in names for a in formula.args if is_variable(a))
-    if isinstance(formula, Not):
-        return _mentions(formula.operand, names)
-    if isinstance(formula, And | Or):
-        return any(_mentions(f, names) for f in formula.operands)
-    if isinstance(formula, Imply):
-        return _mentions(formula.antecedent, names) or _mentions(formula.consequent, names)
-    assert isinstance(formula, Exists | ForAll)
-    return _mentions(formula.body, names - {v.name for v in formula.variables})
 
 
 def validate_plan(task: Task, plan: Sequence[Step]) -> ValidationResult:
@@ -628,24 +594,3 @@ def validate_plan(task: Task, plan: Sequence[Step]) -> ValidationResult:
     if not semantics.holds(task.problem.goal, state, {}):
         return ValidationResult(False, total, "the plan does not reach the goal")
     return ValidationResult(True, total, "")
-
-
-def _head_anchors(axiom: Axiom, derived: frozenset[str]) -> list[tuple[Atom, tuple[int, ...]]]:
-    """The positive atoms of ordinary predicates among the conjuncts of `axiom`'s body (inside
-    one outer ``exists``) that mention every head variable, each with the position (1-based in
-    the ground atom) of each head variable."""
-    body = axiom.body
-    if isinstance(body, Exists):
-        body = body.body
-    conjuncts = body.operands if isinstance(body, And) else (body,)
-    head = [p.name for p in axiom.head.parameters]
-    anchors = []
-    for formula in conjuncts:
-        if (
-            isinstance(formula, Atom)
-            and formula.predicate != EQUALITY
-            and formula.predicate not in derived
-            and all(name in formula.args for name in head)
-        ):
-            anchors.append((formula, tuple(formula.args.index(name) + 1 for name in head)))
-    return anchors
