@@ -99,28 +99,45 @@ def _read_everything(path: Path) -> None:
     DemoWriter(path, {"env_name": "square"}).count  # noqa: B018
 
 
+def _fuzz(
+    original: Path,
+    tmp_path: Path,
+    level: str,
+    damage: Callable[[Path, random.Random], None],
+    read: Callable[[Path], object],
+    error: type[Exception],
+) -> None:
+    """TRIALS // 2 copies of `original`, each damaged once (bytes, or `damage`'s structure):
+    `read` succeeds or raises `error` naming the file in one line, never anything else."""
+    rng = random.Random(47)
+    data = original.read_bytes()
+    accepted = 0
+    for trial in range(TRIALS // 2):
+        path = tmp_path / f"trial-{trial % 4}{original.suffix}"
+        if level == "bytes":
+            path.write_bytes(_bytes(data, rng))
+        else:
+            damage(path, rng)
+        try:
+            read(path)
+            accepted += 1
+        except error as raised:
+            text = str(raised)
+            assert text.startswith(f"{path}: ") and "\n" not in text.strip(), (trial, text)
+        except Exception as raised:  # pragma: no cover - the failure being tested for
+            pytest.fail(f"trial {trial} ({level}): {type(raised).__name__}: {raised}")
+    assert accepted < TRIALS // 2  # the mutations do damage
+
+
 @pytest.mark.parametrize("level", ["bytes", "structure"])
 def test_mangled_demo_files_raise_dataset_errors_only(
     demo_file: Path, tmp_path: Path, level: str
 ) -> None:
-    rng = random.Random(47)
-    original = demo_file.read_bytes()
-    accepted = 0
-    for trial in range(TRIALS // 2):
-        path = tmp_path / f"trial-{trial % 4}.hdf5"
-        if level == "bytes":
-            path.write_bytes(_bytes(original, rng))
-        else:
-            shutil.copyfile(demo_file, path)
-            _structural(path, rng)
-        try:
-            _read_everything(path)
-            accepted += 1
-        except DatasetError as error:
-            assert str(error).startswith(f"{path}: "), (trial, error)
-        except Exception as error:  # pragma: no cover - the failure being tested for
-            pytest.fail(f"trial {trial} ({level}): {type(error).__name__}: {error}")
-    assert accepted < TRIALS // 2  # the mutations do damage
+    def damage(path: Path, rng: random.Random) -> None:
+        shutil.copyfile(demo_file, path)
+        _structural(path, rng)
+
+    _fuzz(demo_file, tmp_path, level, damage, _read_everything, DatasetError)
 
 
 # -- policy files --
@@ -174,23 +191,9 @@ def _mutate_state(state: dict[str, Any], rng: random.Random) -> None:
 def test_mangled_policy_files_raise_skill_errors_only(
     policy_file: Path, tmp_path: Path, level: str
 ) -> None:
-    rng = random.Random(47)
-    original = policy_file.read_bytes()
-    accepted = 0
-    load: Callable[[Path], TrainedPolicy] = TrainedPolicy.load
-    for trial in range(TRIALS // 2):
-        path = tmp_path / f"trial-{trial % 4}.pt"
-        if level == "bytes":
-            path.write_bytes(_bytes(original, rng))
-        else:
-            state = torch.load(policy_file, weights_only=True)  # a fresh copy to mutate
-            _mutate_state(state, rng)
-            torch.save(state, path)
-        try:
-            load(path)
-            accepted += 1
-        except SkillError as error:
-            assert str(error).startswith(f"{path}: ") and "\n" not in str(error), (trial, error)
-        except Exception as error:  # pragma: no cover - the failure being tested for
-            pytest.fail(f"trial {trial} ({level}): {type(error).__name__}: {error}")
-    assert accepted < TRIALS // 2
+    def damage(path: Path, rng: random.Random) -> None:
+        state = torch.load(policy_file, weights_only=True)  # a fresh copy to mutate
+        _mutate_state(state, rng)
+        torch.save(state, path)
+
+    _fuzz(policy_file, tmp_path, level, damage, TrainedPolicy.load, SkillError)
