@@ -391,6 +391,26 @@ def test_an_output_that_cannot_be_written_is_refused_before_any_work(
     assert code == 2 and f"{tmp_path}: cannot be written: a folder, not a file" in err
 
 
+@pytest.mark.parametrize(
+    ("args", "expected"),
+    [
+        (("run", "square", "--gif", "out.txt"), "the name must end in .gif"),
+        (("show", "square", "--out", "noext"), "the name must end in .png or .jpg or .jpeg"),
+    ],
+)
+def test_an_unsupported_extension_is_refused_before_any_work(
+    capsys: pytest.CaptureFixture[str],
+    tmp_path: Path,
+    monkeypatch: pytest.MonkeyPatch,
+    args: tuple[str, ...],
+    expected: str,
+) -> None:
+    monkeypatch.chdir(tmp_path)
+    code, text, err = run(capsys, *args)
+    assert code == 2 and f"{args[-1]}: cannot be written: {expected}" in err
+    assert text == "" and list(tmp_path.iterdir()) == []  # nothing run, nothing written
+
+
 def test_train_refuses_an_out_that_is_a_file(
     capsys: pytest.CaptureFixture[str], tmp_path: Path
 ) -> None:
