@@ -51,10 +51,13 @@ def summary(rows: list[dict[str, Any]]) -> dict[str, Any]:
         "no_plan": sum(row["outcome"] == "no plan" for row in rows),
         "mean_replans": statistics.mean(row["replans"] for row in rows),
         "mean_handoffs": statistics.mean(len(row["handoffs"]) for row in rows),
-        "median_planning_seconds": statistics.median(planning),
+        "median_planning_seconds": round(statistics.median(planning), 4),
         "max_planning_seconds": max(planning),
-        "median_first_plan_seconds": statistics.median(
-            row["planning_seconds"][0] for row in rows if row["planning_seconds"]
+        "median_first_plan_seconds": round(
+            statistics.median(
+                row["planning_seconds"][0] for row in rows if row["planning_seconds"]
+            ),
+            4,
         ),
         "section_success_rates": rates,
         "section_attempts": dict(attempts),
