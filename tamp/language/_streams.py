@@ -49,6 +49,7 @@ from tamp.language._syntax import (
     Atom,
     Diagnostic,
     Domain,
+    Function,
     Parameter,
     Predicate,
     TypedObject,
@@ -304,37 +305,36 @@ class _StreamReader:
 
     def function(self, section: SList) -> FunctionDeclaration | None:
         """The function, or None if the domain does not declare it (so nothing can use it)."""
-        name, inputs, domain_expr = self.head(section, "function")
-        declared = self.domain.functions_by_name.get(name.text)
-        if declared is None:
-            self.checks.warn(
-                f"function '{name.text}' is not declared in the domain's :functions"
-                f"{suggestion(name.text, self.domain.functions_by_name)}; no action can use it, "
-                "so it is ignored",
-                name,
-                UndeclaredNameError,
-            )
-            self.ignored.append(name.text)
+        head = self._declared(section, "function", self.domain.functions_by_name, ":functions")
+        if head is None:
             return None
-        if declared.arity != len(inputs):
-            fail(
-                f"function '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
-                section,
-                ArityError,
-            )
-        scope = {p.name: p.types for p in inputs}
-        domain = self.conjunction(domain_expr, scope, f"domain of function '{name.text}'")
-        self._check_inputs_used(inputs, domain, domain_expr, f"function '{name.text}'")
+        name, inputs, domain = head
         return FunctionDeclaration(name.text, inputs, domain, section.location)
 
     def predicate(self, section: SList) -> PredicateDeclaration | None:
         """The external predicate, or None if the domain does not declare it."""
-        name, inputs, domain_expr = self.head(section, "predicate")
-        declared = self.domain.predicates_by_name.get(name.text)
+        head = self._declared(section, "predicate", self.domain.predicates_by_name, ":predicates")
+        if head is None:
+            return None
+        name, inputs, domain = head
+        return PredicateDeclaration(name.text, inputs, domain, section.location)
+
+    def _declared(
+        self,
+        section: SList,
+        kind: str,
+        declared_by_name: Mapping[str, Function] | Mapping[str, Predicate],
+        where: str,
+    ) -> tuple[Symbol, tuple[Parameter, ...], tuple[Atom, ...]] | None:
+        """A `:function` or `:predicate` section's name, inputs and domain, checked against the
+        domain's declaration of it; None (and a warning) if the domain has none: PDDLStream
+        accepts one the domain does not use."""
+        name, inputs, domain_expr = self.head(section, kind)
+        declared = declared_by_name.get(name.text)
         if declared is None:
             self.checks.warn(
-                f"predicate '{name.text}' is not declared in the domain's :predicates"
-                f"{suggestion(name.text, self.domain.predicates_by_name)}; no action can use it, "
+                f"{kind} '{name.text}' is not declared in the domain's {where}"
+                f"{suggestion(name.text, declared_by_name)}; no action can use it, "
                 "so it is ignored",
                 name,
                 UndeclaredNameError,
@@ -343,20 +343,21 @@ class _StreamReader:
             return None
         if declared.arity != len(inputs):
             fail(
-                f"predicate '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
+                f"{kind} '{name.text}' takes {declared.arity} argument(s), found {len(inputs)}",
                 section,
                 ArityError,
             )
-        self.check_static(
-            (Atom(name.text, tuple(p.name for p in inputs)),),
-            f"predicate '{name.text}'",
-            (name,),
-            certified=False,
-        )
+        if kind == "predicate":
+            self.check_static(
+                (Atom(name.text, tuple(p.name for p in inputs)),),
+                f"predicate '{name.text}'",
+                (name,),
+                certified=False,
+            )
         scope = {p.name: p.types for p in inputs}
-        domain = self.conjunction(domain_expr, scope, f"domain of predicate '{name.text}'")
-        self._check_inputs_used(inputs, domain, domain_expr, f"predicate '{name.text}'")
-        return PredicateDeclaration(name.text, inputs, domain, section.location)
+        domain = self.conjunction(domain_expr, scope, f"domain of {kind} '{name.text}'")
+        self._check_inputs_used(inputs, domain, domain_expr, f"{kind} '{name.text}'")
+        return name, inputs, domain
 
 
 def _operands(expr: SExpr) -> tuple[SExpr, ...]:
