@@ -169,9 +169,9 @@ class SolveContext:
         """Seconds of optimistic search so far, and how many searches: what a replan costs."""
         self.searches = 0
         self.timed = timed
-        self.unique_streams: set[str] = set() if shared else {
-            s.name for s in problem.streams.streams
-        }
+        self.unique_streams: set[str] = (
+            set() if shared else {s.name for s in problem.streams.streams}
+        )
         """Streams whose instances each have their own placeholders; the others share one set
         per stream (`tamp.streams._optimistic`)."""
         self._shared: dict[str, tuple[str, ...]] = {}
