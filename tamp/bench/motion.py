@@ -6,6 +6,9 @@ or an approach configuration of one object, and an approach configuration of ano
 holding query carries an object from where it is picked to where it is placed (a placement
 sampled in its region), the grasp attached. Each path the pipeline returns is checked again at
 `recheck_resolution` (2 mm of sweep by default) by a check of its own.
+
+The ``hard`` suite draws its queries from cluttered scenes instead (`tamp.bench.hard_scenes`:
+a bookshelf, a cage, under a low table, boxes, slots in a wall), and reports each scene apart.
 """
 
 from __future__ import annotations
@@ -14,6 +17,7 @@ import statistics
 import time
 from collections.abc import Iterator
 from dataclasses import dataclass, field, replace
+from itertools import islice
 from typing import Any
 
 import numpy as np
@@ -22,11 +26,13 @@ from tamp.errors import require
 from tamp.kinematics import Attachment, Conf, RobotStreams, Scene, arm_motion_problem, end_clearance
 from tamp.motion import MotionConfig, MotionResult, plan_motion
 
+SUITES = ("tasks", "hard")
+
 
 @dataclass(frozen=True)
 class MotionBenchConfig:
     queries: int = 50
-    """Queries of each kind (free, holding)."""
+    """Queries of each kind (free, holding); in the ``hard`` suite, of each kind per scene."""
     planners: tuple[str, ...] = ("rrt-connect", "plain-rrt-connect")
     """Run on the same queries, one after the other."""
     motion: MotionConfig = field(default_factory=lambda: MotionConfig(try_direct=False))
@@ -38,14 +44,20 @@ class MotionBenchConfig:
     streams do (`Scene.holding_clearance`); the re-check counts contact only."""
     recheck_resolution: float = 0.002
     """Metres of sweep between the checks of the independent re-check."""
+    suite: str = "tasks"
+    """``tasks``: queries the task scenes' planners ask for; ``hard``: queries in cluttered
+    scenes (`tamp.bench.hard_scenes`), their straight segment blocked by design."""
     tasks: tuple[str, ...] = ()
-    """Task names to draw from (all when empty)."""
+    """Task names to draw from (all when empty; the ``tasks`` suite)."""
+    scenes: tuple[str, ...] = ()
+    """Scene names to draw from (all when empty; the ``hard`` suite)."""
     seed: int = 0
     """Seeds the queries' sampler."""
 
     def __post_init__(self) -> None:
         require(self.queries >= 1, self, "queries", "at least 1")
         require(bool(self.planners), self, "planners", "at least one planner")
+        require(self.suite in SUITES, self, "suite", f"one of {', '.join(SUITES)}")
         for planner in self.planners:
             MotionConfig(planner=planner)  # a name no backend has is refused there
 
@@ -59,6 +71,8 @@ class Query:
     goal: Conf
     attachment: Attachment | None
     scene: Scene = field(repr=False)
+    ends: tuple[str, str] = ("", "")
+    """The hard suite's two targets (empty for the task scenes' queries)."""
 
 
 def _queries(config: MotionBenchConfig) -> Iterator[Query]:
@@ -102,7 +116,28 @@ def _queries(config: MotionBenchConfig) -> Iterator[Query]:
         seed += 1
 
 
+def _hard_queries(config: MotionBenchConfig) -> list[Query]:
+    """`queries` of each kind in each scene."""
+    from tamp.bench.hard_scenes import build, draw, load_scene, scene_names
+
+    rng = np.random.default_rng(config.seed)
+    queries = []
+    for name in config.scenes or scene_names():
+        scene = load_scene(name)
+        kinematic = build(scene)
+        for kind in ("free", "holding"):
+            for drawn in islice(draw(scene, kinematic, kind, rng), config.queries):
+                queries.append(
+                    Query(
+                        name, kind, drawn.start, drawn.goal, drawn.attachment, kinematic, drawn.ends
+                    )
+                )
+    return queries
+
+
 def draw_queries(config: MotionBenchConfig) -> list[Query]:
+    if config.suite == "hard":
+        return _hard_queries(config)
     free: list[Query] = []
     holding: list[Query] = []
     for query in _queries(config):
@@ -142,6 +177,7 @@ def _run(
     return {
         "task": query.task,
         "kind": query.kind,
+        "ends": list(query.ends),
         "solved": result.solved,
         "reason": result.reason,
         "direct": result.direct,
@@ -175,6 +211,14 @@ def _summary(runs: list[dict[str, Any]], timeout: float) -> dict[str, Any]:
     }
 
 
+def _kinds(rows: list[dict[str, Any]], timeout: float) -> dict[str, Any]:
+    return {
+        "all": _summary(rows, timeout),
+        "free": _summary([r for r in rows if r["kind"] == "free"], timeout),
+        "holding": _summary([r for r in rows if r["kind"] == "holding"], timeout),
+    }
+
+
 def motion_benchmark(config: MotionBenchConfig | None = None) -> dict[str, Any]:
     """Per planner: queries, solved, median and max planning time (s), path lengths (metres of
     sweep) before and after shortcutting, checks per second, and paths found in collision."""
@@ -184,30 +228,40 @@ def motion_benchmark(config: MotionBenchConfig | None = None) -> dict[str, Any]:
     drawing = time.perf_counter() - start
     runs: dict[str, list[dict[str, Any]]] = {p: [] for p in config.planners}
     rng = np.random.default_rng(config.seed)
-    straight_free = {"free": 0, "holding": 0}
+    straight: dict[str, dict[str, int]] = {}
     for query in queries:  # planners alternate per query, so machine load hits both alike
         with arm_motion_problem(query.scene.kinematics, attachment=query.attachment) as problem:
             segment = [query.start, query.goal]
-            if problem.first_invalid_segment(segment, config.motion.verify_resolution) is None:
-                straight_free[query.kind] += 1
+            free = problem.first_invalid_segment(segment, config.motion.verify_resolution) is None
+        counts = straight.setdefault(query.task, {"free": 0, "holding": 0})
+        counts[query.kind] += free
         for planner in config.planners:
             runs[planner].append(_run(query, planner, config, rng))
-    planners = {}
-    for planner, rows in runs.items():
-        planners[planner] = {
-            "all": _summary(rows, config.motion.timeout),
-            "free": _summary([r for r in rows if r["kind"] == "free"], config.motion.timeout),
-            "holding": _summary([r for r in rows if r["kind"] == "holding"], config.motion.timeout),
+    timeout = config.motion.timeout
+    groups = {}
+    for name, counts in straight.items():
+        drawn = sum(q.task == name for q in queries)
+        groups[name] = {
+            "straight_free": counts,
+            "straight_free_fraction": round(sum(counts.values()) / drawn, 4),
+            "planners": {
+                planner: _kinds([r for r in rows if r["task"] == name], timeout)
+                for planner, rows in runs.items()
+            },
         }
     return {
         "benchmark": "motion",
+        "suite": config.suite,
         "queries_per_kind": config.queries,
         "timeout": config.motion.timeout,
         "verify_resolution": config.motion.verify_resolution,
         "recheck_resolution": config.recheck_resolution,
         "holding_clearance": config.holding_clearance,
         "seconds_drawing_queries": round(drawing, 2),
-        "straight_free": straight_free,
-        "planners": planners,
+        "straight_free": {
+            kind: sum(counts[kind] for counts in straight.values()) for kind in ("free", "holding")
+        },
+        "planners": {planner: _kinds(rows, timeout) for planner, rows in runs.items()},
+        "scenes" if config.suite == "hard" else "tasks": groups,
         "runs": runs,
     }

@@ -12,8 +12,9 @@ from typing import Any
 from tamp.cli._flags import ConfigFlags, given, refusal
 from tamp.cli._outputs import BAD_INPUT, refuse, writable, write_text
 from tamp.cli._tasks import task_named
+from tamp.errors import SpecError
 
-MOTION = ("queries", "planners", "tasks", "seed")
+MOTION = ("suite", "queries", "planners", "tasks", "scenes", "seed")
 EXECUTION = ("seeds", "tasks", "variant", "workers")
 SCHEDULER = ("task", "workers", "sections", "backend", "slow_delay", "seed")
 
@@ -37,9 +38,10 @@ def add_arguments(parser: argparse.ArgumentParser) -> None:
 
 def _motion_flags(flags: ConfigFlags) -> None:
     from tamp.bench import MotionBenchConfig
+    from tamp.bench.motion import SUITES
     from tamp.motion import MotionConfig
 
-    flags.add(MotionBenchConfig, *MOTION)
+    flags.add(MotionBenchConfig, *MOTION, choices={"suite": SUITES})
     flags.add(MotionConfig, "timeout")
 
 
@@ -61,6 +63,14 @@ def run(args: argparse.Namespace) -> int:
     variant = given(args, "variant").get("variant", "default")
     if any(task_named("bench", task, variant) is None for task in tasks):
         return BAD_INPUT
+    if getattr(args, "scenes", ()):
+        from tamp.bench.hard_scenes import load_scene
+
+        try:
+            for scene in args.scenes:
+                load_scene(scene)
+        except SpecError as error:
+            return refuse("bench", str(error))
     if not writable("bench", args.out):
         return BAD_INPUT
     benchmark: Callable[[argparse.Namespace], tuple[dict[str, Any], list[str]]] = {
@@ -88,16 +98,28 @@ def _motion(args: argparse.Namespace) -> tuple[dict[str, Any], list[str]]:
     config = replace(config, motion=replace(config.motion, **given(args, "timeout")))
     result = motion_benchmark(config)
     seconds = config.motion.timeout
-    lines = [f"{config.queries} free and {config.queries} holding queries, {seconds:g} s each"]
-    for planner, kinds in result["planners"].items():
-        for kind, row in kinds.items():
-            lines.append(
-                f"{planner:18s} {kind:8s} solved {row['solved']}/{row['queries']}"
-                f"  median {row['median_seconds']:.3f} s  max {row['max_seconds']:.3f} s"
-                f"  length {row['median_raw_length']:.2f} -> {row['median_length']:.2f} m"
-                f"  {row['checks_per_second']} checks/s  in collision {row['in_collision']}"
-            )
+    each = " per scene" if config.suite == "hard" else ""
+    lines = [
+        f"{config.queries} free and {config.queries} holding queries{each}, {seconds:g} s each"
+    ]
+    groups = result["scenes"].items() if config.suite == "hard" else [("", result)]
+    for scene, group in groups:
+        if scene:
+            lines.append(f"{scene}: straight segment free {group['straight_free_fraction']:.0%}")
+        for planner, kinds in group["planners"].items():
+            for kind, row in kinds.items():
+                lines.append(
+                    f"  {planner:18s} {kind:8s} solved {row['solved']}/{row['queries']}"
+                    f"  median {row['median_seconds']:.3f} s  max {row['max_seconds']:.3f} s"
+                    f"  length {_metres(row['median_raw_length'])} -> "
+                    f"{_metres(row['median_length'])} m"
+                    f"  {row['checks_per_second']} checks/s  in collision {row['in_collision']}"
+                )
     return result, lines
+
+
+def _metres(value: float | None) -> str:
+    return "-" if value is None else f"{value:.2f}"
 
 
 def _execution(args: argparse.Namespace) -> tuple[dict[str, Any], list[str]]:

@@ -9,7 +9,7 @@ from tamp.kinematics._collisions import Attachment, CollisionChecker
 from tamp.kinematics._grasps import Grasp, sample_grasps
 from tamp.kinematics._ik import IkConfig, IkResult, IkStatus, Kinematics
 from tamp.kinematics._motion import arm_motion_problem, end_clearance
-from tamp.kinematics._placements import sample_above, sample_placements
+from tamp.kinematics._placements import resting_pose, sample_above, sample_placements
 from tamp.kinematics._streams import (
     STREAM_MOTION,
     UNKNOWN_CONF,
@@ -38,6 +38,7 @@ __all__ = [
     "Trajectory",
     "arm_motion_problem",
     "end_clearance",
+    "resting_pose",
     "sample_above",
     "sample_grasps",
     "sample_placements",
