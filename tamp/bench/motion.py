@@ -34,7 +34,8 @@ class MotionBenchConfig:
     queries: int = 50
     """Queries of each kind (free, holding); in the ``hard`` suite, of each kind per scene."""
     planners: tuple[str, ...] = ("rrt-connect", "plain-rrt-connect")
-    """Run on the same queries, one after the other."""
+    """Run on the same queries, one after the other; a name ending in ``+spheres`` plans on the
+    sphere screen first (`MotionConfig.screen`)."""
     motion: MotionConfig = field(default_factory=lambda: MotionConfig(try_direct=False))
     """Options of every run (the planner field is replaced by each of `planners`). The
     straight-segment shortcut is off so that the planners plan every query: it would answer
@@ -59,7 +60,7 @@ class MotionBenchConfig:
         require(bool(self.planners), self, "planners", "at least one planner")
         require(self.suite in SUITES, self, "suite", f"one of {', '.join(SUITES)}")
         for planner in self.planners:
-            MotionConfig(planner=planner)  # a name no backend has is refused there
+            _motion(MotionConfig(), planner)  # a name no backend has is refused there
 
 
 @dataclass(frozen=True)
@@ -149,10 +150,19 @@ def draw_queries(config: MotionBenchConfig) -> list[Query]:
     raise AssertionError("unreachable")
 
 
+SCREENED = "+spheres"
+
+
+def _motion(motion: MotionConfig, planner: str) -> MotionConfig:
+    """`motion` run by `planner` (a name of `PLANNERS`, with or without `SCREENED`)."""
+    name = planner.removesuffix(SCREENED)
+    return replace(motion, planner=name, screen=name != planner)
+
+
 def _run(
     query: Query, planner: str, config: MotionBenchConfig, rng: np.random.Generator
 ) -> dict[str, Any]:
-    motion = replace(config.motion, planner=planner)
+    motion = _motion(config.motion, planner)
     clearance = None
     if query.attachment is not None:
         checker = query.scene.checker

@@ -69,6 +69,11 @@ class CollisionChecker:
         environment = GeometrySet([g for ids in self._geometries.values() for g in ids])
         self._manager().Apply(CollisionFilterDeclaration().ExcludeWithin(environment))
 
+    @property
+    def geometries(self) -> dict[str, list[GeometryId]]:
+        """The proximity geometries of each body but the robot, by body name."""
+        return self._geometries
+
     def _manager(self) -> CollisionFilterManager:
         context = self.world.scene_graph.GetMyMutableContextFromRoot(self.world.context)
         return self.world.scene_graph.collision_filter_manager(context)

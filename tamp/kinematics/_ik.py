@@ -13,6 +13,7 @@ not move).
 from __future__ import annotations
 
 import enum
+import functools
 import math
 import time
 from collections.abc import Sequence
@@ -25,6 +26,7 @@ from pydrake.solvers import SnoptSolver, SolverOptions
 
 from tamp.errors import require
 from tamp.kinematics._collisions import Attachment, CollisionChecker
+from tamp.kinematics._spheres import SphereArm
 from worlds.pose import Pose
 from worlds.robot import HAND_LINK, X_HandGrasp
 
@@ -98,6 +100,11 @@ class Kinematics:
         self.upper = np.array([upper[i] for i in self._arm])
         self._solver = SnoptSolver()
         self._X_BW = self.world.spec.robot.base.inverse()
+
+    @functools.cached_property
+    def spheres(self) -> SphereArm:
+        """The arm as spheres, for batched collision checks (fitted on first use: seconds)."""
+        return SphereArm(self.checker)
 
     def forward(self, q: Sequence[float]) -> Pose:
         """X_WG: the grasp frame at arm configuration `q` (world state restored)."""

@@ -10,14 +10,16 @@ held object's extent). `tamp.motion` turns them into a checking resolution in me
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterator, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from contextlib import contextmanager
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from tamp.kinematics._ik import Kinematics
+from tamp.kinematics._spheres import SphereChecker
 from tamp.motion import Array, JointSpace, MotionProblem
 from worlds.mass import bounding_radius
 from worlds.robot import HAND_LINK, X_HandGrasp
@@ -106,5 +108,41 @@ def arm_motion_problem(
         with checker.without_self():
             return validity(q)
 
+    screen = None if ignore else _screen(kinematics, attachment, padding, clearance, validity)
     with checker.world.preserved(), checker.holding(attachment, ignore):
-        yield MotionProblem(space, validity, self_free)
+        yield MotionProblem(space, validity, self_free, screen)
+
+
+def _screen(
+    kinematics: Kinematics,
+    attachment: Attachment | None,
+    padding: float,
+    clearance: Clearance | None,
+    validity: Callable[[Array], bool],
+) -> Callable[[Array], NDArray[np.bool_]]:
+    """Validity of many configurations at once: the sphere check of the world as it stands
+    (built on the first call), each configuration kept `padding` from the scene (`clearance`
+    away from its waived points, judged by the held object's frame), and `validity` for those
+    the spheres cannot tell. It differs from `validity` only where links fewer than
+    `SELF_SKIP` apart touch each other, which the spheres do not test."""
+    built: list[SphereChecker] = []
+    waived = np.array(clearance.waived if clearance is not None else ()).reshape(-1, 3)
+
+    def screen(q: Array) -> NDArray[np.bool_]:
+        if not built:
+            with kinematics.world.preserved():
+                built.append(SphereChecker(kinematics.spheres, kinematics.checker, attachment))
+        checker = built[0]
+        q = np.atleast_2d(q)
+        margin = np.full(len(q), padding)
+        if clearance is not None and clearance.distance > padding:
+            margin[:] = clearance.distance
+            if len(waived):
+                gaps = checker.held_positions(q)[:, None] - waived[None]
+                margin[np.min(np.linalg.norm(gaps, axis=2), axis=1) < clearance.radius] = padding
+        free, hit = checker.classify(q, margin)
+        for row in np.flatnonzero(~free & ~hit):
+            free[row] = validity(q[row])
+        return free
+
+    return screen

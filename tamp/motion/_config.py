@@ -47,6 +47,10 @@ class MotionConfig:
     verify_resolution: float = 0.01
     """Checking step of the final re-validation, metres of sweep: no robot point moves further
     between two checks, so nothing thicker is tunnelled through."""
+    screen: bool = False
+    """Plan on the problem's screen where it has one (the arm as spheres against the scene as
+    boxes, checked in batches: `tamp.kinematics.SphereChecker`), then verify the path with
+    the exact check, planning on that if the screened path does not verify."""
     try_direct: bool = True
     """Try the straight segment before calling the planner (most tabletop queries are one)."""
     shortcuts: int = 40

@@ -117,12 +117,17 @@ def plan_motion(
         path = [q_start, q_goal]
         return result(MotionStatus.SOLVED, path, raw=path_sweep(problem.space, path), direct=True)
     plan = backend(config.planner)
-    for resolution in dict.fromkeys((config.resolution, config.verify_resolution)):
+    # Planned on the screen first where there is one; on the exact check if that fails, or its
+    # path does not verify (the screen is exact against the scene only).
+    screened = problem.screened() if config.screen else None
+    passes = [(screened, config.resolution)] if screened is not None else []
+    passes += [(problem, r) for r in dict.fromkeys((config.resolution, config.verify_resolution))]
+    for planning, resolution in passes:
         if budget.spent():
             break
         checks = problem.checks
         raw = plan(
-            problem,
+            planning,
             q_start,
             q_goal,
             budget=budget,
@@ -137,7 +142,7 @@ def plan_motion(
         )
         raw_length = path_sweep(problem.space, raw)
         path = shortcut(
-            problem,
+            planning,
             raw,
             rng,
             attempts=config.shortcuts,

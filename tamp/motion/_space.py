@@ -88,14 +88,36 @@ class MotionProblem:
     self_free: Callable[[Array], bool] | None = None
     """Validity not counting the arm's collisions with itself, for leaving a start stuck in
     itself only (`MotionConfig.self_escape`); None: such a start is treated like any other."""
+    screen: Callable[[Array], NDArray[np.bool_]] | None = None
+    """A fast check of many configurations at once (rows; True when free) to plan on
+    (`MotionConfig.screen`), never finding a collision-free configuration in collision with the
+    scene but not exact: what is planned on it is verified with `validity` (`screened`)."""
     checks: int = field(default=0, init=False)
     _known: dict[bytes, bool] = field(default_factory=dict, init=False, repr=False)
+    _counts: MotionProblem | None = field(default=None, init=False, repr=False)
+    """The problem whose checks this one's count towards too (a screened view's parent)."""
+
+    def _count(self, checks: int) -> None:
+        self.checks += checks
+        if self._counts is not None:
+            self._counts._count(checks)
+
+    def screened(self) -> MotionProblem | None:
+        """The problem with `screen` as its validity, every segment checked in one call,
+        uncached (a check costs less than a lookup), its checks counted here as well; None
+        without a screen."""
+        screen = self.screen
+        if screen is None:
+            return None
+        view = _Screened(self.space, lambda q: bool(screen(np.atleast_2d(q))[0]), screen=screen)
+        view._counts = self
+        return view
 
     def valid(self, q: Array) -> bool:
         key = np.asarray(q, dtype=float).tobytes()
         known = self._known.get(key)
         if known is None:
-            self.checks += 1
+            self._count(1)
             known = self._known[key] = bool(self.validity(q))
         return known
 
@@ -121,6 +143,22 @@ class MotionProblem:
             if not self.segment_valid(path[index], path[index + 1], resolution, within=within):
                 return index
         return None
+
+
+class _Screened(MotionProblem):
+    """A problem checked by its screen alone (`MotionProblem.screened`)."""
+
+    def valid(self, q: Array) -> bool:
+        self._count(1)
+        return self.validity(q)
+
+    def segment_valid(
+        self, a: Point, b: Point, resolution: float, *, within: float | None = None
+    ) -> bool:
+        assert self.screen is not None
+        points = self.space.steps(a, b, resolution, within=within)[1:]
+        self._count(len(points))
+        return bool(np.all(self.screen(points)))
 
 
 @functools.lru_cache(maxsize=1024)
