@@ -243,6 +243,8 @@ def motion_benchmark(config: MotionBenchConfig | None = None) -> dict[str, Any]:
         with arm_motion_problem(query.scene.kinematics, attachment=query.attachment) as problem:
             segment = [query.start, query.goal]
             free = problem.first_invalid_segment(segment, config.motion.verify_resolution) is None
+            if any(p.endswith(SCREENED) for p in config.planners) and problem.screen:
+                problem.screen(np.array([query.start]))  # fitted and compiled before the clock
         counts = straight.setdefault(query.task, {"free": 0, "holding": 0})
         counts[query.kind] += free
         for planner in config.planners:

@@ -21,13 +21,16 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 from pydrake.geometry import Box, GeometryId, Role, SceneGraphInspector, Shape
 from pydrake.multibody.tree import RevoluteJoint
 
+from tamp.kinematics import _sphere_kernel as kernel
 from tamp.kinematics._collisions import Attachment, CollisionChecker
+from worlds.drake_world import DrakeWorld
 from worlds.robot import FINGER_LINKS, HAND_LINK, X_HandGrasp
 
 Array = NDArray[np.float64]
@@ -125,27 +128,6 @@ def _transform(X: Array, points: Array) -> Array:
     return points @ X[:3, :3].T + X[:3, 3]
 
 
-def _rotations(axes: Array, angles: Array) -> Array:
-    """Rotation matrices (J x 3 x 3 x N) about unit `axes` (J x 3) by `angles` (J x N)."""
-    x, y, z = (a[:, None] for a in axes.T)
-    c, s = np.cos(angles), np.sin(angles)
-    t = 1.0 - c
-    return np.stack(
-        [
-            np.stack([t * x * x + c, t * x * y - s * z, t * x * z + s * y], 1),
-            np.stack([t * x * y + s * z, t * y * y + c, t * y * z - s * x], 1),
-            np.stack([t * x * z - s * y, t * y * z + s * x, t * z * z + c], 1),
-        ],
-        1,
-    )
-
-
-def _product(A: Array, B: Array) -> Array:
-    """Batched 3 x 3 products (3 x 3 x N each)."""
-    product: Array = (A[:, :, None] * B[None]).sum(axis=1)
-    return product
-
-
 @dataclass(frozen=True)
 class Group:
     """The spheres of one rigid piece, in its frame: outer ones covering its geometry (`centres`,
@@ -193,7 +175,7 @@ class SphereSet:
             for g, m in zip(groups, middle, strict=True)
         ]
         return cls(
-            np.vstack([g.centres for g in groups]),
+            np.ascontiguousarray(np.vstack([g.centres for g in groups])),
             np.concatenate([g.radii for g in groups]),
             np.concatenate([g.inner for g in groups]),
             np.repeat(np.array(ride), count),
@@ -203,13 +185,6 @@ class SphereSet:
             middle,
             np.array(bound),
         )
-
-    def members(self, groups: NDArray[np.intp]) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
-        """For each entry of `groups`, its spheres: (the entry's index, the sphere) per sphere."""
-        counts = self.count[groups]
-        entry = np.repeat(np.arange(len(groups)), counts)
-        offset = np.arange(len(entry)) - np.repeat(np.cumsum(counts) - counts, counts)
-        return entry, self.first[groups][entry] + offset
 
 
 class SphereArm:
@@ -233,9 +208,19 @@ class SphereArm:
         X_MC = [np.linalg.inv(X) for X in X_CM]
         self._R_MC = np.array([X[:3, :3] for X in X_MC])
         self._p_MC = np.array([X[:3, 3] for X in X_MC])
-        self._axes = np.array([j.revolute_axis() for j in joints])  # type: ignore[attr-defined]
-        self._plain_child = [np.allclose(X, np.eye(4)) for X in X_MC]
-        """Joints whose frame on the child is the child's frame (all the Panda's)."""
+        axes = np.array([j.revolute_axis() for j in joints])  # type: ignore[attr-defined]
+        # Joints whose frame on the child is the child's frame (all the Panda's) skip X_MC.
+        plain = np.array([np.allclose(X, np.eye(4)) for X in X_MC])
+        self.chain: tuple[Any, ...] = (
+            self.X_WBase,
+            self._R_PF,
+            self._p_PF,
+            axes,
+            self._R_MC,
+            self._p_MC,
+            plain,
+        )
+        """The joints as `tamp.kinematics._sphere_kernel` takes them."""
         link7 = joints[-1].child_body()
         X_7W = plant.EvalBodyPoseInWorld(context, link7).inverse()
 
@@ -262,39 +247,99 @@ class SphereArm:
                     shapes.append((X_LG, inspector.GetShape(g)))
             radius = hand_radius if group == HAND else link_radius
             self.groups.append(Group.fit(shapes, radius))
-        self.pairs = _checked_pairs(owners, inspector)
+        checked = _checked_pairs(owners, inspector)
+        self.pairs = [pair for pair in checked if _joints_between(*pair) > 2]
         """Group pairs (a < b) whose spheres are tested against each other."""
+        tabled = [pair for pair in checked if _joints_between(*pair) <= 2]
+        self.tables = [
+            SelfTable.build(world, pair, checked[pair], self._levers(pair[1])) for pair in tabled
+        ]
+        """The pairs whose pose relative to one another depends on two joints at most: their
+        distance, tabulated over those joints."""
+
+    def _levers(self, group: int) -> Array:
+        """Per joint j, how far from its axis a point of `group` can be (metres), when the
+        group rides beyond it: the joint offsets up to the group's link, then the group's reach
+        in that link's frame."""
+        ride = min(group, 6)
+        centres, radii = self.groups[group].centres, self.groups[group].radii
+        reach = float(np.max(np.linalg.norm(centres, axis=1) + radii))
+        offsets = np.linalg.norm(self._p_PF, axis=1)
+        return np.array([offsets[j + 1 : ride + 1].sum() + reach for j in range(7)])
 
     def link_frames(self, q: Array) -> tuple[Array, Array]:
-        """R_WL (7 x 3 x 3 x N) and p_WL (7 x 3 x N) of links 1-7 at each row of `q` (N x 7)."""
-        q = np.atleast_2d(q)
-        turns = _rotations(self._axes, q.T)
-        R = np.repeat(self.X_WBase[:3, :3, None], len(q), axis=2)
-        p = np.repeat(self.X_WBase[:3, 3, None], len(q), axis=1)
-        rotations, positions = [], []
-        for i in range(7):
-            p = p + np.einsum("ijn,j->in", R, self._p_PF[i])
-            local = np.tensordot(self._R_PF[i], turns[i], axes=(1, 0))  # R_PF R(axis, q)
-            R = _product(R, local)
-            if not self._plain_child[i]:
-                p = p + np.einsum("ijn,j->in", R, self._p_MC[i])
-                R = np.tensordot(R, self._R_MC[i], axes=(1, 0)).transpose(0, 2, 1)
-            rotations.append(R)
-            positions.append(p)
-        return np.array(rotations), np.array(positions)
+        """R_WL (N x 7 x 3 x 3) and p_WL (N x 7 x 3) of links 1-7 at each row of `q` (N x 7)."""
+        return kernel.link_frames(np.ascontiguousarray(np.atleast_2d(q), dtype=float), *self.chain)
 
 
 def _checked_pairs(
     owners: dict[GeometryId, int], inspector: SceneGraphInspector
-) -> list[tuple[int, int]]:
-    pairs = set()
+) -> dict[tuple[int, int], list[tuple[GeometryId, GeometryId]]]:
+    """Group pairs (a < b) with the geometry pairs between them that Drake checks."""
+    pairs: dict[tuple[int, int], list[tuple[GeometryId, GeometryId]]] = {}
     ids = list(owners)
     for i, a in enumerate(ids):
         for b in ids[i + 1 :]:
-            ga, gb = sorted((owners[a], owners[b]))
-            if gb - ga >= SELF_SKIP and not inspector.CollisionFiltered(a, b):
-                pairs.add((ga, gb))
-    return sorted(pairs)
+            if owners[a] != owners[b] and not inspector.CollisionFiltered(a, b):
+                (ga, first), (gb, second) = sorted(((owners[a], a), (owners[b], b)))
+                pairs.setdefault((ga, gb), []).append((first, second))
+    return dict(sorted(pairs.items()))
+
+
+def _joints_between(a: int, b: int) -> int:
+    """How many joints move group b relative to group a (link i rides on joint i, the hand
+    piece on joint 6)."""
+    return min(b, 6) - a
+
+
+@dataclass(frozen=True)
+class SelfTable:
+    """Whether two groups touch, over the two joints that move one relative to the other
+    (`joints`): per grid cell, 0 surely not, 1 surely, 2 unsure. A cell is sure when Drake's
+    signed distance at all four of its corners is beyond how far any point moves within it."""
+
+    pair: tuple[int, int]
+    joints: tuple[int, int]
+    low: tuple[float, float]
+    step: float
+    cells: NDArray[np.int8]
+
+    @classmethod
+    def build(
+        cls,
+        world: DrakeWorld,
+        pair: tuple[int, int],
+        geometries: Sequence[tuple[GeometryId, GeometryId]],
+        levers: Array,
+        step: float = 0.05,
+    ) -> SelfTable:
+        last = min(pair[1], 6)
+        joints = (last - 1, last)
+        plant = world.plant
+        lower, upper = plant.GetPositionLowerLimits(), plant.GetPositionUpperLimits()
+        arm = world.arm_indices()
+        middle = np.array([(lower[i] + upper[i]) / 2 for i in arm])
+        grids = [np.arange(lower[arm[j]], upper[arm[j]] + step, step) for j in joints]
+        distance = np.empty((len(grids[0]), len(grids[1])))
+        with world.preserved():
+            for i, first in enumerate(grids[0]):
+                for k, second in enumerate(grids[1]):
+                    q = middle.copy()
+                    q[joints[0]], q[joints[1]] = first, second
+                    world.set_arm(q)
+                    query = world.query()
+                    distance[i, k] = min(
+                        query.ComputeSignedDistancePairClosestPoints(a, b).distance
+                        for a, b in geometries
+                    )
+        corners = np.stack(
+            [distance[:-1, :-1], distance[1:, :-1], distance[:-1, 1:], distance[1:, 1:]]
+        )
+        moves = (levers[joints[0]] + levers[joints[1]]) * step
+        cells = np.full(corners.shape[1:], 2, dtype=np.int8)
+        cells[corners.min(axis=0) > moves] = 0
+        cells[corners.max(axis=0) < -moves] = 1
+        return cls(pair, joints, (float(grids[0][0]), float(grids[1][0])), step, cells)
 
 
 @dataclass(frozen=True)
@@ -308,20 +353,21 @@ class BoxScene:
     exact: NDArray[np.bool_]
     """Per box, whether it is the shape itself (not a box containing it)."""
 
-    def squared_distances(self, points: Array, boxes: NDArray[np.intp] | None = None) -> Array:
-        """Squared distances (0 inside) of points (... x 3 x N) to every box (... x B x N),
-        or, given `boxes` (N), of each column to its own box (... x N)."""
-        if boxes is None:
-            local = np.einsum("bji,...jn->...bin", self.R_WB, points)
-            local -= np.einsum("bji,bj->bi", self.R_WB, self.p_WB)[..., None]
-            outside = np.abs(local) - self.half[..., None]
-        else:
-            R, p, half = self.R_WB[boxes], self.p_WB[boxes], self.half[boxes]
-            local = np.einsum("nji,...jn->...in", R, points - p.T)
-            outside = np.abs(local) - half.T
-        np.maximum(outside, 0.0, out=outside)
-        squared: Array = np.einsum("...in,...in->...n", outside, outside)
-        return squared
+
+def _table_layout(tables: Sequence[SelfTable]) -> tuple[Any, ...]:
+    """`tables` as the kernel takes them."""
+    rows = max((t.cells.shape[0] for t in tables), default=1)
+    columns = max((t.cells.shape[1] for t in tables), default=1)
+    cells = np.zeros((len(tables), rows, columns), dtype=np.int8)
+    for index, table in enumerate(tables):
+        cells[index, : table.cells.shape[0], : table.cells.shape[1]] = table.cells
+    return (
+        np.array([t.joints for t in tables], dtype=np.intp).reshape(-1, 2),
+        np.array([t.low for t in tables], dtype=float).reshape(-1, 2),
+        np.array([t.step for t in tables], dtype=float),
+        np.array([t.cells.shape for t in tables], dtype=np.intp).reshape(-1, 2),
+        cells,
+    )
 
 
 def scene_boxes(checker: CollisionChecker, leave_out: Sequence[str] = ()) -> BoxScene:
@@ -384,22 +430,27 @@ class SphereChecker:
             ride.append(6)
             # The held object counts against the arm's links, not the hand that holds it.
             pairs += [(link, HELD) for link in range(HAND)]
-        self.spheres = SphereSet.of(ride, groups)
+        self.spheres = spheres = SphereSet.of(ride, groups)
         self.pairs = np.array(pairs, dtype=np.intp).reshape(-1, 2)
-
-    def _place(self, q: Array) -> tuple[Array, Array]:
-        """World centres of every sphere (S x 3 x N) and of every bounding sphere (G x 3 x N)."""
-        R, p = self.arm.link_frames(q)
-        s = self.spheres
-        centres = np.einsum("sijn,sj->sin", R[s.ride], s.centres) + p[s.ride]
-        ride = s.group_ride
-        bounds = np.einsum("gijn,gj->gin", R[ride], s.bound_centres) + p[ride]
-        return centres, bounds
+        box = self.scene
+        self._layout = (
+            (spheres.centres, spheres.radii, spheres.inner, spheres.ride),
+            (
+                spheres.first,
+                spheres.count,
+                spheres.group_ride,
+                spheres.bound_centres,
+                spheres.bound_radii,
+            ),
+            (box.R_WB, box.p_WB, box.half, box.exact),
+            self.pairs,
+            _table_layout(arm.tables),
+        )
 
     def held_positions(self, q: Array) -> Array:
         """p_WO of the held object (the grasp frame without one) at each row of `q` (N x 3)."""
         R, p = self.arm.link_frames(q)
-        positions: Array = np.einsum("ijn,j->ni", R[6], self._X_L7O[:3, 3]) + p[6].T
+        positions: Array = R[:, 6] @ self._X_L7O[:3, 3] + p[:, 6]
         return positions
 
     def colliding(self, q: Array, padding: float | Array = 0.0) -> NDArray[np.bool_]:
@@ -415,40 +466,6 @@ class SphereChecker:
         comes within `padding` (a number, or one per row) of a box, nor touches one of a group
         tested against its own. In collision: an inner sphere reaches into a box that is exactly
         its shape, or into an inner sphere of a group tested against its own."""
-        q = np.atleast_2d(q)
-        centres, bounds = self._place(q)
-        s, scene = self.spheres, self.scene
-        free, hit = np.ones(len(q), dtype=bool), np.zeros(len(q), dtype=bool)
-        margin = np.broadcast_to(np.asarray(padding, dtype=float), (len(q),))
-        # The scene: bounding spheres first, then the spheres of the (group, box, column) left.
-        reach = (s.bound_radii[:, None] + margin[None]) ** 2
-        group, box, column = np.nonzero(scene.squared_distances(bounds) < reach[:, None])
-        if len(group):
-            entry, sphere = s.members(group)
-            box, column = box[entry], column[entry]
-            squared = scene.squared_distances(centres[sphere, :, column].T, box)
-            free[column[squared < (s.radii[sphere] + margin[column]) ** 2]] = False
-            inside = (squared < s.inner[sphere] ** 2) & scene.exact[box]
-            hit[column[inside]] = True
-        # The arm itself, and what it holds against it, the same way.
-        a, b = self.pairs.T
-        gaps = bounds[a] - bounds[b]
-        reach = (s.bound_radii[a] + s.bound_radii[b]) ** 2
-        pair, column = np.nonzero(np.einsum("pin,pin->pn", gaps, gaps) < reach[:, None])
-        if len(pair):
-            # The spheres of a that reach b's bounding sphere, then each against b's spheres.
-            entry, one = s.members(a[pair])
-            column, other_group = column[entry], b[pair][entry]
-            gaps = centres[one, :, column] - bounds[other_group, :, column]
-            near = (
-                np.einsum("ti,ti->t", gaps, gaps) < (s.radii[one] + s.bound_radii[other_group]) ** 2
-            )
-            one, column, other_group = one[near], column[near], other_group[near]
-            entry, other = s.members(other_group)
-            one, column = one[entry], column[entry]
-            gaps = centres[one, :, column] - centres[other, :, column]
-            squared = np.einsum("ti,ti->t", gaps, gaps)
-            free[column[squared < (s.radii[one] + s.radii[other]) ** 2]] = False
-            deep = (s.inner[one] > 0) & (s.inner[other] > 0)
-            hit[column[deep & (squared < (s.inner[one] + s.inner[other]) ** 2)]] = True
-        return free, hit
+        q = np.ascontiguousarray(np.atleast_2d(q), dtype=float)
+        margins = np.ascontiguousarray(np.broadcast_to(np.asarray(padding, dtype=float), len(q)))
+        return kernel.classify(q, margins, self.arm.chain, *self._layout)

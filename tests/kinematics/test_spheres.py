@@ -32,8 +32,8 @@ def test_forward_kinematics_is_drakes(scene: Scene) -> None:
             scene.world.set_arm(q)
             for link in range(7):
                 X = scene.world.link_pose(f"panda_link{link + 1}").matrix()
-                np.testing.assert_allclose(R[link, :, :, n], X[:3, :3], atol=1e-9)
-                np.testing.assert_allclose(p[link, :, n], X[:3, 3], atol=1e-9)
+                np.testing.assert_allclose(R[n, link], X[:3, :3], atol=1e-9)
+                np.testing.assert_allclose(p[n, link], X[:3, 3], atol=1e-9)
 
 
 def test_fitted_spheres_cover_every_point() -> None:
