@@ -601,3 +601,16 @@ def test_minor_refusals_say_what_to_type(
     assert code == 2 and "exclude each other" in err and not (tmp_path / "new").exists()
     code, _, err = run(capsys, "plan", BW / "domain.pddl", BW / "p04.pddl", "--timeout", "-1")
     assert code == 2 and "None" not in err and "leave --timeout out for none" in err
+
+
+def test_usage_errors_read_as_every_refusal_does(capsys: pytest.CaptureFixture[str]) -> None:
+    """`tamp COMMAND: MESSAGE`, exit 2, whichever parser finds the error."""
+    for argv, line in (
+        (["run", "square", "--bogus"], "tamp run: unrecognized arguments: --bogus"),
+        (["run", "square", "--seed", "x"], "tamp run: argument --seed: 'x'"),
+        (["solve"], "tamp solve: the following arguments are required"),
+    ):
+        with pytest.raises(SystemExit) as stop:
+            main(argv)
+        assert stop.value.code == 2
+        assert capsys.readouterr().err.splitlines()[-1].startswith(line)

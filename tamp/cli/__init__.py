@@ -23,6 +23,7 @@ import argparse
 import importlib
 import sys
 from collections.abc import Sequence
+from typing import NoReturn
 
 COMMANDS = {
     "plan": "solve a PDDL domain and problem",
@@ -51,14 +52,39 @@ def _module(command: str) -> str:
     return f"tamp.cli.{'evaluation' if command == 'eval' else command}"
 
 
+class _Parser(argparse.ArgumentParser):
+    """A parser whose errors read as every refusal does, ``tamp run: MESSAGE`` (after the
+    usage), and whose unrecognised arguments are the command's."""
+
+    def error(self, message: str) -> NoReturn:
+        self.print_usage(sys.stderr)
+        self.exit(2, f"{self.prog}: {message}\n")
+
+    def parse_args(  # type: ignore[override]
+        self, args: Sequence[str] | None = None, namespace: None = None
+    ) -> argparse.Namespace:
+        parsed, extra = self.parse_known_args(args, namespace)
+        if extra:
+            # The top parser would name itself; the command the arguments were given to is the
+            # one the message is about.
+            command = self.commands.get(getattr(parsed, "command", ""), self)
+            command.error(f"unrecognized arguments: {' '.join(extra)}")
+        return parsed
+
+    commands: dict[str, argparse.ArgumentParser]
+
+
 def parser(argv: Sequence[str] = ()) -> argparse.ArgumentParser:
     """The parser, with the flags of the command `argv` names: building a command's flags
     imports its configs, and with them its extra's packages, so the others are left empty."""
-    top = argparse.ArgumentParser(prog="tamp", description="Task and motion planning.")
+    top = _Parser(prog="tamp", description="Task and motion planning.")
+    top.commands = {}
     commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
     named = [a for a in argv if a in COMMANDS][:1]
     for command, help_text in COMMANDS.items():
         sub = commands.add_parser(command, help=help_text, description=help_text)
+        sub.commands = {}
+        top.commands[command] = sub
         if command in named:
             importlib.import_module(_module(command)).add_arguments(sub)
     return top

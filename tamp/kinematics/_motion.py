@@ -123,8 +123,8 @@ def _screen(
     """Validity of many configurations at once: the sphere check of the world as it stands
     (built on the first call), each configuration kept `padding` from the scene (`clearance`
     away from its waived points, judged by the held object's frame), and `validity` for those
-    the spheres cannot tell. It differs from `validity` only where links fewer than
-    `SELF_SKIP` apart touch each other, which the spheres do not test."""
+    the spheres cannot tell. It differs from `validity` only where the arm touches its base
+    link, which the spheres do not model."""
     built: list[SphereChecker] = []
     waived = np.array(clearance.waived if clearance is not None else ()).reshape(-1, 3)
 

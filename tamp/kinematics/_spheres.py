@@ -1,17 +1,18 @@
 """Is the arm in collision, for many configurations at once?
 
-The arm (and what it holds) as spheres, the scene as oriented boxes, both tested in NumPy over a
-whole batch of configurations in one call, as VAMP (Thomason, Kingston and Kavraki, ICRA 2024)
-does with SIMD. The spheres cover each link's collision geometry (the convex hull Drake checks:
+The arm (and what it holds) as spheres, the scene as oriented boxes, tested over a whole batch
+of configurations in one call, as VAMP (Thomason, Kingston and Kavraki, ICRA 2024) does with
+SIMD; the loops are compiled (`tamp.kinematics._sphere_kernel`). The spheres cover each link's collision geometry (the convex hull Drake checks:
 every point of it lies in a sphere of its link), and each scene shape is replaced by a box that
 contains it, so a configuration the spheres find free of the scene is free of it for Drake too;
-the converse does not hold. Self-collision is tested between links three or more apart along the
-chain only (spheres that cover a link overlap those of its neighbour's neighbour), so the exact
-checker confirms what a planner returns.
+the converse does not hold. The arm against itself: links with three or more joints between them
+by their spheres; nearer ones (spheres that cover a link overlap those of its neighbour's
+neighbour) by a table of Drake's distance over the two joints that move one relative to the
+other (`SelfTable`). The base link is not modelled: the arm folded back onto it is the one
+collision the spheres miss, so the exact checker confirms what a planner returns.
 
-Arrays are laid out with the batch last (``... x N``), so that every step is a few NumPy calls
-over long rows. Each test runs twice: once per link against its bounding sphere (broad), then
-sphere by sphere for the (link, box, configuration) triples the broad test could not clear.
+Each test runs twice: a link's bounding sphere first (broad), then its spheres where that could
+not clear it. Spheres are fitted once per arm (seconds), to points filling each hull.
 
 Forward kinematics follows the joints of Drake's plant: a revolute joint puts its child at
 X_PC = X_PF R(axis, q) X_MC^-1 (F and M the joint's frames on parent and child).
@@ -40,9 +41,6 @@ SPACING = 0.004
 so that the spheres cover the hull between the points too."""
 PAD = SPACING * 0.87
 """Half a grid cell's diagonal: no point of the hull is further from the nearest point."""
-SELF_SKIP = 3
-"""Links this many apart along the chain or more (the hand piece is the eighth link, a held
-object the ninth) are tested against each other."""
 HAND = 7
 HELD = 8
 

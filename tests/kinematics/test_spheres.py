@@ -1,6 +1,6 @@
 """The arm as spheres: forward kinematics as Drake's, spheres that cover what they stand for,
-and a three-way verdict that is never wrong where it is sure (the module's one exception:
-self-collision between links fewer than `SELF_SKIP` apart)."""
+and a three-way verdict that is never wrong where it is sure (the module's one exception: the
+arm against its base link, which the spheres do not model)."""
 
 from __future__ import annotations
 
@@ -57,7 +57,7 @@ def test_the_verdict_is_right_where_it_is_sure(scene: Scene, holding: bool) -> N
             scene.checker.place(q, attachment)
             if sure_hit:
                 assert scene.checker.touching()
-            if sure_free:  # nothing but the arm against itself may touch
+            if sure_free:  # nothing but the arm against its base may touch
                 assert all(pair == ("robot", "robot") for pair in scene.world.collisions())
 
 
