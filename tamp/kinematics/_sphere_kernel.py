@@ -14,6 +14,8 @@ from numba import njit
 from numpy.typing import NDArray
 
 Array = NDArray[np.float64]
+Chain = tuple[Array, Array, Array, Array, Array, Array, NDArray[np.bool_]]
+"""The joints: X_WBase, R_PF, p_PF, axes, R_MC, p_MC and whether X_MC is the identity."""
 
 
 @njit(cache=True)
@@ -32,19 +34,9 @@ def _product(A: Array, B: Array, out: Array) -> None:
 
 
 @njit(cache=True)
-def _frames(
-    q: Array,
-    X_WBase: Array,
-    R_PF: Array,
-    p_PF: Array,
-    axes: Array,
-    R_MC: Array,
-    p_MC: Array,
-    plain: NDArray[np.bool_],
-    R: Array,
-    p: Array,
-) -> None:
+def _frames(q: Array, chain: Chain, R: Array, p: Array) -> None:
     """R_WL and p_WL of links 1-7 at `q` into `R` (7 x 3 x 3) and `p` (7 x 3)."""
+    X_WBase, R_PF, p_PF, axes, R_MC, p_MC, plain = chain
     Rc = X_WBase[:3, :3].copy()
     pc = X_WBase[:3, 3].copy()
     turn = np.empty((3, 3))
@@ -71,21 +63,12 @@ def _frames(
 
 
 @njit(cache=True)
-def link_frames(
-    qs: Array,
-    X_WBase: Array,
-    R_PF: Array,
-    p_PF: Array,
-    axes: Array,
-    R_MC: Array,
-    p_MC: Array,
-    plain: NDArray[np.bool_],
-) -> tuple[Array, Array]:
+def link_frames(qs: Array, chain: Chain) -> tuple[Array, Array]:
     """R_WL (N x 7 x 3 x 3) and p_WL (N x 7 x 3) at each row of `qs`."""
     R = np.empty((len(qs), 7, 3, 3))
     p = np.empty((len(qs), 7, 3))
     for n in range(len(qs)):
-        _frames(qs[n], X_WBase, R_PF, p_PF, axes, R_MC, p_MC, plain, R[n], p[n])
+        _frames(qs[n], chain, R[n], p[n])
     return R, p
 
 
@@ -116,7 +99,7 @@ def _box_squared(point: Array, R_WB: Array, p_WB: Array, half: Array) -> float:
 def classify(
     qs: Array,
     margins: Array,
-    chain: tuple[Array, Array, Array, Array, Array, Array, NDArray[np.bool_]],
+    chain: Chain,
     spheres: tuple[Array, Array, Array, NDArray[np.intp]],
     groups: tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], Array, Array],
     boxes: tuple[Array, Array, Array, NDArray[np.bool_]],
@@ -125,14 +108,12 @@ def classify(
 ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
     """Per row of `qs`: sure free, and sure in collision (`SphereChecker.classify`).
 
-    chain: X_WBase, R_PF, p_PF, axes, R_MC, p_MC, plain (the joints).
     spheres: centres (S x 3, in their link's frame), radii, inner radii, ride (link index).
     groups: first sphere, count, ride, bounding centres (G x 3), bounding radii.
     boxes: R_WB (B x 3 x 3), p_WB, half extents, exact.
     tables: per table, its two joints (T x 2), the grid's first values (T x 2), its steps (T),
     its shape (T x 2) and its cells (T x rows x columns: 0 apart, 1 touching, 2 unsure).
     """
-    X_WBase, R_PF, p_PF, axes, R_MC, p_MC, plain = chain
     centres, radii, inner, ride = spheres
     first, count, group_ride, bound_centres, bound_radii = groups
     R_WB, p_WB, half, exact = boxes
@@ -145,7 +126,7 @@ def classify(
     world = np.empty((n_spheres, 3))
     bounds = np.empty((n_groups, 3))
     for n in range(n_configs):
-        _frames(qs[n], X_WBase, R_PF, p_PF, axes, R_MC, p_MC, plain, R, p)
+        _frames(qs[n], chain, R, p)
         for s in range(n_spheres):
             _apply(R[ride[s]], centres[s], p[ride[s]], world[s])
         for g in range(n_groups):

@@ -267,7 +267,7 @@ class SphereArm:
 
     def link_frames(self, q: Array) -> tuple[Array, Array]:
         """R_WL (N x 7 x 3 x 3) and p_WL (N x 7 x 3) of links 1-7 at each row of `q` (N x 7)."""
-        return kernel.link_frames(np.ascontiguousarray(np.atleast_2d(q), dtype=float), *self.chain)
+        return kernel.link_frames(np.ascontiguousarray(np.atleast_2d(q), dtype=float), self.chain)
 
 
 def _checked_pairs(
