@@ -16,6 +16,15 @@ from numpy.typing import NDArray
 Array = NDArray[np.float64]
 Chain = tuple[Array, Array, Array, Array, Array, Array, NDArray[np.bool_]]
 """The joints: X_WBase, R_PF, p_PF, axes, R_MC, p_MC and whether X_MC is the identity."""
+Spheres = tuple[Array, Array, Array, NDArray[np.intp]]
+"""Centres (S x 3, each in its link's frame), outer radii, inner radii, the link each rides on."""
+Groups = tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], Array, Array]
+"""Per group: its first sphere, its count, its link, its bounding centre (G x 3) and radius."""
+Boxes = tuple[Array, Array, Array, NDArray[np.bool_]]
+"""R_WB (B x 3 x 3), p_WB, half extents, and whether each is the shape itself."""
+Tables = tuple[NDArray[np.intp], Array, Array, NDArray[np.intp], NDArray[np.int8]]
+"""Per table: its two joints (T x 2), its grid's first values (T x 2), its step, its shape
+(T x 2), and its cells (T x rows x columns: 0 apart, 1 touching, 2 unsure)."""
 
 
 @njit(cache=True)
@@ -95,90 +104,107 @@ def _box_squared(point: Array, R_WB: Array, p_WB: Array, half: Array) -> float:
     return total
 
 
+CLEAR, UNSURE, HIT = 0, 1, 2
+"""A configuration's verdict: surely free, not sure, surely in collision."""
+
+
+@njit(cache=True)
+def _tabled(q: Array, tables: Tables) -> int:
+    """The verdict of the pairs judged by their tables (`SelfTable`)."""
+    joints, low, step, shape, cells = tables
+    verdict = CLEAR
+    for t in range(len(step)):
+        row = min(max(int((q[joints[t, 0]] - low[t, 0]) / step[t]), 0), shape[t, 0] - 1)
+        column = min(max(int((q[joints[t, 1]] - low[t, 1]) / step[t]), 0), shape[t, 1] - 1)
+        state = cells[t, row, column]
+        if state == 1:
+            return HIT
+        if state == 2:
+            verdict = UNSURE
+    return verdict
+
+
+@njit(cache=True)
+def _against_scene(
+    world: Array, bounds: Array, margin: float, spheres: Spheres, groups: Groups, boxes: Boxes
+) -> int:
+    """The verdict of the spheres against the boxes."""
+    _, radii, inner, _ = spheres
+    first, count, _, _, bound_radii = groups
+    R_WB, p_WB, half, exact = boxes
+    verdict = CLEAR
+    for g in range(len(first)):
+        reach = bound_radii[g] + margin
+        for b in range(len(half)):
+            if _box_squared(bounds[g], R_WB[b], p_WB[b], half[b]) >= reach * reach:
+                continue
+            for s in range(first[g], first[g] + count[g]):
+                squared = _box_squared(world[s], R_WB[b], p_WB[b], half[b])
+                if squared < (radii[s] + margin) ** 2:
+                    if exact[b] and squared < inner[s] * inner[s]:
+                        return HIT
+                    verdict = UNSURE
+    return verdict
+
+
+@njit(cache=True)
+def _against_itself(
+    world: Array, bounds: Array, spheres: Spheres, groups: Groups, pairs: NDArray[np.intp]
+) -> int:
+    """The verdict of the spheres of the pairs of groups tested against each other."""
+    _, radii, inner, _ = spheres
+    first, count, _, _, bound_radii = groups
+    verdict = CLEAR
+    for k in range(len(pairs)):
+        a, b = pairs[k, 0], pairs[k, 1]
+        if _squared(bounds[a], bounds[b]) >= (bound_radii[a] + bound_radii[b]) ** 2:
+            continue
+        for i in range(first[a], first[a] + count[a]):
+            if _squared(world[i], bounds[b]) >= (radii[i] + bound_radii[b]) ** 2:
+                continue
+            for j in range(first[b], first[b] + count[b]):
+                squared = _squared(world[i], world[j])
+                if squared < (radii[i] + radii[j]) ** 2:
+                    deep = inner[i] + inner[j]
+                    if inner[i] > 0 and inner[j] > 0 and squared < deep * deep:
+                        return HIT
+                    verdict = UNSURE
+    return verdict
+
+
 @njit(cache=True)
 def classify(
     qs: Array,
     margins: Array,
     chain: Chain,
-    spheres: tuple[Array, Array, Array, NDArray[np.intp]],
-    groups: tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], Array, Array],
-    boxes: tuple[Array, Array, Array, NDArray[np.bool_]],
+    spheres: Spheres,
+    groups: Groups,
+    boxes: Boxes,
     pairs: NDArray[np.intp],
-    tables: tuple[NDArray[np.intp], Array, Array, NDArray[np.intp], NDArray[np.int8]],
+    tables: Tables,
 ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
-    """Per row of `qs`: sure free, and sure in collision (`SphereChecker.classify`).
-
-    spheres: centres (S x 3, in their link's frame), radii, inner radii, ride (link index).
-    groups: first sphere, count, ride, bounding centres (G x 3), bounding radii.
-    boxes: R_WB (B x 3 x 3), p_WB, half extents, exact.
-    tables: per table, its two joints (T x 2), the grid's first values (T x 2), its steps (T),
-    its shape (T x 2) and its cells (T x rows x columns: 0 apart, 1 touching, 2 unsure).
-    """
-    centres, radii, inner, ride = spheres
-    first, count, group_ride, bound_centres, bound_radii = groups
-    R_WB, p_WB, half, exact = boxes
-    table_joints, table_low, table_step, table_shape, cells = tables
-    n_configs, n_spheres, n_groups, n_boxes = len(qs), len(radii), len(first), len(half)
-    free = np.ones(n_configs, dtype=np.bool_)
-    hit = np.zeros(n_configs, dtype=np.bool_)
+    """Per row of `qs`: sure free, and sure in collision (`SphereChecker.classify`)."""
+    centres, _, _, ride = spheres
+    _, _, group_ride, bound_centres, _ = groups
+    free = np.ones(len(qs), dtype=np.bool_)
+    hit = np.zeros(len(qs), dtype=np.bool_)
     R = np.empty((7, 3, 3))
     p = np.empty((7, 3))
-    world = np.empty((n_spheres, 3))
-    bounds = np.empty((n_groups, 3))
-    for n in range(n_configs):
-        _frames(qs[n], chain, R, p)
-        for s in range(n_spheres):
-            _apply(R[ride[s]], centres[s], p[ride[s]], world[s])
-        for g in range(n_groups):
-            _apply(R[group_ride[g]], bound_centres[g], p[group_ride[g]], bounds[g])
-        margin = margins[n]
-        sure = False
-        for t in range(len(table_step)):
-            row = int((qs[n, table_joints[t, 0]] - table_low[t, 0]) / table_step[t])
-            column = int((qs[n, table_joints[t, 1]] - table_low[t, 1]) / table_step[t])
-            row = min(max(row, 0), table_shape[t, 0] - 1)
-            column = min(max(column, 0), table_shape[t, 1] - 1)
-            state = cells[t, row, column]
-            if state != 0:
-                free[n] = False
-                if state == 1:
-                    sure = True
-                    break
-        for g in range(n_groups if not sure else 0):
-            reach = bound_radii[g] + margin
-            for b in range(n_boxes):
-                if _box_squared(bounds[g], R_WB[b], p_WB[b], half[b]) >= reach * reach:
-                    continue
-                for s in range(first[g], first[g] + count[g]):
-                    squared = _box_squared(world[s], R_WB[b], p_WB[b], half[b])
-                    if squared < (radii[s] + margin) ** 2:
-                        free[n] = False
-                        if exact[b] and squared < inner[s] * inner[s]:
-                            sure = True
-                            break
-                if sure:
-                    break
-            if sure:
-                break
-        if not sure:
-            for k in range(len(pairs)):
-                a, b = pairs[k, 0], pairs[k, 1]
-                if _squared(bounds[a], bounds[b]) >= (bound_radii[a] + bound_radii[b]) ** 2:
-                    continue
-                for i in range(first[a], first[a] + count[a]):
-                    if _squared(world[i], bounds[b]) >= (radii[i] + bound_radii[b]) ** 2:
-                        continue
-                    for j in range(first[b], first[b] + count[b]):
-                        squared = _squared(world[i], world[j])
-                        if squared < (radii[i] + radii[j]) ** 2:
-                            free[n] = False
-                            deep = inner[i] + inner[j]
-                            if inner[i] > 0 and inner[j] > 0 and squared < deep * deep:
-                                sure = True
-                                break
-                    if sure:
-                        break
-                if sure:
-                    break
-        hit[n] = sure
+    world = np.empty((len(ride), 3))
+    bounds = np.empty((len(group_ride), 3))
+    for n in range(len(qs)):
+        verdict = _tabled(qs[n], tables)
+        if verdict != HIT:
+            _frames(qs[n], chain, R, p)
+            for s in range(len(ride)):
+                _apply(R[ride[s]], centres[s], p[ride[s]], world[s])
+            for g in range(len(group_ride)):
+                _apply(R[group_ride[g]], bound_centres[g], p[group_ride[g]], bounds[g])
+            verdict = max(
+                verdict, _against_scene(world, bounds, margins[n], spheres, groups, boxes)
+            )
+        if verdict != HIT:
+            verdict = max(verdict, _against_itself(world, bounds, spheres, groups, pairs))
+        free[n] = verdict == CLEAR
+        hit[n] = verdict == HIT
     return free, hit
