@@ -3,7 +3,8 @@
 See `reference/stream-planning.md` for the ideas; in short:
 - incremental calls every stream instance once per round and plans on real values only;
 - focused plans on optimistic facts, binds the plan's streams once, and replans, failed instances
-  made more expensive;
+  made more expensive; an instance that gave nothing but may give more is called again first,
+  for as long as the search that would plan the skeleton again took (`search_sample_ratio`);
 - adaptive keeps a queue of skeletons and their partial bindings, and alternates optimistic
   search with sampling of the queue, `search_sample_ratio` seconds of sampling per second of
   search (or `round_attempts` binding attempts per round), so that no skeleton starves and
@@ -328,7 +329,7 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
     search = _Search(context, config)
     limit = config.initial_complexity
     while not context.deadline.expired():
-        optimistic, result, _ = search.plan(limit)
+        optimistic, result, search_seconds = search.plan(limit)
         if not result.solved:
             if result.status.value == "timeout":
                 break
@@ -342,10 +343,20 @@ def _focused(context: SolveContext, config: SolveConfig) -> _Outcome:
         if skeleton is None:
             continue
         start = time.perf_counter()
+        until = start + config.search_sample_ratio * search_seconds
         binding: PartialBinding | None = PartialBinding(skeleton)
+        retries = 0
         while binding is not None and not binding.complete and not context.deadline.expired():
             skeleton.trace.attempts += 1
-            binding, _ = advance(context, binding, fresh=True)
+            child, alive = advance(context, binding, fresh=True)
+            if child is None and alive and _round_on(config, retries + 1, until):
+                # Nothing this call, but the instance may give more: calling it again costs
+                # less than the search that would plan this skeleton again (an inverse
+                # kinematics found once in a hundred calls made focused replan 500 times in
+                # 30 s, docs/experiments.md).
+                retries += 1
+                continue
+            binding = child
         context.trace.add_time("sample", time.perf_counter() - start)
         if binding is None or not binding.complete:
             skeleton.trace.outcome = "failed"

@@ -23,10 +23,11 @@ class SolveConfig:
     """Most skeletons kept in the adaptive queue (the oldest are dropped); None for no limit."""
     search_sample_ratio: float = 1.0
     """Seconds of sampling queued skeletons per second of optimistic search (adaptive), for
-    rounds in which no binding got further than before (after one that did, it samples on)."""
+    rounds in which no binding got further than before (after one that did, it samples on);
+    in focused, seconds of calling again an instance that gave nothing but may give more."""
     round_attempts: int | None = None
     """Binding attempts per round of sampling in place of `search_sample_ratio`'s seconds
-    (adaptive): the rounds then end at the same points on every run, so a seeded solve whose
+    (adaptive; in focused, calls again of an instance that gave nothing): the rounds then end at the same points on every run, so a seeded solve whose
     streams are deterministic (motion budgets in checks, `MotionConfig.max_checks`) gives the
     same plan however loaded the machine is; `timeout` stays a safety stop. None to time them."""
     max_searches: int | None = None

@@ -517,3 +517,18 @@ def test_deferral_names_must_be_the_problems() -> None:
         solve(problem, SolveConfig(deferred_streams=frozenset({"plan-motions"})))
     with pytest.raises(ValueError, match="replan_after names throw"):
         solve(problem, SolveConfig(replan_after=frozenset({"throw"})))
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_focused_calls_again_an_instance_that_gave_nothing_before_it_replans(seed: int) -> None:
+    """PDDLStream's unreliable inverse kinematics, found once in a hundred calls: calling it
+    again within the skeleton solves at once; replanning after every empty call does not in
+    thirty searches. Counted (`round_attempts`), so the same on any machine."""
+    task = load_task_directory(
+        EXAMPLES / "pddlstream" / "continuous_tamp", problem="unreliable", arguments={"blocks": 1}
+    )
+    config = SolveConfig(algorithm="focused", timeout=20, seed=seed, max_searches=30)
+    again = solve(task, replace(config, round_attempts=1000))
+    assert again.solved and len(again.trace.iterations) <= 10
+    replanned = solve(task, replace(config, round_attempts=1))
+    assert replanned.status is SolveStatus.SEARCH_LIMIT
