@@ -121,7 +121,7 @@ def test_train_rl(tmp_path: Path) -> None:
     untrained_square_policy().save(bc / "insert.pt")
     checkpoint = out / "insert" / "checkpoint.pt"
     args = ["train", "rl", "square", "--action", "insert", "--bc", str(bc), "--out", str(out)]
-    options = ["--frames", "1000000", "--workers", "2", "--counted", "--checkpoint-every", "200"]
+    options = ["--frames", "1000000", "--workers", "2", "--counted", "--checkpoint-every", "20"]
     err = interrupt([*args, *options], tmp_path, checkpoint.exists)
     one_line(err, "train")
     torch.load(checkpoint, weights_only=False)
