@@ -113,6 +113,7 @@ def ours(problem: Problem, algorithm: str, seed: int, timeout: float) -> dict[st
 
 def worker(text: str) -> None:
     """Solve one problem with one algorithm on each seed; one JSON line per run."""
+    from tamp.errors import PlannerError
     from tamp.streams import SolveConfig, load_task_directory, solve
 
     job = json.loads(text)
@@ -132,7 +133,21 @@ def worker(text: str) -> None:
         config = SolveConfig(
             algorithm=job["algorithm"], timeout=job["timeout"], seed=seed, **options
         )
-        result = solve(task, config)
+        try:
+            result = solve(task, config)
+        except PlannerError as error:  # the algorithm cannot take this problem (fluents)
+            print(
+                json.dumps(
+                    {
+                        "seed": seed,
+                        "solved": False,
+                        "status": f"refused: {error}",
+                        "seconds": round(time.perf_counter() - start, 4),
+                    }
+                ),
+                flush=True,
+            )
+            continue
         seconds = time.perf_counter() - start
         run = {
             "seed": seed,
@@ -326,11 +341,12 @@ def _write(args: argparse.Namespace, settings: dict[str, Any], done: dict[str, A
     for name, entry in done.items():
         for algorithm, a in entry["ours"].items():
             b = entry["pddlstream"].get(algorithm)
+            refused = all(status.startswith("refused") for status in a.get("statuses", {}))
             rows.append(
                 (
                     name,
                     algorithm,
-                    f"{a['good']}/{a['runs']}",
+                    "refused" if refused else f"{a['good']}/{a['runs']}",
                     a["median_seconds"],
                     f"{b['good']}/{b['runs']}" if b else "not run",
                     b["median_seconds"] if b else "",
