@@ -47,6 +47,10 @@ def markdown(result: dict[str, Any]) -> str:
     return table(headers, rows)
 
 
+def _rounded(value: float | None, digits: int = 3) -> float | str:
+    return "-" if value is None else round(value, digits)
+
+
 def hard_markdown(result: dict[str, Any]) -> str:
     rows = [
         (
@@ -54,9 +58,9 @@ def hard_markdown(result: dict[str, Any]) -> str:
             planner,
             kind,
             f"{r['solved_within_limit']}/{r['queries']}",
-            r["median_seconds"],
-            r["max_seconds"],
-            r["median_length"],
+            _rounded(r["median_seconds"]),
+            _rounded(r["max_seconds"]),
+            _rounded(r["median_length"], 2),
             r["checks_per_second"],
             r["in_collision"],
             group["straight_free_fraction"] if kind == "all" else "",
