@@ -123,8 +123,7 @@ def _screen(
     """Validity of many configurations at once: the sphere check of the world as it stands
     (built on the first call), each configuration kept `padding` from the scene (`clearance`
     away from its waived points, judged by the held object's frame), and `validity` for those
-    the spheres cannot tell. It differs from `validity` only where the arm touches its base
-    link, which the spheres do not model."""
+    the spheres cannot tell: where they are sure they agree with it."""
     built: list[SphereChecker] = []
     waived = np.array(clearance.waived if clearance is not None else ()).reshape(-1, 3)
 

@@ -20,8 +20,9 @@ Spheres = tuple[Array, Array, Array, NDArray[np.intp]]
 """Centres (S x 3, each in its link's frame), outer radii, inner radii, the link each rides on."""
 Groups = tuple[NDArray[np.intp], NDArray[np.intp], NDArray[np.intp], Array, Array]
 """Per group: its first sphere, its count, its link, its bounding centre (G x 3) and radius."""
-Boxes = tuple[Array, Array, Array, NDArray[np.bool_]]
-"""R_WB (B x 3 x 3), p_WB, half extents, and whether each is the shape itself."""
+Boxes = tuple[Array, Array, Array, NDArray[np.bool_], NDArray[np.intp]]
+"""R_WB (B x 3 x 3), p_WB, half extents, whether each is the shape itself, and the first group
+each counts against."""
 Tables = tuple[NDArray[np.intp], Array, Array, NDArray[np.intp], NDArray[np.int8]]
 """Per table: its two joints (T x 2), its grid's first values (T x 2), its step, its shape
 (T x 2), and its cells (T x rows x columns: 0 apart, 1 touching, 2 unsure)."""
@@ -131,11 +132,13 @@ def _against_scene(
     """The verdict of the spheres against the boxes."""
     _, radii, inner, _ = spheres
     first, count, _, _, bound_radii = groups
-    R_WB, p_WB, half, exact = boxes
+    R_WB, p_WB, half, exact, from_group = boxes
     verdict = CLEAR
     for g in range(len(first)):
         reach = bound_radii[g] + margin
         for b in range(len(half)):
+            if g < from_group[b]:
+                continue
             if _box_squared(bounds[g], R_WB[b], p_WB[b], half[b]) >= reach * reach:
                 continue
             for s in range(first[g], first[g] + count[g]):

@@ -2,14 +2,14 @@
 
 The arm (and what it holds) as spheres, the scene as oriented boxes, tested over a whole batch
 of configurations in one call, as VAMP (Thomason, Kingston and Kavraki, ICRA 2024) does with
-SIMD; the loops are compiled (`tamp.kinematics._sphere_kernel`). The spheres cover each link's collision geometry (the convex hull Drake checks:
-every point of it lies in a sphere of its link), and each scene shape is replaced by a box that
-contains it, so a configuration the spheres find free of the scene is free of it for Drake too;
-the converse does not hold. The arm against itself: links with three or more joints between them
-by their spheres; nearer ones (spheres that cover a link overlap those of its neighbour's
-neighbour) by a table of Drake's distance over the two joints that move one relative to the
-other (`SelfTable`). The base link is not modelled: the arm folded back onto it is the one
-collision the spheres miss, so the exact checker confirms what a planner returns.
+SIMD; the loops are compiled (`tamp.kinematics._sphere_kernel`). The spheres cover each link's
+collision geometry (the convex hull Drake checks: every point of it lies in a sphere of its
+link), and each scene shape is replaced by a box that contains it, so a configuration the
+spheres find free of the scene is free of it for Drake too (the converse does not hold). The arm
+against itself: links with three or more joints between them by their spheres; nearer ones
+(spheres that cover a link overlap those of its neighbour's neighbour) by a table of Drake's
+distance over the two joints that move one relative to the other (`SelfTable`); the base link,
+which does not move, as boxes of the scene that count against the links Drake checks it with.
 
 Each test runs twice: a link's bounding sphere first (broad), then its spheres where that could
 not clear it. Spheres are fitted once per arm (seconds), to points filling each hull.
@@ -32,7 +32,7 @@ from pydrake.multibody.tree import RevoluteJoint
 from tamp.kinematics import _sphere_kernel as kernel
 from tamp.kinematics._collisions import Attachment, CollisionChecker
 from worlds.drake_world import DrakeWorld
-from worlds.robot import FINGER_LINKS, HAND_LINK, X_HandGrasp
+from worlds.robot import FINGER_LINKS, HAND_LINK, MAX_FINGER_WIDTH, X_HandGrasp
 
 Array = NDArray[np.float64]
 
@@ -187,7 +187,7 @@ class SphereSet:
 
 class SphereArm:
     """The Panda of a `CollisionChecker`'s world as spheres, with its forward kinematics batched:
-    links 1-7, then the hand with its fingers where they stand (one rigid piece on link 7)."""
+    links 1-7, then the hand with its fingers at any opening (one rigid piece on link 7)."""
 
     def __init__(
         self, checker: CollisionChecker, link_radius: float = 0.06, hand_radius: float = 0.03
@@ -232,7 +232,14 @@ class SphereArm:
         parts: list[list[tuple[str, Array]]] = [
             [(j.child_body().name(), np.eye(4))] for j in joints
         ]
-        parts.append([(name, on_link7(name)) for name in (HAND_LINK, *FINGER_LINKS)])
+        # The fingers at every opening the streams set (a grasp closes them), so that the
+        # spheres cover them however wide the gripper stands.
+        hand = [(HAND_LINK, on_link7(HAND_LINK))]
+        with world.preserved():
+            for width in np.linspace(0.0, MAX_FINGER_WIDTH, 5):
+                world.set_gripper(float(width))
+                hand += [(name, on_link7(name)) for name in FINGER_LINKS]
+        parts.append(hand)
         self.groups: list[Group] = []
         owners: dict[GeometryId, int] = {}
         for group, members in enumerate(parts):
@@ -245,6 +252,8 @@ class SphereArm:
                     shapes.append((X_LG, inspector.GetShape(g)))
             radius = hand_radius if group == HAND else link_radius
             self.groups.append(Group.fit(shapes, radius))
+        self.base = self._base(checker, owners)
+        """The base link (link 0) as boxes, counting against the groups Drake checks it with."""
         checked = _checked_pairs(owners, inspector)
         self.pairs = [pair for pair in checked if _joints_between(*pair) > 2]
         """Group pairs (a < b) whose spheres are tested against each other."""
@@ -254,6 +263,28 @@ class SphereArm:
         ]
         """The pairs whose pose relative to one another depends on two joints at most: their
         distance, tabulated over those joints."""
+
+    @staticmethod
+    def _base(checker: CollisionChecker, owners: dict[GeometryId, int]) -> BoxScene:
+        world = checker.world
+        query = world.query()
+        inspector = query.inspector()
+        body = world.plant.GetBodyByName("panda_link0", world.robot)
+        ids = inspector.GetGeometries(
+            world.plant.GetBodyFrameIdOrThrow(body.index()), Role.kProximity
+        )
+        first = min(
+            (owners[g] for b in ids for g in owners if not inspector.CollisionFiltered(b, g)),
+            default=HELD,
+        )
+        rotations, centres, halves = [], [], []
+        for g in ids:
+            X_WG = query.GetPoseInWorld(g).GetAsMatrix4()
+            low, high = _bounds(inspector.GetShape(g))
+            rotations.append(X_WG[:3, :3])
+            centres.append(X_WG[:3, :3] @ ((low + high) / 2) + X_WG[:3, 3])
+            halves.append((high - low) / 2)
+        return _boxes(rotations, centres, halves, [False] * len(ids), [first] * len(ids))
 
     def _levers(self, group: int) -> Array:
         """Per joint j, how far from its axis a point of `group` can be (metres), when the
@@ -350,6 +381,16 @@ class BoxScene:
     half: Array
     exact: NDArray[np.bool_]
     """Per box, whether it is the shape itself (not a box containing it)."""
+    from_group: NDArray[np.intp]
+    """Per box, the first group it counts against (the arm's base: not its first links)."""
+
+    def joined(self, other: BoxScene) -> BoxScene:
+        return BoxScene(
+            *(
+                np.concatenate([a, b])
+                for a, b in zip(vars(self).values(), vars(other).values(), strict=True)
+            )
+        )
 
 
 def _table_layout(tables: Sequence[SelfTable]) -> tuple[Any, ...]:
@@ -380,30 +421,45 @@ def scene_boxes(checker: CollisionChecker, leave_out: Sequence[str] = ()) -> Box
         for g in ids:
             X_WG = query.GetPoseInWorld(g).GetAsMatrix4()
             shape = inspector.GetShape(g)
-            if isinstance(shape, Box):
-                high = np.array([shape.width(), shape.depth(), shape.height()]) / 2
-                low = -high
-            else:  # the hull's vertices bound it
-                hull = shape.GetConvexHull()  # type: ignore[attr-defined]
-                vertices = np.array([hull.vertex(i) for i in range(hull.num_vertices())])
-                low, high = vertices.min(0), vertices.max(0)
+            low, high = _bounds(shape)
             exact.append(isinstance(shape, Box))
             rotations.append(X_WG[:3, :3])
             centres.append(X_WG[:3, :3] @ ((low + high) / 2) + X_WG[:3, 3])
             halves.append((high - low) / 2)
+    return _boxes(rotations, centres, halves, exact, [0] * len(exact))
+
+
+def _bounds(shape: Shape) -> tuple[Array, Array]:
+    """The corners of the box, in the shape's frame, that contains it (a box: itself; another
+    shape: its hull's vertices' bounds)."""
+    if isinstance(shape, Box):
+        high = np.array([shape.width(), shape.depth(), shape.height()]) / 2
+        return -high, high
+    mesh = shape.GetConvexHull()  # type: ignore[attr-defined]
+    vertices = np.array([mesh.vertex(i) for i in range(mesh.num_vertices())])
+    return vertices.min(0), vertices.max(0)
+
+
+def _boxes(
+    rotations: Sequence[Array],
+    centres: Sequence[Array],
+    halves: Sequence[Array],
+    exact: Sequence[bool],
+    from_group: Sequence[int],
+) -> BoxScene:
     return BoxScene(
-        np.array(rotations).reshape(-1, 3, 3),
-        np.array(centres).reshape(-1, 3),
-        np.array(halves).reshape(-1, 3),
+        np.array(rotations, dtype=float).reshape(-1, 3, 3),
+        np.array(centres, dtype=float).reshape(-1, 3),
+        np.array(halves, dtype=float).reshape(-1, 3),
         np.array(exact, dtype=bool),
+        np.array(from_group, dtype=np.intp),
     )
 
 
 class SphereChecker:
     """Which of many configurations collide, by spheres against boxes: the world as it stands
-    (objects where they are), holding `attachment` (its spheres ride on the grasp frame). A
-    configuration it finds free is free of the scene for `CollisionChecker` under the same
-    holding (see the module's note on self-collision)."""
+    (objects where they are), holding `attachment` (its spheres ride on the grasp frame). What
+    it is sure of, `CollisionChecker` finds too under the same holding."""
 
     def __init__(
         self,
@@ -416,7 +472,8 @@ class SphereChecker:
         self._X_L7O = arm.X_L7G @ (
             attachment.X_GO.matrix() if attachment is not None else np.eye(4)
         )
-        self.scene = scene_boxes(checker, [attachment.body] if attachment is not None else [])
+        held = [attachment.body] if attachment is not None else []
+        self.scene = scene_boxes(checker, held).joined(arm.base)
         groups, ride, pairs = list(arm.groups), [0, 1, 2, 3, 4, 5, 6, 6], list(arm.pairs)
         if attachment is not None:
             inspector = checker.world.query().inspector()
@@ -440,7 +497,7 @@ class SphereChecker:
                 spheres.bound_centres,
                 spheres.bound_radii,
             ),
-            (box.R_WB, box.p_WB, box.half, box.exact),
+            (box.R_WB, box.p_WB, box.half, box.exact, box.from_group),
             self.pairs,
             _table_layout(arm.tables),
         )

@@ -1,6 +1,5 @@
 """The arm as spheres: forward kinematics as Drake's, spheres that cover what they stand for,
-and a three-way verdict that is never wrong where it is sure (the module's one exception: the
-arm against its base link, which the spheres do not model)."""
+and a three-way verdict that is never wrong where it is sure."""
 
 from __future__ import annotations
 
@@ -57,8 +56,8 @@ def test_the_verdict_is_right_where_it_is_sure(scene: Scene, holding: bool) -> N
             scene.checker.place(q, attachment)
             if sure_hit:
                 assert scene.checker.touching()
-            if sure_free:  # nothing but the arm against its base may touch
-                assert all(pair == ("robot", "robot") for pair in scene.world.collisions())
+            if sure_free:
+                assert not scene.checker.touching()
 
 
 def test_a_screened_query_returns_a_path_verified_exactly(scene: Scene) -> None:
