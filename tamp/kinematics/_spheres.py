@@ -508,11 +508,6 @@ class SphereChecker:
         positions: Array = R[:, 6] @ self._X_L7O[:3, 3] + p[:, 6]
         return positions
 
-    def colliding(self, q: Array, padding: float | Array = 0.0) -> NDArray[np.bool_]:
-        """Per configuration (rows of `q`, N x 7): whether it may be in collision (see
-        `classify`): True for every one that is, and for some that are not."""
-        return ~self.classify(q, padding)[0]
-
     def classify(
         self, q: Array, padding: float | Array = 0.0
     ) -> tuple[NDArray[np.bool_], NDArray[np.bool_]]:
