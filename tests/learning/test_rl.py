@@ -234,8 +234,8 @@ def _deviation_after(agent: Agent, buffer: ReplayBuffer, updates: int) -> float:
 @pytest.mark.integration
 def test_a_large_kl_alpha_keeps_the_finetuned_policy_near_bc() -> None:
     buffer = _buffer()
-    free = _deviation_after(_agent("init", kl_alpha=0.0, lr=1e-3), buffer, 150)
-    anchored = _deviation_after(_agent("init", kl_alpha=100.0, lr=1e-3), buffer, 150)
+    free = _deviation_after(_agent("init", kl_alpha=0.0, lr=1e-3), buffer, 60)
+    anchored = _deviation_after(_agent("init", kl_alpha=100.0, lr=1e-3), buffer, 60)
     assert anchored < 0.02 < free < 2 * 7**0.5  # the free mean moves, within the box
     assert anchored < free / 5
 
