@@ -25,7 +25,7 @@ $(CHROMIUM):
 test: $(STAMP) $(CHROMIUM)
 	$(VENV)/bin/python -m pytest -q
 
-# Without what is marked integration (training, notebooks, Chromium, whole episodes).
+# Without what is marked integration (training, notebooks, Chromium, whole episodes, fuzzing).
 test-fast: $(STAMP)
 	$(VENV)/bin/python -m pytest -q -m "not slow and not integration"
 

@@ -12,6 +12,8 @@ from tamp.kinematics._spheres import SphereChecker, fit_spheres
 from tamp.motion import MotionConfig, plan_motion
 from worlds.pose import Pose
 
+pytestmark = pytest.mark.integration  # the sphere model's fit and compile take seconds
+
 
 @pytest.fixture(scope="module")
 def scene() -> Scene:

@@ -24,6 +24,8 @@ from skills.observation import ObservationSpec
 from tamp.errors import DatasetError, SkillError
 from tests.helpers import synthetic_section
 
+pytestmark = pytest.mark.integration  # thousands of mangled files
+
 TRIALS = 2000
 _ODD = [np.nan, np.inf, -np.inf, 1e300, -1.0, 0, 2**62, "text", b"\xff\xfe", True, None]
 

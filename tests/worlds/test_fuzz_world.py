@@ -15,6 +15,8 @@ from tamp.errors import SpecError
 from worlds.spec import WorldSpec, parse_world
 from worlds.urdf import body_urdf, table_body
 
+pytestmark = pytest.mark.integration  # thousands of mangled files
+
 TASKS = Path(__file__).resolve().parents[2] / "worlds" / "tasks"
 TRIALS = 2000
 
