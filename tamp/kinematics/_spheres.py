@@ -26,7 +26,7 @@ from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
-from pydrake.geometry import Box, GeometryId, Role, SceneGraphInspector, Shape
+from pydrake.geometry import Box, GeometryId, QueryObject, Role, SceneGraphInspector, Shape
 from pydrake.multibody.tree import RevoluteJoint
 
 from tamp.kinematics import _sphere_kernel as kernel
@@ -150,8 +150,7 @@ class Group:
 @dataclass(frozen=True)
 class SphereSet:
     """Spheres riding on the arm's frames, all groups' one after the other: `centres` (S x 3,
-    each in the frame of link `ride`, S), outer `radii` and `inner` radii (S), and `group` (S).
-    Per group (a link, the hand piece, a held object): its spheres `first` .. `first + count`,
+    each in the frame of link `ride`, S), outer `radii` and `inner` radii (S). Per group (a link, the hand piece, a held object): its spheres `first` .. `first + count`,
     its frame `group_ride`, and its bounding sphere (`bound_centres`, G x 3; `bound_radii`)."""
 
     centres: Array
@@ -262,7 +261,9 @@ class SphereArm:
             SelfTable.build(world, pair, checked[pair], self._levers(pair[1])) for pair in tabled
         ]
         """The pairs whose pose relative to one another depends on two joints at most: their
-        distance, tabulated over those joints."""
+        distance, tabulated over those joints, with the fingers as the world has them when the
+        spheres are fitted (open); a grasp that closes them is left to the exact check of the
+        path."""
 
     @staticmethod
     def _base(checker: CollisionChecker, owners: dict[GeometryId, int]) -> BoxScene:
@@ -277,14 +278,7 @@ class SphereArm:
             (owners[g] for b in ids for g in owners if not inspector.CollisionFiltered(b, g)),
             default=HELD,
         )
-        rotations, centres, halves = [], [], []
-        for g in ids:
-            X_WG = query.GetPoseInWorld(g).GetAsMatrix4()
-            low, high = _bounds(inspector.GetShape(g))
-            rotations.append(X_WG[:3, :3])
-            centres.append(X_WG[:3, :3] @ ((low + high) / 2) + X_WG[:3, 3])
-            halves.append((high - low) / 2)
-        return _boxes(rotations, centres, halves, [False] * len(ids), [first] * len(ids))
+        return _boxes(query, ids, [first] * len(ids))
 
     def _levers(self, group: int) -> Array:
         """Per joint j, how far from its axis a point of `group` can be (metres), when the
@@ -412,21 +406,8 @@ def _table_layout(tables: Sequence[SelfTable]) -> tuple[Any, ...]:
 def scene_boxes(checker: CollisionChecker, leave_out: Sequence[str] = ()) -> BoxScene:
     """Every body of the world but the robot and those in `leave_out`, each geometry as the box
     that contains it (a box: itself; another shape: its hull's bounding box), where it stands."""
-    query = checker.world.query()
-    inspector = query.inspector()
-    rotations, centres, halves, exact = [], [], [], []
-    for name, ids in checker.geometries.items():
-        if name in leave_out:
-            continue
-        for g in ids:
-            X_WG = query.GetPoseInWorld(g).GetAsMatrix4()
-            shape = inspector.GetShape(g)
-            low, high = _bounds(shape)
-            exact.append(isinstance(shape, Box))
-            rotations.append(X_WG[:3, :3])
-            centres.append(X_WG[:3, :3] @ ((low + high) / 2) + X_WG[:3, 3])
-            halves.append((high - low) / 2)
-    return _boxes(rotations, centres, halves, exact, [0] * len(exact))
+    ids = [g for name, found in checker.geometries.items() if name not in leave_out for g in found]
+    return _boxes(checker.world.query(), ids, [0] * len(ids))
 
 
 def _bounds(shape: Shape) -> tuple[Array, Array]:
@@ -440,13 +421,18 @@ def _bounds(shape: Shape) -> tuple[Array, Array]:
     return vertices.min(0), vertices.max(0)
 
 
-def _boxes(
-    rotations: Sequence[Array],
-    centres: Sequence[Array],
-    halves: Sequence[Array],
-    exact: Sequence[bool],
-    from_group: Sequence[int],
-) -> BoxScene:
+def _boxes(query: QueryObject, ids: Sequence[GeometryId], from_group: Sequence[int]) -> BoxScene:
+    """The geometries `ids` where they stand, each as the box that contains it."""
+    inspector = query.inspector()
+    rotations, centres, halves, exact = [], [], [], []
+    for g in ids:
+        X_WG = query.GetPoseInWorld(g).GetAsMatrix4()
+        shape = inspector.GetShape(g)
+        low, high = _bounds(shape)
+        exact.append(isinstance(shape, Box))
+        rotations.append(X_WG[:3, :3])
+        centres.append(X_WG[:3, :3] @ ((low + high) / 2) + X_WG[:3, 3])
+        halves.append((high - low) / 2)
     return BoxScene(
         np.array(rotations, dtype=float).reshape(-1, 3, 3),
         np.array(centres, dtype=float).reshape(-1, 3),
