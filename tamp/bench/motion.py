@@ -32,10 +32,10 @@ SUITES = ("tasks", "hard")
 @dataclass(frozen=True)
 class MotionBenchConfig:
     queries: int = 50
-    """Queries of each kind (free, holding); in the ``hard`` suite, of each kind per scene."""
+    """Queries of each kind (free, holding), per scene in the ``hard`` suite."""
     planners: tuple[str, ...] = ("rrt-connect", "plain-rrt-connect")
-    """Run on the same queries, one after the other; a name ending in ``+spheres`` plans on the
-    sphere screen first (`MotionConfig.screen`)."""
+    """Run on the same queries, one after the other, a name ending in ``+spheres`` planning on
+    the sphere screen first (`MotionConfig.screen`)."""
     motion: MotionConfig = field(default_factory=lambda: MotionConfig(try_direct=False))
     """Options of every run (the planner field is replaced by each of `planners`). The
     straight-segment shortcut is off so that the planners plan every query: it would answer
@@ -46,8 +46,9 @@ class MotionBenchConfig:
     recheck_resolution: float = 0.002
     """Metres of sweep between the checks of the independent re-check."""
     suite: str = "tasks"
-    """``tasks``: queries the task scenes' planners ask for; ``hard``: queries in cluttered
-    scenes (`tamp.bench.hard_scenes`), their straight segment blocked by design."""
+    """Where the queries come from, ``tasks`` (those the task scenes' planners ask for) or
+    ``hard`` (cluttered scenes, `tamp.bench.hard_scenes`, their straight segment blocked by
+    design)."""
     tasks: tuple[str, ...] = ()
     """Task names to draw from (all when empty; the ``tasks`` suite)."""
     scenes: tuple[str, ...] = ()
