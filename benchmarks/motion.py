@@ -91,6 +91,8 @@ if __name__ == "__main__":
         code = main(["bench", "motion", *sys.argv[1:], "--out", str(raw)])
         if code == 0:
             result = json.loads(raw.read_text())
+            if hard:  # 1,000 rows of runs: `tamp bench motion --out` keeps them, the tree not
+                result.pop("runs")
             write_result(
                 OUT.with_name("motion_hard.json") if hard else OUT,
                 result,

@@ -2,7 +2,7 @@
 then bounding spheres before spheres, stopping at the first sure collision.
 
 One configuration at a time, with early exits, is what makes it fast: the NumPy form of the same
-tests over a batch ran at 20-30k configurations per second, about Drake's rate, because every
+tests over a batch ran at Drake's rate (16k configurations per second at d75904f), because every
 test ran on every configuration and every batch paid some sixty calls' overhead (see
 docs/decisions.md, "Collision checking"). Compiled once per machine (``cache=True``).
 """

@@ -118,7 +118,7 @@ def plan_motion(
         return result(MotionStatus.SOLVED, path, raw=path_sweep(problem.space, path), direct=True)
     plan = backend(config.planner)
     # Planned on the screen first where there is one; on the exact check if that fails, or its
-    # path does not verify (the screen is exact against the scene only).
+    # path does not verify.
     screened = problem.screened() if config.screen else None
     passes = [(screened, config.resolution)] if screened is not None else []
     passes += [(problem, r) for r in dict.fromkeys((config.resolution, config.verify_resolution))]

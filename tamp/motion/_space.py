@@ -90,8 +90,7 @@ class MotionProblem:
     itself only (`MotionConfig.self_escape`); None: such a start is treated like any other."""
     screen: Callable[[Array], NDArray[np.bool_]] | None = None
     """A fast check of many configurations at once (rows; True when free) to plan on
-    (`MotionConfig.screen`), never finding a collision-free configuration in collision with the
-    scene but not exact: what is planned on it is verified with `validity` (`screened`)."""
+    (`MotionConfig.screen`, `screened`); a path planned on it is verified with `validity`."""
     checks: int = field(default=0, init=False)
     _known: dict[bytes, bool] = field(default_factory=dict, init=False, repr=False)
     _counts: MotionProblem | None = field(default=None, init=False, repr=False)
